@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.16)
+project(trifocal VERSION 0.1.0 LANGUAGES C)
+
+# ABI major (SONAME) is kept apart from the release number.
+set(TFT_ABI_VERSION 1)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TFT_WERROR "Treat warnings as errors" OFF)
+option(TFT_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
+option(TFT_BUILD_TESTS "Build the Check test suite" ON)
+option(TFT_BUILD_BENCH "Build the benchmark programs" ON)
+option(TFT_BUILD_CLI "Build the tft command-line program" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+
+set(TFT_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(TFT_WERROR)
+  list(APPEND TFT_WARN -Werror)
+endif()
+if(TFT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(TFT_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+enable_testing()
+if(TFT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(TFT_BUILD_BENCH)
+  add_subdirectory(tests/bench)
+endif()
+add_subdirectory(examples)
+
+# ---- install: header, both libraries, pkg-config, CMake package ----
+include(CMakePackageConfigHelpers)
+install(FILES include/trifocal.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS trifocal trifocal_static EXPORT trifocalTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT trifocalTargets NAMESPACE trifocal::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+configure_package_config_file(cmake/trifocalConfig.cmake.in
+        ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
+        INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersion.cmake
+        COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+configure_file(cmake/trifocal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,299 @@
+/*
+ * trifocal.h - libtrifocal public API (C99, stable C ABI).
+ *
+ * Three-view geometry after Hartley, "Lines and Points in Three Views and the
+ * Trifocal Tensor" (IJCV 1997): the linear trifocal tensor from any mix of
+ * point and line correspondences, epipoles, fundamental matrices, cameras by
+ * the recomputation method, projective reconstruction and residuals.
+ *
+ * Conventions (fixed; see DESIGN.md in the project notes):
+ *  - image points are pixel coordinates (x, y); lines are homogeneous 3-vectors
+ *    l with l . (x, y, 1) = 0; a measured line is a segment (xa, ya, xb, yb)
+ *    in each view, the endpoints need not correspond between views;
+ *  - matrices are row-major doubles, a camera is double[12] (3x4);
+ *  - the tensor is double[27] with T[9*i + 3*j + k] = T_i^{jk} (0-based),
+ *    T_i^{jk} = P2[j][i] P3[k][3] - P2[j][3] P3[k][i] for P1 = [I | 0] (eq. 3);
+ *  - returned tensors and fundamental matrices have unit Frobenius norm and
+ *    their entry of largest magnitude positive.
+ *
+ * Errors: every function that can fail returns an int status (TFT_OK == 0).
+ * Nothing in the library prints, aborts or exits. Handles are independent:
+ * different handles may be used from different threads at the same time; one
+ * handle must not be used from two threads at once. There is no global
+ * mutable state.
+ */
+#ifndef TRIFOCAL_H
+#define TRIFOCAL_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(TFT_BUILDING) && defined(__GNUC__)
+#define TFT_API __attribute__((visibility("default")))
+#else
+#define TFT_API
+#endif
+
+/* ---- version ---------------------------------------------------------- */
+
+#define TFT_VERSION_MAJOR 0
+#define TFT_VERSION_MINOR 1
+#define TFT_VERSION_PATCH 0
+#define TFT_VERSION_STRING "0.1.0"
+/* M * 1000000 + m * 1000 + p */
+#define TFT_VERSION_NUMBER 1000
+/* ABI major: the SONAME is libtrifocal.so.<TFT_ABI_VERSION>. */
+#define TFT_ABI_VERSION 1
+
+/* Version of the linked library, "M.m.p" (static storage). */
+TFT_API const char *tft_version(void);
+/* TFT_VERSION_NUMBER of the linked library: compare with the header's. */
+TFT_API int tft_version_number(void);
+/* TFT_ABI_VERSION of the linked library. */
+TFT_API int tft_abi_version(void);
+
+/* ---- status codes (values are fixed and never renumbered) --------------- */
+
+typedef enum tft_status {
+    TFT_OK = 0,
+    TFT_ERR_INVALID_ARGUMENT = 1, /* NULL pointer, count 0, bad option value */
+    TFT_ERR_NONFINITE = 2,        /* a NaN or Inf coordinate or value */
+    TFT_ERR_ZERO_LENGTH = 3,      /* a segment whose endpoints coincide */
+    TFT_ERR_TOO_FEW = 4,          /* 2 * lines + 4 * points < 26 */
+    TFT_ERR_COINCIDENT = 5,       /* all points of one image are identical */
+    TFT_ERR_COLLINEAR = 6,        /* all points of one image lie on a line */
+    TFT_ERR_DEGENERATE = 7,       /* tensor or cameras not determined */
+    TFT_ERR_NO_CONVERGENCE = 8,   /* an iteration did not converge */
+    TFT_ERR_NOMEM = 9,            /* the allocator returned NULL */
+    TFT_ERR_LAPACK = 10,          /* LAPACK reported a failure */
+    TFT_ERR_MISUSE = 11,          /* not a live handle (destroyed or garbage) */
+    TFT_ERR_NOT_SOLVED = 12,      /* a result was asked before tft_solve() */
+    TFT_ERR_PARSE = 13            /* malformed correspondence text */
+} tft_status;
+
+/* English description of a status code (static storage, never NULL). */
+TFT_API const char *tft_strerror(int code);
+
+/* ---- the problem handle -------------------------------------------------- */
+
+typedef struct tft_problem tft_problem;
+
+/*
+ * Allocation hook, realloc-style (as lua_Alloc): called with new_size == 0 it
+ * frees ptr and returns NULL; otherwise it returns a block of new_size bytes
+ * (contents of ptr preserved up to min(old_size, new_size)) or NULL on
+ * failure, leaving ptr untouched. ptr == NULL means a fresh allocation.
+ * Blocks must be aligned for double. ud is passed through unchanged.
+ */
+typedef void *(*tft_alloc_fn)(void *ud, void *ptr, size_t old_size,
+                              size_t new_size);
+
+/* Create a handle using malloc/realloc/free. *out is NULL on failure.
+ * Returns TFT_OK, TFT_ERR_INVALID_ARGUMENT (out NULL) or TFT_ERR_NOMEM. */
+TFT_API int tft_problem_create(tft_problem **out);
+
+/* Create a handle whose every allocation goes through fn(ud, ...).
+ * The handle itself is allocated by fn. Same codes as tft_problem_create. */
+TFT_API int tft_problem_create_with(tft_alloc_fn fn, void *ud,
+                                    tft_problem **out);
+
+/* Free the handle and everything it owns. NULL is a no-op. */
+TFT_API void tft_problem_destroy(tft_problem *p);
+
+/* Remove all correspondences and results; options are kept. */
+TFT_API int tft_problem_clear(tft_problem *p);
+
+/* Message describing the last failure on p (owned by p, valid until the next
+ * call on p). For p == NULL or a dead handle it returns a static string. */
+TFT_API const char *tft_errmsg(const tft_problem *p);
+
+/* ---- input ---------------------------------------------------------------
+ * Input functions validate everything before they change the handle: on any
+ * error nothing is added (bulk calls are all-or-nothing). Adding input
+ * discards previous results.
+ */
+
+/* One point correspondence: xy = {x1, y1, x2, y2, x3, y3} in pixels.
+ * Codes: TFT_OK, INVALID_ARGUMENT, NONFINITE, NOMEM, MISUSE. */
+TFT_API int tft_add_point(tft_problem *p, const double xy[6]);
+
+/* n point correspondences, an n x 6 row-major array. */
+TFT_API int tft_add_points(tft_problem *p, const double *xy, size_t n);
+
+/* One line correspondence given as a segment in each view:
+ * seg = {x1a, y1a, x1b, y1b, x2a, y2a, x2b, y2b, x3a, y3a, x3b, y3b}.
+ * Codes: as tft_add_point, plus TFT_ERR_ZERO_LENGTH. */
+TFT_API int tft_add_line(tft_problem *p, const double seg[12]);
+
+/* m line correspondences, an m x 12 row-major array. */
+TFT_API int tft_add_lines(tft_problem *p, const double *seg, size_t m);
+
+/*
+ * One line correspondence given by many points on it in each view (Appendix
+ * C): view v has n[v] >= 2 points in pts[v] (n[v] x 2 row-major). Each set is
+ * reduced to two weighted points through the smallest root of
+ * det(E - xi J) = 0, which preserves the sum of squared distances of the
+ * points to any line. The extreme points along the fitted line count as the
+ * segment's endpoints for the image normalisation and for tft_get_lines().
+ * Codes: as tft_add_line (TFT_ERR_ZERO_LENGTH: all points of a view equal).
+ */
+TFT_API int tft_add_line_points(tft_problem *p, const double *const pts[3],
+                                const size_t n[3]);
+
+/* Parse correspondence text (DESIGN.md format: "p x1 y1 x2 y2 x3 y3" and
+ * "l" + 12 numbers, '#' comments) from a memory buffer of len bytes (need
+ * not be NUL-terminated) and add all of it, or nothing on error. On
+ * TFT_ERR_PARSE (and on value errors) *err_line (if not NULL) receives the
+ * 1-based line number. */
+TFT_API int tft_add_text(tft_problem *p, const char *text, size_t len,
+                         size_t *err_line);
+
+/* Numbers of point and line correspondences held. */
+TFT_API int tft_point_count(const tft_problem *p, size_t *n);
+TFT_API int tft_line_count(const tft_problem *p, size_t *m);
+
+/* ---- options -------------------------------------------------------------- */
+
+typedef enum tft_option {
+    /* 9 (default, eq. 8/9) or 4 (eq. 11) equations per point. */
+    TFT_OPT_EQUATIONS_PER_POINT = 1,
+    /* TFT_CAMERAS_RECOMPUTE (default), _CLOSED_FORM or _DIRECT. */
+    TFT_OPT_CAMERA_METHOD = 2,
+    /* Iterations of the Section 4 re-weighting of line equations by
+     * (l1^2 + l2^2)^(-1/2) of the transferred line; 0 (default) = off. */
+    TFT_OPT_LINE_REWEIGHT = 3,
+    /* Gauss-Newton iterations of each point's own triangulation refinement
+     * (cameras fixed); 0 = linear triangulation only. Default 20. */
+    TFT_OPT_TRIANGULATION_ITERATIONS = 4
+} tft_option;
+
+typedef enum tft_camera_method {
+    TFT_CAMERAS_RECOMPUTE = 0,   /* Section 5.2, also yields T_hat = H y */
+    TFT_CAMERAS_CLOSED_FORM = 1, /* Appendix B, eq. 16 */
+    TFT_CAMERAS_DIRECT = 2       /* Section 5.1, least squares t = H y */
+} tft_camera_method;
+
+/* Set/get an option. Integer options take integral values.
+ * Codes: TFT_OK, TFT_ERR_INVALID_ARGUMENT (unknown key or value out of
+ * range; the option keeps its value), TFT_ERR_NONFINITE, TFT_ERR_MISUSE. */
+TFT_API int tft_set_option(tft_problem *p, int key, double value);
+TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
+
+/* ---- solving -------------------------------------------------------------- */
+
+/*
+ * The linear pipeline: per-image isotropic normalisation, equations, the
+ * SVD of A t = 0 (row blocks compressed into a 27x27 triangle, dgesvd with
+ * jobu='N'), epipoles (Proposition 2), fundamental matrices (eq. 15),
+ * cameras (Section 5.2 by default), denormalisation to pixels with
+ * P1 = [I | 0], triangulation of points and lines, residuals.
+ * Codes: TFT_OK, TOO_FEW, COINCIDENT, COLLINEAR, DEGENERATE, NOMEM, LAPACK,
+ * MISUSE. On failure earlier results are gone and the input is kept.
+ */
+TFT_API int tft_solve(tft_problem *p);
+
+/* ---- results (all into caller-owned arrays; TFT_ERR_NOT_SOLVED before a
+ * successful tft_solve) ------------------------------------------------------ */
+
+/* The geometrically valid tensor (T_hat = H y for the recomputation method;
+ * for the other methods the tensor of the returned cameras), pixel frame. */
+TFT_API int tft_get_tensor(const tft_problem *p, double T[27]);
+
+/* The raw least-squares solution of A t = 0, expressed in pixel coordinates
+ * (eq. 12). */
+TFT_API int tft_get_tensor_linear(const tft_problem *p, double T[27]);
+
+/* The 27 singular values of the (normalised) equation matrix A, descending:
+ * sv[26] is the residual of the linear solution, sv[25] / sv[0] tells how
+ * well determined the tensor is. */
+TFT_API int tft_get_singular_values(const tft_problem *p, double sv[27]);
+
+/* Cameras P1 = [I | 0], P2, P3 (3 x 12, row-major, pixel frame); P2 and P3
+ * have unit Frobenius norm and tensor_from_cameras(P) equals the tensor. */
+TFT_API int tft_get_cameras(const tft_problem *p, double P[36]);
+
+/* Epipoles e21 (image of camera 1's centre in view 2) and e31, pixel
+ * frame, scaled to third coordinate 1 (unit norm if at infinity). */
+TFT_API int tft_get_epipoles(const tft_problem *p, double e21[3],
+                             double e31[3]);
+
+/* F21, F31 with x2^T F21 x1 = 0 and x3^T F31 x1 = 0 (row-major 3x3). */
+TFT_API int tft_get_fundamental(const tft_problem *p, double F21[9],
+                                double F31[9]);
+
+/* 3D points, n x 3 Euclidean. finite (n ints, may be NULL) is set to 1 for
+ * finite points and 0 for points at infinity, whose row then holds their
+ * unit direction. Never NaN. */
+TFT_API int tft_get_points(const tft_problem *p, double *xyz, int *finite);
+
+/* 3D points, n x 4 homogeneous, unit norm, last coordinate >= 0. */
+TFT_API int tft_get_points_h(const tft_problem *p, double *X);
+
+/* 3D lines, m x 6: two points (X1 Y1 Z1 X2 Y2 Z2) on each line, the points
+ * of the 3D line that project nearest the segment's endpoints in view 1. */
+TFT_API int tft_get_lines(const tft_problem *p, double *seg3d);
+
+/* 3D lines, m x 8: the same two points, homogeneous with unit norm. */
+TFT_API int tft_get_lines_h(const tft_problem *p, double *seg3d_h);
+
+typedef enum tft_residual_kind {
+    TFT_RESIDUALS_LINEAR = 0,  /* after the linear pipeline */
+    TFT_RESIDUALS_REFINED = 1  /* after refinement (reserved) */
+} tft_residual_kind;
+
+/* RMS residuals in pixels (Section 7): points over (point, view) of the
+ * measured-to-reprojected distance; lines over (line, view, endpoint) of the
+ * perpendicular endpoint-to-reprojected-line distance. A kind of feature
+ * that is absent gives 0 and its count (tft_point_count/tft_line_count) 0. */
+TFT_API int tft_get_residuals(const tft_problem *p, int kind,
+                              double *points_rms, double *lines_rms);
+
+/* Per-feature RMS residuals (pixels) of the current solution: n values for
+ * the points, m for the lines (either pointer may be NULL). */
+TFT_API int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
+                                      double *line_rms);
+
+/* ---- free functions on raw arrays (no handle; TFT_ERR_INVALID_ARGUMENT for
+ * NULL, TFT_ERR_NONFINITE for NaN/Inf inputs) -------------------------------- */
+
+/* Tensor of three 3x4 cameras, eq. 3 generalised to any P1 of rank 3
+ * (T_i^{jk} = (-1)^(i+1) det[P1 without row i; P2 row j; P3 row k]), unit
+ * norm, largest entry positive. TFT_ERR_DEGENERATE if it vanishes. */
+TFT_API int tft_tensor_from_cameras(const double P1[12], const double P2[12],
+                                    const double P3[12], double T[27]);
+
+/* Point transfer to view 3 (eq. 7) from the points x1, x2 (pixels) in views
+ * 1 and 2. TFT_ERR_DEGENERATE if the transferred point is undefined or at
+ * infinity. */
+TFT_API int tft_transfer_point(const double T[27], const double x1[2],
+                               const double x2[2], double x3[2]);
+
+/* Line transfer to view 1 (eq. 4): l1_i ~ l2_j l3_k T_i^{jk}; l1 has unit
+ * norm. TFT_ERR_DEGENERATE if it vanishes. */
+TFT_API int tft_transfer_line(const double T[27], const double l2[3],
+                              const double l3[3], double l1[3]);
+
+/* Change of image coordinates (eq. 12): given point transforms x'_v = H_v x_v
+ * (row-major 3x3, invertible), the tensor in the new coordinates, unit norm,
+ * largest entry positive. TFT_ERR_DEGENERATE if H1 is singular. */
+TFT_API int tft_tensor_transform(const double T[27], const double H1[9],
+                                 const double H2[9], const double H3[9],
+                                 double Tout[27]);
+
+/* Epipoles e21, e31 of a tensor (Proposition 2), third coordinate 1 (unit
+ * norm if at infinity). TFT_ERR_DEGENERATE if not determined. */
+TFT_API int tft_epipoles_from_tensor(const double T[27], double e21[3],
+                                     double e31[3]);
+
+/* Fundamental matrices F21, F31 of a tensor (eq. 15), unit norm. */
+TFT_API int tft_fundamental_from_tensor(const double T[27], double F21[9],
+                                        double F31[9]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TRIFOCAL_H */
