@@ -98,13 +98,17 @@ void tfti_skew(const double v[3], double S[9]);
  * (jobu = 'N'). */
 int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
                 double *Vt);
+/* Benchmark baseline: the same with jobu = 'A' (U is m x m). */
+int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
+                    double *Vt);
 /* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
-/* QR update: R (n x n upper, ld n) and B (b x n, ld b) -> new R of
- * [R; B]. work must hold tfti_qr_work_size(n, b) doubles. */
+/* QR update: R (n x n upper, ld n) and B (b x n, ld ldb) -> new R of
+ * [R; B]; B is destroyed. work holds tfti_qr_work_size(n, b) doubles. */
 size_t tfti_qr_work_size(int n, int b);
-int tfti_qr_update(int n, int b, double *R, double *B, double *work);
+int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
+                   double *work);
 /* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
 int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 
@@ -131,9 +135,24 @@ void tfti_tensor_change(const double T[27], const double H1inv[9],
 int tfti_epipoles(const double T[27], double e21[3], double e31[3]);
 void tfti_fundamental(const double T[27], const double e21[3],
                       const double e31[3], double F21[9], double F31[9]);
+/* Eq. (4) without normalising: l1_i = l2_j l3_k T_i^{jk}. */
+void tfti_transfer_line_raw(const double T[27], const double l2[3],
+                            const double l3[3], double l1[3]);
+/* Eq. (7), homogeneous in and out (not normalised). */
+void tfti_transfer_point_raw(const double T[27], const double u1[3],
+                             const double u2[3], double u3[3]);
 /* Appendix C reduction of a point set (n x 2) to a tfti_line view. */
 int tfti_line_view_from_points(const double *xy, size_t n, double q[2][3],
                                double *xi0, double ends[4]);
+
+/* ---- residuals (geom/residuals.c), pixel frame ---- */
+double tfti_point_sq(const double P[36], const double xy[6],
+                     const double X[4]);
+double tfti_line_sq(const double P[36], const tfti_line *ln,
+                    const double X[8]);
+void tfti_residuals(tft_problem *p, const double P[36], const double *X,
+                    const double *L, double *point_res, double *line_res,
+                    double *points_rms, double *lines_rms);
 
 /* ---- pipeline (api/solve.c) ----
  * tft_solve() is tfti_solve_mode(p, 0). full_matrix = 1 is the benchmark's

@@ -1,0 +1,28 @@
+/*
+ * cameras.h - camera matrices from the tensor (Section 5), normalised
+ * frame, P1 = [I | 0]. The unknowns are y (18): y[3i + j] = a_i^j =
+ * P2[j][i] and y[9 + 3i + k] = b_i^k = P3[k][i] for i < 3; a4 = e21 and
+ * b4 = e31 are the epipoles, so that t = H y by eq. (3).
+ */
+#ifndef TFT_GEOM_CAMERAS_H
+#define TFT_GEOM_CAMERAS_H
+
+#include "geom/system.h"
+
+void tfti_h_apply(const double a4[3], const double b4[3], const double y[18],
+                  double t[27]);
+void tfti_cameras_from_y(const double a4[3], const double b4[3],
+                         const double y[18], double P2[12], double P3[12]);
+/* V' (18 x 15, column-major): basis of {y : sum_j a_i^j a_4^j = 0}. */
+int tfti_constraint_basis(const double a4[3], double Vp[18 * 15]);
+
+int tfti_cameras_recompute(tft_problem *p, const tfti_sys *s,
+                           const double a4[3], const double b4[3],
+                           double P2[12], double P3[12]);
+int tfti_cameras_closed_form(const double t[27], const double a4[3],
+                             const double b4[3], double P2[12],
+                             double P3[12]);
+int tfti_cameras_direct(const double t[27], const double a4[3],
+                        const double b4[3], double P2[12], double P3[12]);
+
+#endif

@@ -1,0 +1,23 @@
+/* reconstruct.h - structure from fixed cameras, normalised frame. */
+#ifndef TFT_GEOM_RECONSTRUCT_H
+#define TFT_GEOM_RECONSTRUCT_H
+
+#include "geom/system.h"
+
+/* The three cameras in the normalised frames (P[0] = [I | 0]) and each
+ * view's scale (normalised units per pixel). */
+typedef struct tfti_views {
+    double P[3][12];
+    double scale[3];
+} tfti_views;
+
+/* Linear triangulation of point i, then iters Gauss-Newton/LM steps on its
+ * reprojection error in pixels. X: unit homogeneous 4-vector. */
+int tfti_triangulate(const tft_problem *p, const tfti_frames *f,
+                     const tfti_views *vw, size_t i, int iters, double X[4]);
+/* Line i by least-squares intersection of its three back-projected planes;
+ * two points on it nearest view 1's endpoints. */
+int tfti_line3d(const tft_problem *p, const tfti_frames *f,
+                const tfti_views *vw, size_t i, double X[8]);
+
+#endif

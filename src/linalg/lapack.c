@@ -1,0 +1,98 @@
+/*
+ * lapack.c - the only user of lapacke.h. Column-major _work entry points
+ * only: the high-level LAPACKE wrappers and the row-major path allocate
+ * behind our back. Arguments are validated by the callers, so xerbla never
+ * prints; any info != 0 becomes TFT_ERR_LAPACK.
+ */
+#include <lapacke.h>
+#include "internal.h"
+
+#define SMALL_WORK 2048
+
+/* jobu = 'N' (U is never formed, Section 4 / Table 1), jobvt = 'A'. */
+int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
+                double *Vt)
+{
+    double q = 0.0, dummy = 0.0;
+    lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', m, n,
+                                          A, m, s, &dummy, 1, Vt, n, &q, -1);
+    if (info != 0)
+        return TFT_ERR_LAPACK;
+    size_t lwork = (size_t)q;
+    double *work = tfti_alloc(p, lwork * sizeof(double));
+    if (!work)
+        return TFT_ERR_NOMEM;
+    info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', m, n, A, m, s,
+                               &dummy, 1, Vt, n, work, (lapack_int)lwork);
+    tfti_free(p, work, lwork * sizeof(double));
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
+/* Small SVD on stack workspace; U and/or Vt may be NULL (not formed).
+ * SMALL_WORK exceeds the minimum lwork of every size the core uses. */
+int tfti_svd_small(int m, int n, double *A, double *s, double *U,
+                   double *Vt)
+{
+    double work[SMALL_WORK], dummy = 0.0;
+    char ju = U ? 'A' : 'N', jv = Vt ? 'A' : 'N';
+    lapack_int info = LAPACKE_dgesvd_work(
+        LAPACK_COL_MAJOR, ju, jv, m, n, A, m, s, U ? U : &dummy, m,
+        Vt ? Vt : &dummy, n, work, SMALL_WORK);
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
+/* Block size of the triangular-pentagonal QR update. */
+static int qr_nb(int n) { return n < 16 ? n : 16; }
+
+size_t tfti_qr_work_size(int n, int b)
+{
+    (void)b;
+    return (size_t)qr_nb(n) * (size_t)n * 2;
+}
+
+/* [R; B] = Q [R'; 0] with dtpqrt: only the new rows are touched, so the
+ * compression costs 2 b n^2 flops per block (Section 4's m-linear cost). */
+int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
+                   double *work)
+{
+    int nb = qr_nb(n);
+    double *T = work, *w = work + (size_t)nb * n;
+    lapack_int info = LAPACKE_dtpqrt_work(LAPACK_COL_MAJOR, b, n, 0, nb, R,
+                                          n, B, ldb, T, nb, w);
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
+/* min |A x - b| (m >= n, full rank) by QR (dgels); x gets n values. */
+int tfti_lstsq_small(int m, int n, double *A, double *b, double *x)
+{
+    double work[SMALL_WORK];
+    lapack_int info = LAPACKE_dgels_work(LAPACK_COL_MAJOR, 'N', m, n, 1, A,
+                                         m, b, m, work, SMALL_WORK);
+    if (info != 0)
+        return TFT_ERR_LAPACK;
+    for (int i = 0; i < n; i++)
+        x[i] = b[i];
+    return TFT_OK;
+}
+
+/* Benchmark baseline only: dgesvd with jobu = 'A', the m x m U formed. */
+int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
+                    double *Vt)
+{
+    size_t ubytes = tfti_mul(tfti_mul((size_t)m, (size_t)m), sizeof(double));
+    double q = 0.0, *U = ubytes ? tfti_alloc(p, ubytes) : NULL;
+    if (!U)
+        return TFT_ERR_NOMEM;
+    lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', m, n,
+                                          A, m, s, U, m, Vt, n, &q, -1);
+    size_t lwork = (size_t)q;
+    double *work = info == 0 ? tfti_alloc(p, lwork * sizeof(double)) : NULL;
+    if (work)
+        info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', m, n, A, m, s,
+                                   U, m, Vt, n, work, (lapack_int)lwork);
+    tfti_free(p, work, lwork * sizeof(double));
+    tfti_free(p, U, ubytes);
+    if (!work && info == 0)
+        return TFT_ERR_NOMEM;
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}

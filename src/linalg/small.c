@@ -1,0 +1,119 @@
+/* small.c - 3-vectors and 3x3 matrices (row-major) used all over geom/. */
+#include <math.h>
+#include "internal.h"
+
+void tfti_cross(const double a[3], const double b[3], double c[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    c[0] = x;
+    c[1] = y;
+    c[2] = z;
+}
+
+double tfti_dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* Scaled sum of squares: no overflow for huge entries. */
+double tfti_norm(const double *x, size_t n)
+{
+    double scale = 0.0, ssq = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        double a = fabs(x[i]);
+        if (a == 0.0)
+            continue;
+        if (scale < a) {
+            ssq = 1.0 + ssq * (scale / a) * (scale / a);
+            scale = a;
+        } else {
+            ssq += (a / scale) * (a / scale);
+        }
+    }
+    return scale * sqrt(ssq);
+}
+
+void tfti_scale(double *x, size_t n, double s)
+{
+    for (size_t i = 0; i < n; i++)
+        x[i] *= s;
+}
+
+int tfti_unit_sign(double *x, size_t n)
+{
+    double nrm = tfti_norm(x, n);
+    size_t imax = 0;
+    if (!(nrm > 0.0) || !isfinite(nrm))
+        return 0;
+    for (size_t i = 1; i < n; i++)
+        if (fabs(x[i]) > fabs(x[imax]))
+            imax = i;
+    tfti_scale(x, n, (x[imax] < 0.0 ? -1.0 : 1.0) / nrm);
+    return 1;
+}
+
+void tfti_mat3_mul(const double A[9], const double B[9], double C[9])
+{
+    double t[9];
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            t[3 * r + c] = A[3 * r] * B[c] + A[3 * r + 1] * B[3 + c] +
+                           A[3 * r + 2] * B[6 + c];
+    for (int i = 0; i < 9; i++)
+        C[i] = t[i];
+}
+
+void tfti_mat3_vec(const double A[9], const double x[3], double y[3])
+{
+    double t[3];
+    for (int r = 0; r < 3; r++)
+        t[r] = A[3 * r] * x[0] + A[3 * r + 1] * x[1] + A[3 * r + 2] * x[2];
+    y[0] = t[0];
+    y[1] = t[1];
+    y[2] = t[2];
+}
+
+/* y = A^T x */
+void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
+{
+    double t[3];
+    for (int c = 0; c < 3; c++)
+        t[c] = A[c] * x[0] + A[3 + c] * x[1] + A[6 + c] * x[2];
+    y[0] = t[0];
+    y[1] = t[1];
+    y[2] = t[2];
+}
+
+double tfti_det3(const double A[9])
+{
+    return A[0] * (A[4] * A[8] - A[5] * A[7]) -
+           A[1] * (A[3] * A[8] - A[5] * A[6]) +
+           A[2] * (A[3] * A[7] - A[4] * A[6]);
+}
+
+/* Inverse by the adjugate; singular relative to the entries' scale -> 0. */
+int tfti_inv3(const double A[9], double Ainv[9])
+{
+    double d = tfti_det3(A), s = tfti_norm(A, 9);
+    double adj[9] = {
+        A[4] * A[8] - A[5] * A[7], A[2] * A[7] - A[1] * A[8],
+        A[1] * A[5] - A[2] * A[4], A[5] * A[6] - A[3] * A[8],
+        A[0] * A[8] - A[2] * A[6], A[2] * A[3] - A[0] * A[5],
+        A[3] * A[7] - A[4] * A[6], A[1] * A[6] - A[0] * A[7],
+        A[0] * A[4] - A[1] * A[3]};
+    if (!(fabs(d) > 1e-14 * s * s * s))
+        return 0;
+    for (int i = 0; i < 9; i++)
+        Ainv[i] = adj[i] / d;
+    return 1;
+}
+
+/* [v]_x, so that [v]_x w = v x w */
+void tfti_skew(const double v[3], double S[9])
+{
+    S[0] = 0.0;   S[1] = -v[2]; S[2] = v[1];
+    S[3] = v[2];  S[4] = 0.0;   S[5] = -v[0];
+    S[6] = -v[1]; S[7] = v[0];  S[8] = 0.0;
+}

@@ -1,0 +1,42 @@
+/* alloc.c - every allocation of the core goes through the handle's hook. */
+#include <stdlib.h>
+#include <stdint.h>
+#include "internal.h"
+
+/* Default hook over the C library (lua_Alloc style). */
+void *tfti_default_alloc(void *ud, void *ptr, size_t old_size,
+                         size_t new_size)
+{
+    (void)ud;
+    (void)old_size;
+    if (new_size == 0) {
+        free(ptr);
+        return NULL;
+    }
+    return realloc(ptr, new_size);
+}
+
+void *tfti_alloc(tft_problem *p, size_t size)
+{
+    if (size == 0)
+        return NULL;
+    return p->alloc(p->ud, NULL, 0, size);
+}
+
+void *tfti_grow(tft_problem *p, void *ptr, size_t old_size, size_t new_size)
+{
+    return p->alloc(p->ud, ptr, old_size, new_size);
+}
+
+void tfti_free(tft_problem *p, void *ptr, size_t size)
+{
+    if (ptr)
+        p->alloc(p->ud, ptr, size, 0);
+}
+
+size_t tfti_mul(size_t n, size_t size)
+{
+    if (size != 0 && n > SIZE_MAX / size)
+        return 0;
+    return n * size;
+}
