@@ -31,11 +31,11 @@ if(TFT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+enable_testing()
 add_subdirectory(src)
 if(TFT_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
-enable_testing()
 if(TFT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
@@ -62,6 +62,15 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+# The .pc file finds its prefix from its own folder, so an install with
+# --prefix P (decided after configuring) is found too.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(TFT_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH TFT_PC_UP "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" TFT_PC_UP "${TFT_PC_UP}")
+  set(TFT_PC_PREFIX "\${pcfiledir}/${TFT_PC_UP}")
+endif()
 configure_file(cmake/trifocal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -13,7 +13,9 @@ int tft_transfer_point(const double T[27], const double x1[2],
     double u1[3] = {x1[0], x1[1], 1.0}, u2[3] = {x2[0], x2[1], 1.0}, u3[3];
     tfti_transfer_point_raw(T, u1, u2, u3);
     double n = tfti_norm(u3, 3);
-    if (!(fabs(u3[2]) > 1e-14 * n))
+    /* vanishing relative to its inputs: x1, x2 on the baseline (epipoles) */
+    double scale = tfti_norm(T, 27) * tfti_norm(u1, 3) * tfti_norm(u2, 3);
+    if (!(n > 1e-10 * scale) || !(fabs(u3[2]) > 1e-14 * n))
         return TFT_ERR_DEGENERATE;
     x3[0] = u3[0] / u3[2];
     x3[1] = u3[1] / u3[2];

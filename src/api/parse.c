@@ -96,11 +96,10 @@ static int scan(tft_problem *p, const char *text, size_t len, records *r,
         if (rc != TFT_OK) {
             if (err_line)
                 *err_line = c.line;
-            return tfti_fail_at(p, rc,
-                                rc == TFT_ERR_PARSE
-                                    ? "expected 'p' + 6 or 'l' + 12 numbers"
-                                    : "bad value",
-                                "line", c.line);
+            return tfti_fail(p, rc,
+                             rc == TFT_ERR_PARSE
+                                 ? "expected 'p' + 6 numbers or 'l' + 12"
+                                 : "bad value");
         }
         if (isp && r->pts)
             memcpy(r->pts + 6 * r->np, vals, 6 * sizeof(double));

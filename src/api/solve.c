@@ -129,6 +129,7 @@ static void views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw)
     for (int v = 0; v < 3; v++) {
         memcpy(vw->P[v], Pn[v], 12 * sizeof(double));
         vw->scale[v] = f->N[v][0];
+        vw->weight[v] = 1.0 / tfti_norm(Pn[v], 12);
     }
 }
 

@@ -46,22 +46,24 @@ void tfti_point_rows4(const double u1[3], const double u2[3],
  * [x]_x^T [x]_x = |x|^2 I - x x^T. Built from a Householder reflection. */
 static void skew_factor(const double x[3], double W[2][3])
 {
-    double nrm = tfti_norm(x, 3), n[3], v[3];
+    double nrm = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), n[3], v[3];
     int k = 0;
+    double inrm = 1.0 / nrm;
     for (int i = 0; i < 3; i++)
-        n[i] = x[i] / nrm;
+        n[i] = x[i] * inrm;
     for (int i = 1; i < 3; i++)
         if (fabs(n[i]) > fabs(n[k]))
             k = i;
     for (int i = 0; i < 3; i++)
         v[i] = n[i];
     v[k] += n[k] < 0.0 ? -1.0 : 1.0;
-    double vv = tfti_dot3(v, v);
+    double f = 2.0 / tfti_dot3(v, v);
     for (int c = 0, w = 0; c < 3; c++) {
         if (c == k)
             continue;
+        double fc = f * v[c];
         for (int i = 0; i < 3; i++)
-            W[w][i] = nrm * ((i == c ? 1.0 : 0.0) - 2.0 * v[i] * v[c] / vv);
+            W[w][i] = nrm * ((i == c ? 1.0 : 0.0) - fc * v[i]);
         w++;
     }
 }

@@ -44,7 +44,7 @@ static void spread_fn(void *ctx, double x, double y)
 {
     spread *s = ctx;
     double dx = x - s->cx, dy = y - s->cy;
-    s->dist += hypot(dx, dy);
+    s->dist += sqrt(dx * dx + dy * dy);
     s->xx += dx * dx;
     s->xy += dx * dy;
     s->yy += dy * dy;

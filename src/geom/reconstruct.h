@@ -9,6 +9,7 @@
 typedef struct tfti_views {
     double P[3][12];
     double scale[3];
+    double weight[3]; /* 1 / |P_v|, balances the views' DLT rows */
 } tfti_views;
 
 /* Linear triangulation of point i, then iters Gauss-Newton/LM steps on its

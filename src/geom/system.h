@@ -23,7 +23,7 @@ typedef struct tfti_sys {
     size_t cap;       /* bytes of M */
 } tfti_sys;
 
-#define TFTI_BLOCK_ROWS 256
+#define TFTI_BLOCK_ROWS 512
 
 int tfti_sys_init(tft_problem *p, tfti_sys *s, int full, size_t total_rows);
 void tfti_sys_free(tft_problem *p, tfti_sys *s);

@@ -15,22 +15,87 @@ static void measured(const tft_problem *p, const tfti_frames *f, size_t i,
         tfti_norm_point(p, f, i, v, u[v]);
 }
 
+/* Cholesky factor L (row-major lower) of the 4x4 SPD G, with the
+ * reciprocals of its diagonal in L's diagonal; 0 if not PD. */
+static int chol4(const double G[16], double L[16])
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j <= i; j++) {
+            double s = G[4 * i + j];
+            for (int k = 0; k < j; k++)
+                s -= L[4 * i + k] * L[4 * j + k];
+            if (i == j) {
+                if (!(s > 0.0))
+                    return 0;
+                L[5 * i] = 1.0 / sqrt(s);
+            } else {
+                L[4 * i + j] = s * L[5 * j];
+            }
+        }
+    return 1;
+}
+
+/* b <- G^-1 b with G = L L^T (diagonal stored inverted). */
+static void chol4_solve(const double L[16], double b[4])
+{
+    for (int i = 0; i < 4; i++) {
+        for (int k = 0; k < i; k++)
+            b[i] -= L[4 * i + k] * b[k];
+        b[i] *= L[5 * i];
+    }
+    for (int i = 3; i >= 0; i--) {
+        for (int k = i + 1; k < 4; k++)
+            b[i] -= L[4 * k + i] * b[k];
+        b[i] *= L[5 * i];
+    }
+}
+
+/*
+ * DLT: X minimises |A X| over |X| = 1 for the 6 x 4 rows x P^3 - P^1,
+ * y P^3 - P^2 of the three views. Found as the smallest eigenvector of
+ * A^T A by shifted inverse iteration: LAPACK's per-call overhead would
+ * dominate on 4 x 4 problems solved once per point. The shift keeps the
+ * Cholesky factor defined on exact data; the refinement that follows
+ * removes any remaining error.
+ */
 static int dlt(const tfti_views *vw, const double u[3][3], double X[4])
 {
-    double A[6 * 4], s[4], Vt[16];
+    double G[16] = {0.0}, tr = 0.0;
     for (int v = 0; v < 3; v++) {
         const double *P = vw->P[v];
-        double w = 1.0 / tfti_norm(P, 12);
-        for (int c = 0; c < 4; c++) {
-            A[2 * v + 6 * c] = w * (u[v][0] * P[8 + c] - P[c]);
-            A[2 * v + 1 + 6 * c] = w * (u[v][1] * P[8 + c] - P[4 + c]);
+        for (int e = 0; e < 2; e++) {
+            double a[4];
+            for (int c = 0; c < 4; c++)
+                a[c] = vw->weight[v] * (u[v][e] * P[8 + c] - P[4 * e + c]);
+            for (int r = 0; r < 4; r++)
+                for (int c = 0; c < 4; c++)
+                    G[4 * r + c] += a[r] * a[c];
         }
     }
-    int rc = tfti_svd_small(6, 4, A, s, NULL, Vt);
-    for (int c = 0; c < 4; c++)
-        X[c] = Vt[3 + 4 * c];
-    return rc;
+    for (int i = 0; i < 4; i++)
+        tr += G[5 * i];
+    for (int i = 0; i < 4; i++)
+        G[5 * i] += 1e-13 * tr;
+    double L[16] = {0.0};
+    if (!chol4(G, L))
+        return TFT_ERR_DEGENERATE;
+    X[0] = X[1] = X[2] = X[3] = 0.5;
+    for (int it = 0; it < 3; it++) {
+        chol4_solve(L, X);
+        double n = sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2] + X[3] * X[3]);
+        if (!(n > 0.0) || !isfinite(n))
+            return TFT_ERR_DEGENERATE;
+        for (int c = 0; c < 4; c++)
+            X[c] /= n;
+    }
+    return TFT_OK;
 }
+
+/* A point's linearisation: squared pixel error, J^T J and J^T r in the
+ * tangent coordinates of X (basis B). */
+typedef struct point_fit {
+    double X[4], B[12], cost, JtJ[9], Jtr[3];
+} point_fit;
 
 /* Orthonormal basis B (4 x 3, row-major) of the complement of unit X. */
 static void tangent_basis(const double X[4], double B[12])
@@ -43,57 +108,57 @@ static void tangent_basis(const double X[4], double B[12])
     for (int i = 0; i < 4; i++)
         v[i] = X[i];
     v[k] += X[k] < 0.0 ? -1.0 : 1.0;
-    double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
+    double f = 2.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
     for (int c = 0, col = 0; c < 4; c++) {
         if (c == k)
             continue;
         for (int i = 0; i < 4; i++)
-            B[3 * i + col] = (i == c ? 1.0 : 0.0) - 2.0 * v[i] * v[c] / vv;
+            B[3 * i + col] = (i == c ? 1.0 : 0.0) - f * v[i] * v[c];
         col++;
     }
 }
 
-/* Pixel-scale squared error; with B non-NULL also J^T J and J^T r in the
- * tangent coordinates. Returns HUGE_VAL when X projects to infinity. */
-static double point_cost(const tfti_views *vw, const double u[3][3],
-                         const double X[4], const double *B, double JtJ[9],
-                         double Jtr[3])
+/* Fills fit for fit->X; returns 0 if X projects to infinity in a view. */
+static int linearise(const tfti_views *vw, const double u[3][3],
+                     point_fit *fit)
 {
-    double cost = 0.0;
-    if (B)
-        for (int i = 0; i < 9; i++)
-            JtJ[i] = (i < 3 ? (Jtr[i] = 0.0) : 0.0);
+    const double *X = fit->X;
+    tangent_basis(X, fit->B);
+    for (int i = 0; i < 9; i++)
+        fit->JtJ[i] = 0.0;
+    fit->Jtr[0] = fit->Jtr[1] = fit->Jtr[2] = fit->cost = 0.0;
     for (int v = 0; v < 3; v++) {
         const double *P = vw->P[v];
-        double x[3];
-        for (int r = 0; r < 3; r++)
+        double x[3], PB[9];
+        for (int r = 0; r < 3; r++) {
             x[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] +
                    P[4 * r + 2] * X[2] + P[4 * r + 3] * X[3];
+            for (int a = 0; a < 3; a++) /* rows of P times B */
+                PB[3 * r + a] = P[4 * r] * fit->B[a] + P[4 * r + 1] * fit->B[3 + a] +
+                                P[4 * r + 2] * fit->B[6 + a] +
+                                P[4 * r + 3] * fit->B[9 + a];
+        }
         if (!(fabs(x[2]) > 1e-300))
-            return HUGE_VAL;
-        double k = 1.0 / vw->scale[v], px = x[0] / x[2], py = x[1] / x[2];
-        double r[2] = {k * (px - u[v][0]), k * (py - u[v][1])};
-        cost += r[0] * r[0] + r[1] * r[1];
-        if (!B)
-            continue;
+            return 0;
+        double is = 1.0 / vw->scale[v], iw = 1.0 / x[2], k = iw * is;
+        double px = x[0] * iw, py = x[1] * iw;
+        double r[2] = {(px - u[v][0]) * is, (py - u[v][1]) * is};
+        fit->cost += r[0] * r[0] + r[1] * r[1];
         for (int e = 0; e < 2; e++) {
-            double g4[4], g[3], pe = e ? py : px;
-            for (int c = 0; c < 4; c++)
-                g4[c] = k * (P[4 * e + c] - pe * P[8 + c]) / x[2];
+            double g[3], pe = e ? py : px;
             for (int a = 0; a < 3; a++)
-                g[a] = g4[0] * B[a] + g4[1] * B[3 + a] + g4[2] * B[6 + a] +
-                       g4[3] * B[9 + a];
+                g[a] = k * (PB[3 * e + a] - pe * PB[6 + a]);
             for (int a = 0; a < 3; a++) {
-                Jtr[a] += g[a] * r[e];
-                for (int b = 0; b < 3; b++)
-                    JtJ[3 * a + b] += g[a] * g[b];
+                fit->Jtr[a] += g[a] * r[e];
+                for (int b = 0; b <= a; b++)
+                    fit->JtJ[3 * a + b] += g[a] * g[b];
             }
         }
     }
-    return cost;
+    return 1;
 }
 
-/* Solve the 3x3 SPD system (JtJ + mu diag) d = -Jtr by Cholesky. */
+/* Solve (JtJ + mu (1 + diag)) d = -Jtr by Cholesky (lower JtJ used). */
 static int damped_step(const double JtJ[9], const double Jtr[3], double mu,
                        double d[3])
 {
@@ -126,47 +191,49 @@ static int damped_step(const double JtJ[9], const double Jtr[3], double mu,
     return 1;
 }
 
-static void retract(const double X[4], const double B[12], const double d[3],
-                    double Xn[4])
+static void retract(const point_fit *fit, const double d[3], double Xn[4])
 {
+    const double *B = fit->B;
     for (int i = 0; i < 4; i++)
-        Xn[i] = X[i] + B[3 * i] * d[0] + B[3 * i + 1] * d[1] +
+        Xn[i] = fit->X[i] + B[3 * i] * d[0] + B[3 * i + 1] * d[1] +
                 B[3 * i + 2] * d[2];
-    tfti_scale(Xn, 4, 1.0 / tfti_norm(Xn, 4));
+    double n = sqrt(Xn[0] * Xn[0] + Xn[1] * Xn[1] + Xn[2] * Xn[2] +
+                    Xn[3] * Xn[3]);
+    for (int i = 0; i < 4; i++)
+        Xn[i] /= n;
 }
 
-/* Levenberg-Marquardt on the 3 tangent coordinates of X. */
+/* Levenberg-Marquardt on the 3 tangent coordinates of X: each trial point
+ * is linearised at once, so an accepted step costs one evaluation. */
 static void refine_point(const tfti_views *vw, const double u[3][3],
                          int iters, double X[4])
 {
-    double B[12], JtJ[9], Jtr[3], d[3], Xn[4], mu = 1e-6;
-    double cost = point_cost(vw, u, X, NULL, NULL, NULL);
-    for (int it = 0; it < iters && cost > 0.0 && isfinite(cost); it++) {
-        tangent_basis(X, B);
-        point_cost(vw, u, X, B, JtJ, Jtr);
-        int accepted = 0;
-        while (!accepted && mu < 1e12) {
-            double nc = HUGE_VAL;
-            if (damped_step(JtJ, Jtr, mu, d)) {
-                retract(X, B, d, Xn);
-                nc = point_cost(vw, u, Xn, NULL, NULL, NULL);
-            }
-            if (nc <= cost) {
-                double gain = cost - nc;
-                for (int i = 0; i < 4; i++)
-                    X[i] = Xn[i];
-                accepted = 1;
-                mu = fmax(mu * 0.1, 1e-12);
-                if (gain <= 1e-15 * cost || tfti_norm(d, 3) < 1e-15)
-                    it = iters; /* converged */
-                cost = nc;
-            } else {
-                mu *= 10.0;
-            }
-        }
-        if (!accepted)
+    point_fit cur, trial;
+    double mu = 1e-8, d[3];
+    for (int i = 0; i < 4; i++)
+        cur.X[i] = X[i];
+    if (!linearise(vw, u, &cur))
+        return;
+    for (int it = 0; it < iters && cur.cost > 0.0; ) {
+        if (!damped_step(cur.JtJ, cur.Jtr, mu, d))
             break;
+        retract(&cur, d, trial.X);
+        int ok = linearise(vw, u, &trial);
+        if (ok && trial.cost <= cur.cost) {
+            double gain = cur.cost - trial.cost;
+            cur = trial;
+            mu = fmax(mu * 0.1, 1e-12);
+            it++;
+            if (gain <= 1e-12 * cur.cost)
+                break; /* converged */
+        } else if (ok && trial.cost - cur.cost <= 1e-12 * cur.cost) {
+            break; /* no decrease left at rounding level */
+        } else if ((mu *= 10.0) > 1e12) {
+            break;
+        }
     }
+    for (int i = 0; i < 4; i++)
+        X[i] = cur.X[i];
 }
 
 int tfti_triangulate(const tft_problem *p, const tfti_frames *f,

@@ -42,7 +42,7 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
 }
 
 /* Block size of the triangular-pentagonal QR update. */
-static int qr_nb(int n) { return n < 16 ? n : 16; }
+static int qr_nb(int n) { return n < 4 ? n : 4; }
 
 size_t tfti_qr_work_size(int n, int b)
 {

@@ -1,0 +1,107 @@
+/*
+ * cli.h - internal interface of the tft program. The program is the
+ * project's only place with I/O: it reads files, prints JSON and PLY, and
+ * turns library status codes into exit codes and messages.
+ */
+#ifndef TFT_CLI_H
+#define TFT_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "trifocal.h"
+
+/* Exit codes (documented in the usage text). */
+enum cli_exit {
+    CLI_OK = 0,
+    CLI_FAIL = 1,       /* any other failure */
+    CLI_INPUT = 2,      /* unreadable or malformed input */
+    CLI_TOO_FEW = 3,    /* TFT_ERR_TOO_FEW */
+    CLI_DEGENERATE = 4, /* COINCIDENT, COLLINEAR, DEGENERATE */
+    CLI_USAGE = 64      /* bad command line (EX_USAGE) */
+};
+
+/* Options shared by solve and demo; negative = keep the library default. */
+typedef struct cli_opts {
+    int equations;     /* 4 or 9 */
+    int cameras;       /* tft_camera_method */
+    int line_reweight; /* iterations */
+    int refine;        /* 0 after --no-refine */
+    const char *ply;   /* PLY output path or NULL */
+} cli_opts;
+
+/* Everything the library returns after a solve, in caller-owned memory. */
+typedef struct cli_result {
+    size_t n, m;
+    double T[27], T_linear[27], sv[27], P[36];
+    double e21[3], e31[3], F21[9], F31[9];
+    double *points; /* n x 3 */
+    int *finite;    /* n flags, 0 = point at infinity (row = direction) */
+    double *lines;  /* m x 6 */
+    double linear_points_rms, linear_lines_rms;
+    /* Refinement is not in the library yet; once it is, fill these and the
+     * JSON gains "residuals.refined" and a "refinement" summary. */
+    int has_refined;
+    double refined_points_rms, refined_lines_rms;
+} cli_result;
+
+/* main.c */
+extern const char cli_solve_usage[];
+extern const char cli_demo_usage[];
+int cli_usage_error(const char *usage, const char *fmt, const char *arg);
+
+/* args.c: "--name VALUE" or "--name=VALUE". Returns 1 and sets *value when
+ * argv[*i] is the option (advancing *i past a separate value), 0 when it is
+ * not, -1 when the value is missing. */
+int cli_arg_value(int argc, char **argv, int *i, const char *name,
+                  const char **value);
+int cli_parse_long(const char *s, long lo, long hi, long *out);
+int cli_parse_double(const char *s, double *out);
+
+/* solve_opts.c */
+void cli_opts_init(cli_opts *o);
+/* 1: argv[*i] was a solve option, 0: it was not, -1: usage error (reported,
+ * with usage as the usage line). */
+int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
+                   const char *usage);
+int cli_opts_apply(const cli_opts *o, tft_problem *p);
+/* "recompute", "closed-form", "direct" (the --cameras values). */
+const char *cli_camera_name(int method);
+
+/* read_file.c: path "-" is stdin. 0, or -1 with errno set. */
+int cli_read_file(const char *path, char **buf, size_t *len);
+
+/* status.c */
+int cli_exit_for(int status);
+const char *cli_display_name(const char *path);
+int cli_report(const tft_problem *p, const char *name, int status);
+tft_problem *cli_problem_new(const cli_opts *o, int *code);
+
+/* result.c */
+int cli_result_get(const tft_problem *p, cli_result *r);
+void cli_result_free(cli_result *r);
+int cli_solve_and_get(tft_problem *p, const char *name, cli_result *r);
+
+/* json_out.c: JSON primitives. Numbers use %.17g (round-trip exact); a
+ * NaN or infinity, which JSON cannot hold, becomes null. */
+void json_number(FILE *f, double v);
+void json_string(FILE *f, const char *s);
+void json_array(FILE *f, const double *v, size_t n);
+void json_rms(FILE *f, double rms, size_t count);
+
+/* json_result.c: the one JSON object printed by solve and demo --json. */
+void cli_json_result(FILE *f, const tft_problem *p, const cli_result *r,
+                     const char *input, const cli_opts *o);
+
+/* ply_out.c: 0, or -1 with errno set. */
+int cli_write_ply(const char *path, const cli_result *r);
+
+/* output.c: fclose() that fails (-1, errno set) if any write failed; and
+ * the same for stdout, reported, as an exit code. */
+int cli_close(FILE *f);
+int cli_finish_stdout(void);
+
+/* cmd_solve.c, demo.c */
+int cli_solve(int argc, char **argv);
+int cli_demo(int argc, char **argv);
+
+#endif

@@ -1,0 +1,92 @@
+/*
+ * result.c - copy everything a solve produced out of the handle, so the
+ * writers (JSON, PLY, demo summary) never call the library themselves.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+
+/* calloc(n, size) that also succeeds for n == 0. */
+static void *alloc_array(size_t n, size_t size)
+{
+    return calloc(n ? n : 1, size);
+}
+
+static int get_arrays(const tft_problem *p, cli_result *r)
+{
+    int st = tft_get_tensor(p, r->T);
+    if (st == TFT_OK)
+        st = tft_get_tensor_linear(p, r->T_linear);
+    if (st == TFT_OK)
+        st = tft_get_singular_values(p, r->sv);
+    if (st == TFT_OK)
+        st = tft_get_cameras(p, r->P);
+    if (st == TFT_OK)
+        st = tft_get_epipoles(p, r->e21, r->e31);
+    if (st == TFT_OK)
+        st = tft_get_fundamental(p, r->F21, r->F31);
+    if (st == TFT_OK)
+        st = tft_get_residuals(p, TFT_RESIDUALS_LINEAR,
+                               &r->linear_points_rms, &r->linear_lines_rms);
+    return st;
+}
+
+static int get_structure(const tft_problem *p, cli_result *r)
+{
+    int st = TFT_OK;
+    r->points = alloc_array(r->n, 3 * sizeof *r->points);
+    r->finite = alloc_array(r->n, sizeof *r->finite);
+    r->lines = alloc_array(r->m, 6 * sizeof *r->lines);
+    if (!r->points || !r->finite || !r->lines)
+        return TFT_ERR_NOMEM;
+    if (r->n)
+        st = tft_get_points(p, r->points, r->finite);
+    if (st == TFT_OK && r->m)
+        st = tft_get_lines(p, r->lines);
+    return st;
+}
+
+int cli_result_get(const tft_problem *p, cli_result *r)
+{
+    int st;
+    memset(r, 0, sizeof *r);
+    st = tft_point_count(p, &r->n);
+    if (st == TFT_OK)
+        st = tft_line_count(p, &r->m);
+    if (st == TFT_OK)
+        st = get_arrays(p, r);
+    if (st == TFT_OK)
+        st = get_structure(p, r);
+    if (st != TFT_OK)
+        cli_result_free(r);
+    return st;
+}
+
+void cli_result_free(cli_result *r)
+{
+    free(r->points);
+    free(r->finite);
+    free(r->lines);
+    r->points = NULL;
+    r->finite = NULL;
+    r->lines = NULL;
+}
+
+/* tft_solve() and the results; on failure the error is reported and the
+ * exit code returned. */
+int cli_solve_and_get(tft_problem *p, const char *name, cli_result *r)
+{
+    int st = tft_solve(p);
+    if (st != TFT_OK)
+        return cli_report(p, name, st);
+    st = cli_result_get(p, r);
+    if (st != TFT_OK) {
+        /* A getter failing after a successful solve is not the input's
+         * fault: say which code it was. */
+        fprintf(stderr, "tft: %s: reading the results: %s\n", name,
+                tft_strerror(st));
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}

@@ -1,0 +1,20 @@
+# The Check test suite: one runner, tft_tests, registered as the ctest
+# "unit". TFT_VECTORS_DIR passes through the environment; the runner makes
+# a relative value absolute against the source tree (the clone).
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+file(GLOB TFT_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/run_all.c
+     ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
+
+add_executable(tft_tests ${TFT_TEST_SOURCES})
+target_include_directories(tft_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_options(tft_tests PRIVATE ${TFT_WARN})
+target_compile_definitions(tft_tests PRIVATE _XOPEN_SOURCE=700
+  TFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tft_tests PRIVATE trifocal_internal tftsynth
+  PkgConfig::CHECK m)
+
+add_test(NAME unit COMMAND tft_tests)
+set_tests_properties(unit PROPERTIES TIMEOUT 600)

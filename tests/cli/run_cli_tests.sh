@@ -1,0 +1,235 @@
+#!/bin/sh
+# run_cli_tests.sh TFT_BINARY [VECTORS_DIR]
+#
+# End-to-end tests of the tft program: JSON output, exit codes, error
+# messages naming FILE:LINE, PLY output and the demo. Input files are made
+# here (mostly by 'tft demo --dump'). With VECTORS_DIR, every NAME.txt
+# that has a NAME.expected.json is solved and compared (compare_vector.py);
+# a missing folder is reported and skipped. Needs python3 for the JSON.
+
+set -u
+TFT=${1:?usage: run_cli_tests.sh TFT_BINARY [VECTORS_DIR]}
+VEC=${2:-}
+HERE=$(cd "$(dirname "$0")" && pwd)
+T=$(mktemp -d "${TMPDIR:-/tmp}/tftcli.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT
+trap 'exit 130' INT TERM
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); echo "ok   - $1"; }
+bad() {
+    fail=$((fail + 1))
+    echo "FAIL - $1"
+    for f in "$T/out" "$T/err"; do
+        [ -s "$f" ] && sed -n '1,8s/^/       | /p' "$f"
+    done
+    return 0
+}
+
+# run ARGS...: run tft, keep stdout, stderr and the exit code.
+run() { "$TFT" "$@" >"$T/out" 2>"$T/err"; rc=$?; }
+# runin FILE ARGS...: the same with FILE on stdin.
+runin() { f=$1; shift; "$TFT" "$@" <"$f" >"$T/out" 2>"$T/err"; rc=$?; }
+
+# expect NAME CODE [TEXT [STREAM]]: exit code CODE and TEXT in stderr
+# (or in STREAM: out or err).
+expect() {
+    if [ "$rc" -ne "$2" ]; then
+        bad "$1: exit $rc, expected $2"
+    elif [ -n "${3:-}" ] && ! grep -F -q -- "$3" "$T/${4:-err}"; then
+        bad "$1: '$3' not in std${4:-err}"
+    else
+        ok "$1"
+    fi
+}
+
+# json NAME N M [exact]: the last stdout is a complete solve result.
+json() {
+    if [ "$rc" -ne 0 ]; then
+        bad "$1: exit $rc"
+    elif python3 "$HERE/check_json.py" "$T/out" "$2" "$3" "${4:-}" \
+            >"$T/why" 2>&1; then
+        ok "$1"
+    else
+        cat "$T/why" >>"$T/err"
+        bad "$1: $(head -n 1 "$T/why")"
+    fi
+}
+
+# pyexpr NAME EXPR: EXPR (Python, d = the JSON of the last stdout) is true.
+pyexpr() {
+    if python3 -c 'import json,sys; d=json.load(open(sys.argv[1]));
+sys.exit(0 if eval(sys.argv[2]) else 1)' "$T/out" "$2" 2>"$T/why"; then
+        ok "$1"
+    else
+        bad "$1: $2"
+    fi
+}
+
+# dump NAME ARGS...: a correspondence file $T/NAME.txt from the demo scene.
+dump() { n=$1; shift; "$TFT" demo "$@" --dump "$T/$n.txt" 2>"$T/err"; }
+
+# ---- program basics -----------------------------------------------------
+if ! command -v python3 >/dev/null 2>&1; then
+    echo "python3 not found: the JSON checks cannot run"
+    exit 1
+fi
+
+run; expect "no arguments: usage, exit 64" 64 "tft solve"
+run help; expect "help" 0 "tft demo" out
+run --help; expect "--help" 0 "exit codes" out
+run frobnicate; expect "unknown command" 64 "unknown command"
+run version
+if [ "$rc" -eq 0 ] && grep -Eq '^tft [0-9]+\.[0-9]+\.[0-9]+ ' "$T/out"; then
+    ok "version"
+else
+    bad "version"
+fi
+
+# ---- solve: valid JSON on exact data ---------------------------------------
+dump exact12 --points 12 --lines 0 --noise 0
+if [ "$(grep -c '^p ' "$T/exact12.txt" 2>/dev/null)" = 12 ]; then
+    ok "demo --dump writes 12 points"
+else
+    bad "demo --dump writes 12 points"
+fi
+run solve "$T/exact12.txt"; json "solve: 12 exact points" 12 0 exact
+pyexpr "solve: lines_rms null without lines" \
+    'd["residuals"]["linear"]["lines_rms"] is None and d["lines"] == []'
+pyexpr "solve: refinement null, options echoed" \
+    'd["refinement"] is None and d["options"]["equations"] == 9'
+runin "$T/exact12.txt" solve -; json "solve - (stdin)" 12 0 exact
+
+dump mixed --points 8 --lines 6 --noise 0 --seed 7
+run solve "$T/mixed.txt"; json "solve: 8 points + 6 lines" 8 6 exact
+dump lines13 --points 0 --lines 13 --noise 0 --seed 3
+run solve "$T/lines13.txt"; json "solve: 13 lines only" 0 13 exact
+pyexpr "solve: points_rms null without points" \
+    'd["residuals"]["linear"]["points_rms"] is None'
+dump edge --points 6 --lines 1 --noise 0 --seed 5
+run solve "$T/edge.txt"; json "solve: 6 points + 1 line (26 equations)" 6 1
+
+# ---- solve options ----------------------------------------------------------
+run solve --equations 4 "$T/mixed.txt"; json "--equations 4" 8 6 exact
+pyexpr "--equations 4 echoed" 'd["options"]["equations"] == 4'
+run solve --equations=9 "$T/mixed.txt"; json "--equations=9" 8 6 exact
+for m in recompute closed-form direct; do
+    run solve --cameras "$m" "$T/mixed.txt"; json "--cameras $m" 8 6 exact
+    pyexpr "--cameras $m echoed" "d['options']['cameras'] == '$m'"
+done
+run solve --line-reweight 2 "$T/mixed.txt"; json "--line-reweight 2" 8 6
+pyexpr "--line-reweight echoed" 'd["options"]["line_reweight"] == 2'
+run solve --no-refine "$T/mixed.txt"; json "--no-refine" 8 6 exact
+pyexpr "--no-refine echoed" 'd["options"]["refine"] is False'
+run solve --help; expect "solve --help" 0 "usage: tft solve" out
+
+# ---- PLY --------------------------------------------------------------------
+run solve --ply "$T/out.ply" "$T/mixed.txt"
+if [ "$rc" -eq 0 ] && grep -qx 'element vertex 20' "$T/out.ply" &&
+   grep -qx 'element edge 6' "$T/out.ply" &&
+   [ "$(sed '1,/^end_header$/d' "$T/out.ply" | wc -l)" -eq 26 ]; then
+    ok "--ply: 8 + 2*6 vertices, 6 edges"
+else
+    bad "--ply: 8 + 2*6 vertices, 6 edges"
+fi
+run solve --ply /nonexistent-dir/x.ply "$T/mixed.txt"
+expect "--ply to an unwritable path" 1 "/nonexistent-dir/x.ply"
+
+# ---- malformed input: exit 2, FILE:LINE ----------------------------------
+good='p 1 2 3 4 5 6'
+printf '%s\n%s\np 1 2 x 4 5 6\n' "$good" "$good" >"$T/badtoken.txt"
+run solve "$T/badtoken.txt"; expect "bad token at line 3" 2 "badtoken.txt:3:"
+[ -s "$T/out" ] && bad "nothing on stdout after an error"
+printf '%s\np 1 2 3 4 5\n' "$good" >"$T/count.txt"
+run solve "$T/count.txt"; expect "wrong number count at line 2" 2 \
+    "count.txt:2:"
+printf '%s\n%s\n%s\nq 1 2 3 4 5 6\n' "$good" "$good" "$good" >"$T/rec.txt"
+run solve "$T/rec.txt"; expect "unknown record at line 4" 2 "rec.txt:4:"
+printf '%s\n%s\n' "$good" "$good 7" >"$T/trail.txt"
+run solve "$T/trail.txt"; expect "trailing number at line 2" 2 "trail.txt:2:"
+printf '# comment\n\n  # indented comment\n%s # ok\np 1 nan 3 4 5 6\n' \
+    "$good" >"$T/nan.txt"
+run solve "$T/nan.txt"; expect "NaN at line 5 (after comments)" 2 "nan.txt:5:"
+printf 'l 1 1 1 1  0 0 5 5  0 0 5 5\n' >"$T/zero.txt"
+run solve "$T/zero.txt"; expect "zero-length segment at line 1" 2 \
+    "zero.txt:1:"
+runin "$T/badtoken.txt" solve -; expect "stdin: bad token at line 3" 2 ":3:"
+run solve "$T/no-such-file.txt"
+expect "missing file: exit 2 with the path" 2 "no-such-file.txt: "
+run solve "$T"; expect "a directory: exit 2" 2 "$T"
+
+# ---- too few correspondences: exit 3 -------------------------------------
+grep "^p " "$T/exact12.txt" | head -n 6 >"$T/six.txt"
+run solve "$T/six.txt"; expect "6 points: too few, exit 3" 3 "too few"
+: >"$T/empty.txt"
+run solve "$T/empty.txt"; expect "empty file: too few, exit 3" 3 "too few"
+dump lines12 --points 0 --lines 12 --noise 0
+run solve "$T/lines12.txt"; expect "12 lines: too few, exit 3" 3 "too few"
+
+# ---- degenerate configurations: exit 4 ---------------------------------
+i=0; : >"$T/same.txt"
+while [ $i -lt 8 ]; do echo "$good" >>"$T/same.txt"; i=$((i + 1)); done
+run solve "$T/same.txt"; expect "8 identical points: exit 4" 4
+i=0; : >"$T/collinear.txt"
+while [ $i -lt 9 ]; do
+    echo "p $i $((2 * i)) $((3 * i)) $i $((i + 1)) $((5 * i))" \
+        >>"$T/collinear.txt"
+    i=$((i + 1))
+done
+run solve "$T/collinear.txt"; expect "collinear points: exit 4" 4
+
+# ---- usage errors: exit 64 -------------------------------------------------
+run solve --frobnicate "$T/exact12.txt"
+expect "unknown option" 64 "usage: tft solve"
+run solve --equations 5 "$T/exact12.txt"; expect "--equations 5" 64 "4 or 9"
+run solve --cameras best "$T/exact12.txt"; expect "--cameras best" 64 "best"
+run solve --line-reweight -1 "$T/exact12.txt"
+expect "--line-reweight -1" 64 "usage:"
+run solve "$T/exact12.txt" --equations; expect "missing value" 64 "needs"
+run solve; expect "missing FILE" 64 "missing FILE"
+run solve "$T/exact12.txt" "$T/mixed.txt"; expect "two files" 64 "one FILE"
+run demo --points many; expect "demo --points many" 64 "usage: tft demo"
+run demo --bogus; expect "demo unknown option" 64 "usage: tft demo"
+
+# ---- demo ----------------------------------------------------------------
+run demo; expect "demo: exit 0, residuals" 0 "residuals" out
+expect "demo: linear and true-camera residuals" 0 "true cameras" out
+run demo --json; json "demo --json: 30 points, 15 lines" 30 15
+run demo --json --noise 0; json "demo --json --noise 0 is exact" 30 15 exact
+run demo --house --json
+pyexpr "demo --house --json" 'd["counts"]["points"] > 0'
+run demo --dump - --points 9 --lines 2
+if [ "$rc" -eq 0 ] && [ "$(grep -c '^[pl] ' "$T/out")" -eq 11 ]; then
+    ok "demo --dump - (stdout)"
+else
+    bad "demo --dump - (stdout)"
+fi
+# The dump is exact (%.17g), so solving it reproduces the demo bit for bit.
+dump seed9 --seed 9
+run demo --seed 9 --json; cp "$T/out" "$T/demo9.json"
+run solve "$T/seed9.txt"
+pyexpr "solve of a dump equals the demo" \
+    'd["tensor"] == json.load(open("'"$T/demo9.json"'"))["tensor"]'
+
+# ---- conformance vectors ------------------------------------------------
+if [ -n "$VEC" ] && [ -d "$VEC" ]; then
+    for f in "$VEC"/*.txt; do
+        e=${f%.txt}.expected.json
+        [ -f "$e" ] || continue
+        name=$(basename "$f" .txt)
+        run solve "$f"
+        if [ "$rc" -ne 0 ]; then
+            bad "vector $name: exit $rc"
+        elif python3 "$HERE/compare_vector.py" "$T/out" "$e" >"$T/err"; then
+            ok "vector $name"
+        else
+            bad "vector $name"
+        fi
+    done
+else
+    echo "skip - conformance vectors: folder '${VEC:-(none given)}' absent"
+fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

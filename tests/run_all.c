@@ -1,0 +1,27 @@
+/*
+ * run_all.c - the single Check runner: every module's suite, default
+ * (fork) mode so a crash in one test is reported and the rest still run.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include "suites.h"
+#include "tfiles.h"
+
+int main(void)
+{
+    Suite *(*const suites[])(void) = {
+        synth_suite, tensor_suite, solve_suite, noise_suite,
+        invariance_suite, errors_suite, alloc_suite, parse_suite,
+        vectors_suite, line_points_suite};
+    size_t i, n = sizeof suites / sizeof suites[0];
+    SRunner *sr;
+    int failed;
+    tf_resolve_vectors_dir();
+    sr = srunner_create(suites[0]());
+    for (i = 1; i < n; i++)
+        srunner_add_suite(sr, suites[i]());
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,23 @@
+/*
+ * suites.h - one Suite per check_<module>.c; run_all.c runs them all.
+ */
+#ifndef TFT_TEST_SUITES_H
+#define TFT_TEST_SUITES_H
+
+#include <check.h>
+
+/* Per-test timeout (seconds), generous for sanitizer builds. */
+#define TFT_TEST_TIMEOUT 120
+
+Suite *synth_suite(void);
+Suite *tensor_suite(void);
+Suite *solve_suite(void);
+Suite *noise_suite(void);
+Suite *invariance_suite(void);
+Suite *errors_suite(void);
+Suite *alloc_suite(void);
+Suite *parse_suite(void);
+Suite *vectors_suite(void);
+Suite *line_points_suite(void);
+
+#endif

@@ -1,0 +1,64 @@
+/*
+ * tfiles.c - reading test data and locating the conformance vectors.
+ */
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include "tfiles.h"
+
+#ifndef TFT_SOURCE_DIR
+#define TFT_SOURCE_DIR "."
+#endif
+
+char *tf_read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = NULL;
+    long size;
+    if (!f)
+        return NULL;
+    if (fseek(f, 0, SEEK_END) == 0 && (size = ftell(f)) >= 0 &&
+        fseek(f, 0, SEEK_SET) == 0 && (buf = malloc((size_t)size + 1))) {
+        *len = fread(buf, 1, (size_t)size, f);
+        buf[*len] = '\0';
+    }
+    fclose(f);
+    return buf;
+}
+
+static int is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+void tf_resolve_vectors_dir(void)
+{
+    const char *v = getenv("TFT_VECTORS_DIR");
+    char joined[PATH_MAX], real[PATH_MAX];
+    if (!v || !*v)
+        return;
+    if (v[0] != '/' &&
+        snprintf(joined, sizeof joined, "%s/%s", TFT_SOURCE_DIR, v) <
+            (int)sizeof joined &&
+        is_dir(joined))
+        v = joined;
+    if (realpath(v, real))
+        setenv("TFT_VECTORS_DIR", real, 1);
+}
+
+const char *tf_vectors_dir(void)
+{
+    const char *v = getenv("TFT_VECTORS_DIR");
+    if (!v || !*v) {
+        printf("NOTE: TFT_VECTORS_DIR is not set: vector tests skipped\n");
+        return NULL;
+    }
+    if (!is_dir(v)) {
+        printf("NOTE: TFT_VECTORS_DIR=%s is absent: vector tests skipped\n",
+               v);
+        return NULL;
+    }
+    return v;
+}
