@@ -157,13 +157,13 @@ START_TEST(test_null_outputs)
 }
 END_TEST
 
-/* Loop index: which coordinate is poisoned, NaN / +Inf / -Inf in turn. */
 static double bad_value(int i)
 {
     return i % 3 == 0 ? NAN : i % 3 == 1 ? INFINITY : -INFINITY;
 }
 
-START_TEST(test_nonfinite)
+/* Coordinate k poisoned (NaN / +Inf / -Inf in turn) in every input. */
+static void check_nonfinite(int k)
 {
     tfs_scene s;
     tft_problem *p;
@@ -173,8 +173,8 @@ START_TEST(test_nonfinite)
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     memcpy(pts, s.pts, sizeof pts);
     memcpy(segs, s.segs, sizeof segs);
-    pts[6 + _i % 6] = bad_value(_i);
-    segs[12 + _i % 12] = bad_value(_i);
+    pts[6 + k % 6] = bad_value(k);
+    segs[12 + k % 12] = bad_value(k);
     assert_failed_with(p, tft_add_point(p, pts + 6), TFT_ERR_NONFINITE);
     assert_failed_with(p, tft_add_points(p, pts, 3), TFT_ERR_NONFINITE);
     assert_failed_with(p, tft_add_line(p, segs + 12), TFT_ERR_NONFINITE);
@@ -184,14 +184,22 @@ START_TEST(test_nonfinite)
         const double *lq[3];
         lq[0] = lq[1] = lq[2] = q;
         memcpy(bad, q, sizeof q);
-        bad[_i % 8] = bad_value(_i);
-        lq[_i % 3] = bad;
+        bad[k % 8] = bad_value(k);
+        lq[k % 3] = bad;
         assert_failed_with(p, tft_add_line_points(p, lq, n),
                            TFT_ERR_NONFINITE);
     }
     assert_counts(p, 0, 0);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
+}
+
+/* Loop: four poisoned positions per iteration. */
+START_TEST(test_nonfinite)
+{
+    int k;
+    for (k = 4 * _i; k < 4 * _i + 4; k++)
+        check_nonfinite(k);
 }
 END_TEST
 
@@ -431,7 +439,7 @@ Suite *errors_suite(void)
     tcase_add_loop_test(tc, test_misuse, 0, 2);
     tcase_add_test(tc, test_null_arrays);
     tcase_add_test(tc, test_null_outputs);
-    tcase_add_loop_test(tc, test_nonfinite, 0, 24);
+    tcase_add_loop_test(tc, test_nonfinite, 0, 6);
     tcase_add_loop_test(tc, test_zero_length, 0, 3);
     tcase_add_loop_test(tc, test_too_few, 0, 9);
     tcase_add_loop_test(tc, test_coincident, 0, 4);

@@ -51,23 +51,24 @@ static void add_line_pts(tft_problem *p, const line_pts *lp)
 
 /* Appendix C identity, directly on the internal reduction: for random
  * lines with l1^2 + l2^2 = 1, sum (u.l)^2 = xi0 + (q0.l)^2 + (q1.l)^2. */
-START_TEST(test_reduction_identity)
+static void check_reduction_identity(int set)
 {
     tfs_rng r;
     double xy[2 * MAXPTS], q[2][3], xi0, ends[4], seg[4];
     size_t n, k;
     int t;
-    tfs_rng_seed(&r, 600u + (uint64_t)_i);
-    n = 2 + (size_t)_i % (MAXPTS - 1);
+    tfs_rng_seed(&r, 600u + (uint64_t)set);
+    n = 2 + (size_t)set % (MAXPTS - 1);
     for (k = 0; k < 4; k++)
         seg[k] = tfs_rng_range(&r, 50.0, 550.0);
-    sample_segment(&r, seg, n, _i % 3 ? 2.0 : 0.0, xy);
+    sample_segment(&r, seg, n, set % 3 ? 2.0 : 0.0, xy);
     ck_assert_int_eq(tfti_line_view_from_points(xy, n, q, &xi0, ends), TFT_OK);
     ck_assert_double_ge(xi0, -1e-9);
     for (t = 0; t < 50; t++) {
         double a = tfs_rng_range(&r, 0.0, 6.283185307179586), sum = 0.0;
         double l[3] = {cos(a), sin(a), -tfs_rng_range(&r, -100.0, 700.0)};
-        double red = xi0 + pow(tg_dot(q[0], l, 3), 2) + pow(tg_dot(q[1], l, 3), 2);
+        double red = xi0 + pow(tg_dot(q[0], l, 3), 2) +
+                     pow(tg_dot(q[1], l, 3), 2);
         for (k = 0; k < n; k++) {
             double u[3] = {xy[2 * k], xy[2 * k + 1], 1.0};
             sum += pow(tg_dot(u, l, 3), 2);
@@ -75,6 +76,14 @@ START_TEST(test_reduction_identity)
         ck_assert_msg(fabs(red - sum) <= 1e-9 * (sum + 1.0),
                       "n = %zu: reduced %.17g, direct %.17g", n, red, sum);
     }
+}
+
+/* Loop: five point sets per iteration, of 2 to 16 points. */
+START_TEST(test_reduction_identity)
+{
+    int k;
+    for (k = 5 * _i; k < 5 * _i + 5; k++)
+        check_reduction_identity(k);
 }
 END_TEST
 
@@ -239,7 +248,7 @@ Suite *line_points_suite(void)
     Suite *s = suite_create("line_points");
     TCase *tc = tcase_create("appendix C");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_reduction_identity, 0, 30);
+    tcase_add_loop_test(tc, test_reduction_identity, 0, 6);
     tcase_add_loop_test(tc, test_exact_points_equal_segment, 0, 4);
     tcase_add_loop_test(tc, test_two_points_equal_segment, 0, 4);
     tcase_add_loop_test(tc, test_noisy_line_residuals, 0, 4);

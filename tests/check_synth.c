@@ -27,22 +27,21 @@ static void make_scene(tfs_scene *s, int i)
         ts_scene(s, 40, 20, (unsigned long)i);
 }
 
-START_TEST(test_inside_image)
+static void check_inside_image(int scene)
 {
     tfs_scene s;
-    make_scene(&s, _i);
+    make_scene(&s, scene);
     assert_inside(s.pts, 6 * s.n_points);
     assert_inside(s.segs, 12 * s.n_lines);
     tfs_scene_free(&s);
 }
-END_TEST
 
-START_TEST(test_points_project)
+static void check_points_project(int scene)
 {
     tfs_scene s;
     size_t i;
     int v;
-    make_scene(&s, _i);
+    make_scene(&s, scene);
     for (i = 0; i < s.n_points; i++) {
         ck_assert(s.X[4 * i + 3] == 1.0);
         for (v = 0; v < 3; v++) {
@@ -53,7 +52,6 @@ START_TEST(test_points_project)
     }
     tfs_scene_free(&s);
 }
-END_TEST
 
 /* Parameter t of the image point e on the image of A + t (B - A). */
 static double segment_param(const double P[12], const double A[4],
@@ -72,12 +70,12 @@ static double segment_param(const double P[12], const double A[4],
 
 /* Every view's endpoints lie on the image of the 3D segment, cover 50-90 %
  * of it, and differ between views (they need not correspond). */
-START_TEST(test_segments_are_subsegments)
+static void check_segments_are_subsegments(int scene)
 {
     tfs_scene s;
     size_t j, differing = 0;
     int v, e;
-    make_scene(&s, _i);
+    make_scene(&s, scene);
     for (j = 0; j < s.n_lines; j++) {
         double t[3][2];
         for (v = 0; v < 3; v++) {
@@ -99,11 +97,10 @@ START_TEST(test_segments_are_subsegments)
     ck_assert_uint_ge(differing, s.n_lines / 2);
     tfs_scene_free(&s);
 }
-END_TEST
 
 /* P = K [R | t]: M M^T = K K^T with f = 50/36 * 600 and centre (300, 300);
  * scene points 3-7 units in front; camera centres 0.8-3 units apart. */
-START_TEST(test_camera_model)
+static void check_camera_model(int scene)
 {
     const double c = 300.0, f2 = FOCAL * FOCAL;
     const double KKt[9] = {f2 + c * c, c * c, c, c * c, f2 + c * c, c,
@@ -111,7 +108,7 @@ START_TEST(test_camera_model)
     double C[3][4];
     tfs_scene s;
     int v, w, r, k;
-    make_scene(&s, _i);
+    make_scene(&s, scene);
     for (v = 0; v < 3; v++) {
         const double *P = s.P + 12 * v;
         for (r = 0; r < 3; r++)
@@ -137,7 +134,6 @@ START_TEST(test_camera_model)
         }
     tfs_scene_free(&s);
 }
-END_TEST
 
 START_TEST(test_deterministic)
 {
@@ -227,15 +223,22 @@ START_TEST(test_house_shape)
 }
 END_TEST
 
+/* Loop over scenes: random ones and every fourth a house. */
+START_TEST(test_scene_properties)
+{
+    check_inside_image(_i);
+    check_points_project(_i);
+    check_segments_are_subsegments(_i);
+    check_camera_model(_i);
+}
+END_TEST
+
 Suite *synth_suite(void)
 {
     Suite *s = suite_create("synth");
     TCase *tc = tcase_create("scene");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_inside_image, 0, 8);
-    tcase_add_loop_test(tc, test_points_project, 0, 8);
-    tcase_add_loop_test(tc, test_segments_are_subsegments, 0, 8);
-    tcase_add_loop_test(tc, test_camera_model, 0, 8);
+    tcase_add_loop_test(tc, test_scene_properties, 0, 8);
     tcase_add_test(tc, test_deterministic);
     tcase_add_test(tc, test_noise_statistics);
     tcase_add_test(tc, test_rng);

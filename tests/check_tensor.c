@@ -258,23 +258,23 @@ START_TEST(test_free_null)
 }
 END_TEST
 
-/* Loop index k: the poisoned entry; even k NaN, odd k +-Inf. */
-START_TEST(test_free_nonfinite)
+/* Poisoned entry k of each input: even k NaN, odd k +-Inf. */
+static void check_free_nonfinite(int k)
 {
     double P[36], T[27], Tb[27], Pb[36], o[27], H[9], x[2], l[3];
     const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    const double bad = _i % 2 ? (_i % 4 == 1 ? INFINITY : -INFINITY) : NAN;
+    const double bad = k % 2 ? (k % 4 == 1 ? INFINITY : -INFINITY) : NAN;
     const int E = TFT_ERR_NONFINITE;
     cameras_for(0, P);
     ck_assert_int_eq(tft_tensor_from_cameras(P, P + 12, P + 24, T), TFT_OK);
     memcpy(Tb, T, sizeof T);
-    Tb[_i % 27] = bad;
+    Tb[k % 27] = bad;
     memcpy(Pb, P, sizeof P);
-    Pb[_i % 36] = bad;
+    Pb[k % 36] = bad;
     memcpy(H, I, sizeof H);
-    H[_i % 9] = bad;
-    x[0] = 100.0, x[1] = 200.0, x[_i % 2] = bad;
-    l[0] = 0.6, l[1] = 0.8, l[2] = -300.0, l[_i % 3] = bad;
+    H[k % 9] = bad;
+    x[0] = 100.0, x[1] = 200.0, x[k % 2] = bad;
+    l[0] = 0.6, l[1] = 0.8, l[2] = -300.0, l[k % 3] = bad;
     ck_assert_int_eq(tft_tensor_from_cameras(Pb, Pb + 12, Pb + 24, o), E);
     ck_assert_int_eq(tft_transfer_point(Tb, P, P + 2, o), E);
     ck_assert_int_eq(tft_transfer_point(T, x, P + 2, o), E);
@@ -288,6 +288,14 @@ START_TEST(test_free_nonfinite)
     ck_assert_int_eq(tft_tensor_transform(T, I, I, H, o), E);
     ck_assert_int_eq(tft_epipoles_from_tensor(Tb, o, o + 3), E);
     ck_assert_int_eq(tft_fundamental_from_tensor(Tb, o, o + 9), E);
+}
+
+/* Loop: six poisoned positions per iteration. */
+START_TEST(test_free_nonfinite)
+{
+    int k;
+    for (k = 6 * _i; k < 6 * _i + 6; k++)
+        check_free_nonfinite(k);
 }
 END_TEST
 
@@ -327,7 +335,7 @@ Suite *tensor_suite(void)
     tcase_add_loop_test(tc, test_epipoles, 0, 12);
     tcase_add_loop_test(tc, test_fundamental, 0, 6);
     tcase_add_test(tc, test_free_null);
-    tcase_add_loop_test(tc, test_free_nonfinite, 0, 36);
+    tcase_add_loop_test(tc, test_free_nonfinite, 0, 6);
     tcase_add_test(tc, test_free_degenerate);
     suite_add_tcase(s, tc);
     return s;

@@ -11,6 +11,7 @@ P1 = [I | 0], results of unit norm with the entry of largest magnitude
 positive.
 
 Usage as a program (validation against the conformance vectors):
+    python numpy_pipeline.py --vectors DIR     # every DIR/NAME.expected.json
     python numpy_pipeline.py FILE.txt [FILE.expected.json]
 """
 
@@ -200,7 +201,9 @@ def recompute(A, e21, e31, norm="y"):
     """Section 5.2, the paper's Algorithm for Computing Camera-Matrices.
     A may be the equation matrix or any matrix with the same A^T A (R of a
     QR). norm 'y' is the paper's |y| = 1; 'Hy' minimises over |H y| = 1
-    (for the convention study). Returns (P2, P3, t_hat), normalised frame."""
+    (for the convention study). Both give the same y: with unit epipoles and
+    the columns of P2 orthogonal to e21, |T_i|_F^2 = |a_i|^2 + |b_i|^2, so
+    H V' is an isometry. Returns (P2, P3, t_hat), normalised frame."""
     H = h_matrix(e21, e31)
     Vp = np.linalg.svd(constraint_matrix(e21))[2][3:].T   # 18 x 15
     M = A @ (H @ Vp)
@@ -453,7 +456,11 @@ def solve(pts, segs, tri_iters=20, svd="svd", norm="y", fund_from="hat",
           plane_norm="world"):
     """The whole linear pipeline. Returns a dict in DESIGN.md conventions
     (pixel frame, unit norms, signs fixed). The keyword arguments select
-    conventions for the vector study; the defaults are the paper's."""
+    conventions for the vector study; the defaults reproduce the
+    conformance vectors (shared/vectors beside the project): F21, F31 by eq. 15 from
+    T_hat (i.e. [e21]_x A and [e31]_x B of the recomputed cameras), lines
+    intersected in the normalised reconstruction ('world'); svd='qr' is the
+    same algorithm with a QR before the SVD of A."""
     Ns = normalisations(pts, segs)
     A = equations(pts, segs, Ns)
     t, sv, R = null_vector(A, svd)
@@ -526,10 +533,30 @@ def compare(res, exp):
     return out
 
 
+def check_vectors(folder):
+    """Deviations from every NAME.expected.json in folder; returns the
+    worst (tensor-like entries up to scale and sign, residuals relative)."""
+    import glob
+    import os
+    worst = 0.0
+    for exp_path in sorted(glob.glob(os.path.join(folder, "*.expected.json"))):
+        txt = exp_path[:-len(".expected.json")] + ".txt"
+        with open(exp_path) as f:
+            exp = json.load(f)
+        dev = compare(solve(*load(txt)), exp)
+        worst = max(worst, max(dev.values()))
+        print("%-28s %s" % (os.path.basename(txt), " ".join(
+            "%s=%.1e" % kv for kv in dev.items())))
+    print("worst deviation: %.2e" % worst)
+    return worst
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__)
         return 2
+    if argv[1] == "--vectors" and len(argv) > 2:
+        return 0 if check_vectors(argv[2]) < 1e-9 else 1
     pts, segs = load(argv[1])
     res = solve(pts, segs)
     if len(argv) > 2:
