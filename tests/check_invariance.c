@@ -2,8 +2,9 @@
  * check_invariance.c - with 9 equations per point the linear algorithm
  * commutes with similarities of the images (the isotropic normalisation
  * absorbs them up to a rotation, and the 9 equations of a point rotate
- * into each other): the new linear tensor is the eq. (12) transform of the
- * old one. The epipoles of Proposition 2 (null vectors of T_1, T_2, T_3),
+ * into each other; eq. 11's 4 happen to as well, their two lines through
+ * a point having orthonormal normals): the new linear tensor is the
+ * eq. (12) transform of the old one. The epipoles of Proposition 2 (null vectors of T_1, T_2, T_3),
  * hence the valid tensor, F and the cameras, depend on the basis of image
  * 1 when the data is noisy, so image 1 gets no rotation when those are
  * compared; images 2 and 3 may rotate. A common scale s of all images
