@@ -167,8 +167,28 @@ typedef enum tft_option {
     TFT_OPT_LINE_REWEIGHT = 3,
     /* Gauss-Newton iterations of each point's own triangulation refinement
      * (cameras fixed); 0 = linear triangulation only. Default 20. */
-    TFT_OPT_TRIANGULATION_ITERATIONS = 4
+    TFT_OPT_TRIANGULATION_ITERATIONS = 4,
+    /* Refinement (tft_refine): iteration limit (default 100). */
+    TFT_OPT_MAX_ITERATIONS = 5,
+    /* Stop when the cost decreases by less than this fraction (1e-12). */
+    TFT_OPT_FUNCTION_TOLERANCE = 6,
+    /* Stop when |step| < tol * (|x| + tol) (1e-12). */
+    TFT_OPT_PARAMETER_TOLERANCE = 7,
+    /* Stop when the largest gradient entry falls below this (1e-14). */
+    TFT_OPT_GRADIENT_TOLERANCE = 8,
+    /* Initial Levenberg-Marquardt damping, relative to diag(J^T J) (1e-4). */
+    TFT_OPT_INITIAL_DAMPING = 9,
+    /* TFT_LOSS_NONE (default), TFT_LOSS_HUBER or TFT_LOSS_CAUCHY. */
+    TFT_OPT_LOSS = 10,
+    /* Scale of the robust loss in pixels (default 1). */
+    TFT_OPT_LOSS_SCALE = 11
 } tft_option;
+
+typedef enum tft_loss {
+    TFT_LOSS_NONE = 0,
+    TFT_LOSS_HUBER = 1,
+    TFT_LOSS_CAUCHY = 2
+} tft_loss;
 
 typedef enum tft_camera_method {
     TFT_CAMERAS_RECOMPUTE = 0,   /* Section 5.2, also yields T_hat = H y */
@@ -194,6 +214,58 @@ TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
  * MISUSE. On failure earlier results are gone and the input is kept.
  */
 TFT_API int tft_solve(tft_problem *p);
+
+/*
+ * Levenberg-Marquardt refinement (the paper's Section 7 "iterative
+ * refinement") of P2, P3, every 3D point and every 3D line, minimising the
+ * sum over the three views of squared point reprojection distances and
+ * squared perpendicular distances of each measured line endpoint to the
+ * reprojected line (pixels^2), with P1 = [I | 0] and the remaining gauge
+ * fixed. The normal equations are solved by a Schur complement on the
+ * 18 camera parameters, so an iteration costs O(points + lines).
+ * Starts from the last tft_solve() or from tft_set_cameras(). Afterwards
+ * every getter returns the refined solution; the linear residuals stay
+ * readable (TFT_RESIDUALS_LINEAR). Reaching the iteration limit is not an
+ * error: tft_get_refine_info(TFT_INFO_TERMINATION) tells.
+ * Codes: TFT_OK, NOT_SOLVED, DEGENERATE, NOMEM, LAPACK, MISUSE.
+ */
+TFT_API int tft_refine(tft_problem *p);
+
+typedef enum tft_termination {
+    TFT_TERM_CONVERGENCE = 0,    /* a tolerance was met */
+    TFT_TERM_NO_CONVERGENCE = 1, /* the iteration limit was reached */
+    TFT_TERM_FAILURE = 2         /* no step could lower the cost */
+} tft_termination;
+
+typedef enum tft_info {
+    TFT_INFO_ITERATIONS = 1,
+    TFT_INFO_SUCCESSFUL_STEPS = 2,
+    TFT_INFO_UNSUCCESSFUL_STEPS = 3,
+    TFT_INFO_INITIAL_COST = 4, /* sum of squared residuals, pixels^2 */
+    TFT_INFO_FINAL_COST = 5,
+    TFT_INFO_TERMINATION = 6,  /* a tft_termination value */
+    TFT_INFO_COST_EVALUATIONS = 7,
+    TFT_INFO_JACOBIAN_EVALUATIONS = 8
+} tft_info;
+
+/* One figure of the last refinement. TFT_ERR_NOT_SOLVED before one,
+ * TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value. */
+TFT_API int tft_get_refine_info(const tft_problem *p, int key, double *value);
+
+/*
+ * Start from caller-supplied cameras (3 x 12, e.g. from a previous frame)
+ * instead of tft_solve(): P1 must have an invertible left 3x3 block; the
+ * cameras are re-expressed so that P1 = [I | 0] (the getters report that
+ * frame). The structure is triangulated from them; tft_set_points_h and
+ * tft_set_lines_h may then replace it (homogeneous, in the caller's frame
+ * of the cameras given here). Codes: TFT_OK, INVALID_ARGUMENT, NONFINITE,
+ * DEGENERATE, TOO_FEW (no correspondences), COINCIDENT, COLLINEAR, NOMEM.
+ */
+TFT_API int tft_set_cameras(tft_problem *p, const double P[36]);
+/* n x 4 homogeneous points (TFT_ERR_NOT_SOLVED without a solution). */
+TFT_API int tft_set_points_h(tft_problem *p, const double *X);
+/* m x 8: two homogeneous points on each line. */
+TFT_API int tft_set_lines_h(tft_problem *p, const double *L);
 
 /* ---- results (all into caller-owned arrays; TFT_ERR_NOT_SOLVED before a
  * successful tft_solve) ------------------------------------------------------ */
@@ -241,7 +313,7 @@ TFT_API int tft_get_lines_h(const tft_problem *p, double *seg3d_h);
 
 typedef enum tft_residual_kind {
     TFT_RESIDUALS_LINEAR = 0,  /* after the linear pipeline */
-    TFT_RESIDUALS_REFINED = 1  /* after refinement (reserved) */
+    TFT_RESIDUALS_REFINED = 1  /* after tft_refine (else NOT_SOLVED) */
 } tft_residual_kind;
 
 /* RMS residuals in pixels (Section 7): points over (point, view) of the
@@ -251,8 +323,9 @@ typedef enum tft_residual_kind {
 TFT_API int tft_get_residuals(const tft_problem *p, int kind,
                               double *points_rms, double *lines_rms);
 
-/* Per-feature RMS residuals (pixels) of the current solution: n values for
- * the points, m for the lines (either pointer may be NULL). */
+/* Per-feature RMS residuals (pixels) of the current solution (the refined
+ * one after tft_refine): n values for the points, m for the lines (one of
+ * the two pointers may be NULL, not both). */
 TFT_API int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
                                       double *line_rms);
 

@@ -24,6 +24,20 @@ typedef struct tfti_line {
     double ends[3][4]; /* endpoints (xa ya xb yb) per view */
 } tfti_line;
 
+/* Refinement settings and report (lm/). */
+typedef struct tfti_lm_options {
+    int max_iterations;
+    double ftol, ptol, gtol, damping;
+    int loss;          /* TFT_LOSS_* */
+    double loss_scale; /* pixels */
+} tfti_lm_options;
+
+typedef struct tfti_lm_summary {
+    int iterations, successful, unsuccessful, f_evals, j_evals;
+    int termination; /* TFT_TERM_* */
+    double initial_cost, final_cost;
+} tfti_lm_summary;
+
 /* Results of the linear pipeline, pixel frame. */
 typedef struct tfti_result {
     double T[27];      /* valid tensor of the cameras */
@@ -34,7 +48,10 @@ typedef struct tfti_result {
     double F21[9], F31[9];
     double *X;         /* n x 4 homogeneous points */
     double *L;         /* m x 8 two homogeneous points per line */
-    double points_rms, lines_rms;
+    double points_rms, lines_rms;         /* of the current solution */
+    double lin_points_rms, lin_lines_rms; /* of the linear solution */
+    int refined;
+    tfti_lm_summary summary;
     double *point_res; /* n per-point RMS */
     double *line_res;  /* m per-line RMS */
 } tfti_result;
@@ -51,6 +68,8 @@ struct tft_problem {
     int camera_method;  /* tft_camera_method */
     int line_reweight;  /* iterations, 0 = off */
     int tri_iters;      /* per-point refinement iterations */
+    tfti_lm_options lm;
+    double frame_inv[16]; /* caller frame -> P1 = [I|0] frame (set_cameras) */
     int solved;
     tfti_result res;
     char msg[TFTI_MSG_SIZE];
@@ -109,6 +128,8 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
 size_t tfti_qr_work_size(int n, int b);
 int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
                    double *work);
+/* A x = b for n x n SPD A by Cholesky (dposv); A destroyed, b <- x. */
+int tfti_spd_solve(int n, double *A, double *b);
 /* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
 int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 

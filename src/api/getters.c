@@ -108,12 +108,15 @@ int tft_get_residuals(const tft_problem *p, int kind, double *points_rms,
     int rc = ready(p, points_rms);
     if (rc == TFT_OK && !lines_rms)
         rc = TFT_ERR_INVALID_ARGUMENT;
-    if (rc == TFT_OK && kind != TFT_RESIDUALS_LINEAR)
-        rc = kind == TFT_RESIDUALS_REFINED ? TFT_ERR_NOT_SOLVED
-                                           : TFT_ERR_INVALID_ARGUMENT;
+    if (rc == TFT_OK && kind != TFT_RESIDUALS_LINEAR &&
+        kind != TFT_RESIDUALS_REFINED)
+        rc = TFT_ERR_INVALID_ARGUMENT;
+    if (rc == TFT_OK && kind == TFT_RESIDUALS_REFINED && !p->res.refined)
+        rc = TFT_ERR_NOT_SOLVED;
     if (rc == TFT_OK) {
-        *points_rms = p->res.points_rms;
-        *lines_rms = p->res.lines_rms;
+        int lin = kind == TFT_RESIDUALS_LINEAR;
+        *points_rms = lin ? p->res.lin_points_rms : p->res.points_rms;
+        *lines_rms = lin ? p->res.lin_lines_rms : p->res.lines_rms;
     }
     return rc;
 }

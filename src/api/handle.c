@@ -9,6 +9,15 @@ static void set_defaults(tft_problem *p)
     p->camera_method = TFT_CAMERAS_RECOMPUTE;
     p->line_reweight = 0;
     p->tri_iters = 20;
+    p->lm.max_iterations = 100;
+    p->lm.ftol = 1e-12;
+    p->lm.ptol = 1e-12;
+    p->lm.gtol = 1e-14;
+    p->lm.damping = 1e-4;
+    p->lm.loss = TFT_LOSS_NONE;
+    p->lm.loss_scale = 1.0;
+    for (int i = 0; i < 16; i++)
+        p->frame_inv[i] = i % 5 == 0 ? 1.0 : 0.0;
 }
 
 int tft_problem_create_with(tft_alloc_fn fn, void *ud, tft_problem **out)

@@ -10,6 +10,45 @@ static int as_int(double v, int lo, int hi, int *out)
     return 1;
 }
 
+/* Pointer to a positive real refinement option, or NULL. */
+static double *lm_real(tft_problem *p, int key)
+{
+    switch (key) {
+    case TFT_OPT_FUNCTION_TOLERANCE: return &p->lm.ftol;
+    case TFT_OPT_PARAMETER_TOLERANCE: return &p->lm.ptol;
+    case TFT_OPT_GRADIENT_TOLERANCE: return &p->lm.gtol;
+    case TFT_OPT_INITIAL_DAMPING: return &p->lm.damping;
+    case TFT_OPT_LOSS_SCALE: return &p->lm.loss_scale;
+    default: return NULL;
+    }
+}
+
+static int set_lm_option(tft_problem *p, int key, double value)
+{
+    double *real = lm_real(p, key);
+    int v = 0;
+    if (real) {
+        if (!(value > 0.0) && !(value == 0.0 && key != TFT_OPT_LOSS_SCALE &&
+                                key != TFT_OPT_INITIAL_DAMPING))
+            return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT,
+                             "option value out of range");
+        *real = value;
+        return TFT_OK;
+    }
+    if (key == TFT_OPT_MAX_ITERATIONS && as_int(value, 0, 1000000, &v)) {
+        p->lm.max_iterations = v;
+        return TFT_OK;
+    }
+    if (key == TFT_OPT_LOSS && as_int(value, 0, 2, &v)) {
+        p->lm.loss = v;
+        return TFT_OK;
+    }
+    if (key == TFT_OPT_MAX_ITERATIONS || key == TFT_OPT_LOSS)
+        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT,
+                         "option value out of range");
+    return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "unknown option key");
+}
+
 int tft_set_option(tft_problem *p, int key, double value)
 {
     int rc = tfti_check(p), v = 0;
@@ -39,7 +78,7 @@ int tft_set_option(tft_problem *p, int key, double value)
         p->tri_iters = v;
         return TFT_OK;
     default:
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "unknown option key");
+        return set_lm_option(p, key, value);
     }
     return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "option value out of range");
 }
@@ -56,7 +95,14 @@ int tft_get_option(const tft_problem *p, int key, double *value)
     case TFT_OPT_CAMERA_METHOD: *value = p->camera_method; break;
     case TFT_OPT_LINE_REWEIGHT: *value = p->line_reweight; break;
     case TFT_OPT_TRIANGULATION_ITERATIONS: *value = p->tri_iters; break;
-    default: return TFT_ERR_INVALID_ARGUMENT;
+    case TFT_OPT_MAX_ITERATIONS: *value = p->lm.max_iterations; break;
+    case TFT_OPT_LOSS: *value = p->lm.loss; break;
+    default: {
+        const double *real = lm_real((tft_problem *)p, key);
+        if (!real)
+            return TFT_ERR_INVALID_ARGUMENT;
+        *value = *real;
+    }
     }
     return TFT_OK;
 }

@@ -73,18 +73,26 @@ static void point_near(const double A[4], const double B[4],
     tfti_scale(X, 4, 1.0 / tfti_norm(X, 4));
 }
 
-int tfti_line3d(const tft_problem *p, const tfti_frames *f,
-                const tfti_views *vw, size_t i, double X[8])
+void tfti_line_points_near(const tft_problem *p, const tfti_frames *f,
+                           size_t i, const double A[4], const double B[4],
+                           double X[8])
 {
-    double A[4], B[4], ua[3], ub[3];
-    int rc = intersect_planes(p, f, vw, i, A, B);
-    if (rc)
-        return rc;
+    double ua[3], ub[3];
     const double *e = p->lines[i].ends[0];
     double pa[3] = {e[0], e[1], 1.0}, pb[3] = {e[2], e[3], 1.0};
     tfti_mat3_vec(f->N[0], pa, ua);
     tfti_mat3_vec(f->N[0], pb, ub);
     point_near(A, B, ua, X);
     point_near(A, B, ub, X + 4);
+}
+
+int tfti_line3d(const tft_problem *p, const tfti_frames *f,
+                const tfti_views *vw, size_t i, double X[8])
+{
+    double A[4], B[4];
+    int rc = intersect_planes(p, f, vw, i, A, B);
+    if (rc)
+        return rc;
+    tfti_line_points_near(p, f, i, A, B, X);
     return TFT_OK;
 }

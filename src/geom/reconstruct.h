@@ -21,4 +21,10 @@ int tfti_triangulate(const tft_problem *p, const tfti_frames *f,
 int tfti_line3d(const tft_problem *p, const tfti_frames *f,
                 const tfti_views *vw, size_t i, double X[8]);
 
+/* The points of the line span(A, B) (normalised frame) that project
+ * nearest line i's endpoints in view 1. */
+void tfti_line_points_near(const tft_problem *p, const tfti_frames *f,
+                           size_t i, const double A[4], const double B[4],
+                           double X[8]);
+
 #endif

@@ -96,3 +96,14 @@ int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
         return TFT_ERR_NOMEM;
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
+
+/* Solve the n x n SPD system A x = b (A destroyed, b <- x) by Cholesky;
+ * TFT_ERR_DEGENERATE if A is not positive definite. */
+int tfti_spd_solve(int n, double *A, double *b)
+{
+    lapack_int info = LAPACKE_dposv_work(LAPACK_COL_MAJOR, 'L', n, 1, A, n,
+                                         b, n);
+    if (info > 0)
+        return TFT_ERR_DEGENERATE;
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}

@@ -299,16 +299,19 @@ static int run_memory(size_t n, double f, int mode)
     double start = status_mib("VmRSS:"), t0 = now_s();
     int rc = tfti_solve_mode(p, mode);
     double secs = now_s() - t0, hwm = have_hwm ? status_mib("VmHWM:") : -1.0;
+    double pr = 0.0, lr = 0.0;
     if (rc)
         fprintf(stderr, "bench_linear: solve: %s: %s\n", tft_strerror(rc),
                 tft_errmsg(p));
+    else
+        tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &pr, &lr);
     tft_problem_destroy(p);
     printf("memory N=%7zu (points %7zu, lines %6zu) mode %d: peak RSS %6.1f "
            "MiB", n, c.n_points, c.n_lines, mode, peak_rss_mib());
     if (hwm >= 0.0 && start >= 0.0)
         printf("; during the solve %6.1f MiB, %6.1f MiB above its start",
                hwm, hwm - start);
-    printf("; solve %.3f s\n", secs);
+    printf("; solve %.3f s, rms %.3f/%.3f px\n", secs, pr, lr);
     return rc ? 1 : 0;
 }
 

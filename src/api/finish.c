@@ -1,0 +1,112 @@
+/* finish.c - from normalised-frame cameras to every result in pixels:
+ * structure, tensor, epipoles, fundamental matrices, residuals. */
+#include <math.h>
+#include <string.h>
+#include "api/pipeline.h"
+
+int tfti_alloc_results(tft_problem *p)
+{
+    tfti_result *r = &p->res;
+    r->X = tfti_alloc(p, tfti_mul(p->n_points, 4 * sizeof(double)));
+    r->point_res = tfti_alloc(p, tfti_mul(p->n_points, sizeof(double)));
+    r->L = tfti_alloc(p, tfti_mul(p->n_lines, 8 * sizeof(double)));
+    r->line_res = tfti_alloc(p, tfti_mul(p->n_lines, sizeof(double)));
+    if ((p->n_points && (!r->X || !r->point_res)) ||
+        (p->n_lines && (!r->L || !r->line_res)))
+        return tfti_fail(p, TFT_ERR_NOMEM, "result arrays");
+    return TFT_OK;
+}
+
+/* Section 6 step 5 in the normalised frame, results in pixels. */
+int tfti_reconstruct(tft_problem *p, const tfti_frames *f,
+                       const tfti_views *vw)
+{
+    for (size_t i = 0; i < p->n_points; i++) {
+        double Xn[4];
+        int rc = tfti_triangulate(p, f, vw, i, p->tri_iters, Xn);
+        if (rc)
+            return tfti_fail_at(p, rc, "triangulation", "point", i);
+        tfti_denormalize_point(f, Xn, p->res.X + 4 * i);
+    }
+    for (size_t i = 0; i < p->n_lines; i++) {
+        double Ln[8];
+        int rc = tfti_line3d(p, f, vw, i, Ln);
+        if (rc)
+            return tfti_fail_at(p, rc, "line reconstruction", "line", i);
+        tfti_denormalize_point(f, Ln, p->res.L + 8 * i);
+        tfti_denormalize_point(f, Ln + 4, p->res.L + 8 * i + 4);
+    }
+    return TFT_OK;
+}
+
+static void epipole_out(const double P[12], double e[3])
+{
+    for (int r = 0; r < 3; r++)
+        e[r] = P[4 * r + 3];
+    double n = tfti_norm(e, 3);
+    tfti_scale(e, 3, fabs(e[2]) > 1e-12 * n ? 1.0 / e[2] : 1.0 / n);
+}
+
+/* Pixel cameras with unit P2, P3 whose tensor is +T; T, T_lin, e, F. */
+void tfti_pixel_results(tft_problem *p, const tfti_frames *f,
+                          const double *t, const double Pn[3][12])
+{
+    tfti_result *r = &p->res;
+    double *P = r->P, Tc[27];
+    memset(P, 0, 12 * sizeof(double));
+    P[0] = P[5] = P[10] = 1.0;
+    for (int v = 1; v < 3; v++) {
+        tfti_denormalize_camera(f, v, Pn[v], P + 12 * v);
+        tfti_unit_sign(P + 12 * v, 12);
+    }
+    tfti_tensor_of_cameras_I(P + 12, P + 24, Tc);
+    int im = 0;
+    for (int i = 1; i < 27; i++)
+        if (fabs(Tc[i]) > fabs(Tc[im]))
+            im = i;
+    if (Tc[im] < 0.0) { /* flip P3 so that the cameras give +T */
+        tfti_scale(P + 24, 12, -1.0);
+        tfti_scale(Tc, 27, -1.0);
+    }
+    memcpy(r->T, Tc, sizeof Tc);
+    tfti_scale(r->T, 27, 1.0 / tfti_norm(Tc, 27));
+    if (t) { /* the linear tensor, when there is one */
+        tfti_tensor_change(t, f->N[0], f->Ninv[1], f->Ninv[2], r->T_lin);
+        tfti_unit_sign(r->T_lin, 27);
+    }
+    epipole_out(P + 12, r->e21);
+    epipole_out(P + 24, r->e31);
+    tfti_fundamental(r->T, r->e21, r->e31, r->F21, r->F31);
+    tfti_unit_sign(r->F21, 9);
+    tfti_unit_sign(r->F31, 9);
+}
+
+void tfti_views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw)
+{
+    memset(Pn[0], 0, 12 * sizeof(double));
+    Pn[0][0] = Pn[0][5] = Pn[0][10] = 1.0;
+    for (int v = 0; v < 3; v++) {
+        memcpy(vw->P[v], Pn[v], 12 * sizeof(double));
+        vw->scale[v] = f->N[v][0];
+        vw->weight[v] = 1.0 / tfti_norm(Pn[v], 12);
+    }
+}
+
+int tfti_finish(tft_problem *p, const tfti_frames *f, const double *t,
+                double Pn[3][12])
+{
+    tfti_views vw;
+    int rc;
+    tfti_views_of(f, Pn, &vw);
+    if ((rc = tfti_alloc_results(p)) || (rc = tfti_reconstruct(p, f, &vw))) {
+        tfti_results_free(p);
+        return rc;
+    }
+    tfti_pixel_results(p, f, t, Pn);
+    tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
+                   p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
+    p->res.lin_points_rms = p->res.points_rms;
+    p->res.lin_lines_rms = p->res.lines_rms;
+    p->solved = 1;
+    return TFT_OK;
+}

@@ -1,0 +1,118 @@
+/*
+ * set_solution.c - a starting point from the caller (e.g. the previous
+ * frame's cameras) instead of tft_solve(): cameras are moved to the frame
+ * P1 = [I | 0] by H = [M^-1, -M^-1 m; 0, 1] for P1 = [M | m], structure by
+ * H^-1, and the structure is triangulated from the given cameras.
+ */
+#include <math.h>
+#include <string.h>
+#include "api/pipeline.h"
+
+/* P_v H for the H above; 0 if M is singular. */
+static int to_canonical(const double P[36], double out[36], double Hinv[16])
+{
+    double M[9], Mi[9], m[3], Mim[3];
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++)
+            M[3 * r + c] = P[4 * r + c];
+        m[r] = P[4 * r + 3];
+    }
+    if (!tfti_inv3(M, Mi))
+        return 0;
+    tfti_mat3_vec(Mi, m, Mim);
+    for (int v = 0; v < 3; v++)
+        for (int r = 0; r < 3; r++) {
+            const double *row = P + 12 * v + 4 * r;
+            for (int c = 0; c < 3; c++)
+                out[12 * v + 4 * r + c] = row[0] * Mi[c] + row[1] * Mi[3 + c] +
+                                          row[2] * Mi[6 + c];
+            out[12 * v + 4 * r + 3] = row[3] - (row[0] * Mim[0] +
+                                                row[1] * Mim[1] +
+                                                row[2] * Mim[2]);
+        }
+    memset(Hinv, 0, 16 * sizeof(double)); /* H^-1 = [M, m; 0, 1] */
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++)
+            Hinv[4 * r + c] = M[3 * r + c];
+        Hinv[4 * r + 3] = m[r];
+    }
+    Hinv[15] = 1.0;
+    return 1;
+}
+
+int tft_set_cameras(tft_problem *p, const double P[36])
+{
+    tfti_frames f;
+    double Pc[36], Pn[3][12];
+    int rc = tfti_check(p);
+    if (rc)
+        return rc;
+    if (!P)
+        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "cameras");
+    if (!tfti_all_finite(P, 36))
+        return tfti_fail(p, TFT_ERR_NONFINITE, "cameras");
+    if (p->n_points + p->n_lines == 0)
+        return tfti_fail(p, TFT_ERR_TOO_FEW, "no correspondences");
+    if (!to_canonical(P, Pc, p->frame_inv))
+        return tfti_fail(p, TFT_ERR_DEGENERATE,
+                         "P1's left 3x3 block is singular");
+    tfti_results_free(p);
+    if ((rc = tfti_make_frames(p, &f)) != TFT_OK)
+        return rc;
+    memset(Pn[0], 0, sizeof Pn[0]);
+    Pn[0][0] = Pn[0][5] = Pn[0][10] = 1.0;
+    for (int v = 1; v < 3; v++) {
+        tfti_camera_to_normalised(&f, v, Pc + 12 * v, Pn[v]);
+        if (!(tfti_norm(Pn[v], 12) > 0.0))
+            return tfti_fail(p, TFT_ERR_DEGENERATE, "a camera is zero");
+    }
+    return tfti_finish(p, &f, NULL, Pn);
+}
+
+/* X (caller's frame) -> H^-1 X, unit norm, last coordinate >= 0. */
+static void point_in(const double Hinv[16], const double X[4], double out[4])
+{
+    for (int r = 0; r < 4; r++)
+        out[r] = Hinv[4 * r] * X[0] + Hinv[4 * r + 1] * X[1] +
+                 Hinv[4 * r + 2] * X[2] + Hinv[4 * r + 3] * X[3];
+    double n = tfti_norm(out, 4);
+    tfti_scale(out, 4, (out[3] < 0.0 ? -1.0 : 1.0) / n);
+}
+
+static int set_structure(tft_problem *p, const double *in, size_t count,
+                         size_t per, double *dst, const char *what)
+{
+    int rc = tfti_check(p);
+    if (rc)
+        return rc;
+    if (!in)
+        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, what);
+    if (!p->solved)
+        return tfti_fail(p, TFT_ERR_NOT_SOLVED, "set cameras or solve first");
+    if (!tfti_all_finite(in, count * per))
+        return tfti_fail(p, TFT_ERR_NONFINITE, what);
+    for (size_t i = 0; i < count * per / 4; i++)
+        if (!(tfti_norm(in + 4 * i, 4) > 0.0))
+            return tfti_fail_at(p, TFT_ERR_INVALID_ARGUMENT, "zero vector",
+                                what, i / (per / 4));
+    for (size_t i = 0; i < count * per / 4; i++)
+        point_in(p->frame_inv, in + 4 * i, dst + 4 * i);
+    tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
+                   p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
+    p->res.lin_points_rms = p->res.points_rms;
+    p->res.lin_lines_rms = p->res.lines_rms;
+    p->res.refined = 0;
+    return TFT_OK;
+}
+
+int tft_set_points_h(tft_problem *p, const double *X)
+{
+    int rc = tfti_check(p);
+    return rc ? rc : set_structure(p, X, p->n_points, 4, p->res.X, "points");
+}
+
+int tft_set_lines_h(tft_problem *p, const double *L)
+{
+    int rc = tfti_check(p);
+    return rc ? rc : set_structure(p, L, p->n_lines, 8, p->res.L, "lines");
+}

@@ -1,0 +1,94 @@
+/*
+ * lm.h - the hand-written Levenberg-Marquardt bundle adjustment (Section 7's
+ * refinement) over P2, P3, the 3D points and the 3D lines, in the
+ * normalised image frames with homogeneous 3D points. Residuals are pixels:
+ * point reprojection distances and perpendicular distances of each measured
+ * line point to the reprojected line, in all three views.
+ */
+#ifndef TFT_LM_H
+#define TFT_LM_H
+
+#include "geom/system.h"
+
+/* Parameters: P1 = [I | 0] is fixed; P2, P3 have unit norm; each X is a
+ * unit 4-vector; each line an orthonormal pair (A, B) of 4-vectors. */
+typedef struct tfti_lm_state {
+    double P[3][12];
+    double *X; /* n x 4 */
+    double *L; /* m x 8 */
+} tfti_lm_state;
+
+/* Normal equations after eliminating nothing yet, in the 18 gauge-free
+ * camera coordinates c (dP = Bc c): U, gc; per feature W (18 x k),
+ * V (k x k, k = 3 for points, 4 for lines), g (k). */
+typedef struct tfti_lm_normal {
+    double Bc[24 * 18];
+    double U[18 * 18], gc[18];
+    double *W, *V, *g;  /* packed: points first (k = 3), then lines (4) */
+} tfti_lm_normal;
+
+/* Everything constant during one refinement. */
+typedef struct tfti_lm_problem {
+    tft_problem *p;
+    const tfti_frames *f;
+    double scale[3]; /* normalised units per pixel, per view */
+    tfti_lm_options opt;
+} tfti_lm_problem;
+
+/* Offsets of feature i's blocks in the packed arrays. */
+size_t tfti_lm_w_offset(const tft_problem *p, size_t feature);
+size_t tfti_lm_v_offset(const tft_problem *p, size_t feature);
+size_t tfti_lm_g_offset(const tft_problem *p, size_t feature);
+size_t tfti_lm_feature_dim(const tft_problem *p, size_t feature);
+
+/* Robust loss: rho(s) and rho'(s) of a squared residual s (pixels^2). */
+void tfti_loss(const tfti_lm_options *o, double s, double *rho, double *w);
+
+/* Gauge: Bc = orthonormal complement (24 x 18) of the camera components of
+ * the camera scales and of the projective maps that keep P1 = [I | 0]. */
+int tfti_lm_gauge_basis(const double P2[12], const double P3[12],
+                        double Bc[24 * 18]);
+
+/* Cost (robust, pixels^2); with nrm non-NULL also the normal equations. */
+double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                        tfti_lm_normal *nrm);
+/* Contribution of point i / line i; accumulates into local blocks. */
+typedef struct tfti_lm_block {
+    double *U, *gc; /* shared 24 x 24 and 24 accumulators of all features */
+    double W[24 * 4], V[16], g[4];
+    int k;
+} tfti_lm_block;
+/* Add one residual r (weight w) with camera Jacobian jc (camera cam, -1
+ * for the fixed P1) and feature Jacobian jf to the block. */
+void tfti_lm_accumulate(tfti_lm_block *b, int cam, const double jc[12],
+                        const double *jf, double r, double w);
+void tfti_lm_block_reset(tfti_lm_block *b, int k);
+double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                           size_t i, tfti_lm_block *b);
+double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                          size_t i, tfti_lm_block *b);
+
+/* Damped solve by the Schur complement on the camera block; step holds
+ * 18 camera coordinates, then 3 per point and 4 per line. */
+int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
+                       double lambda, double *step);
+/* s_new = s (+) step (retractions keep every constraint). */
+void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                   const tfti_lm_normal *nrm, const double *step,
+                   tfti_lm_state *out);
+/* Tangent bases shared by the Jacobians and the updates. */
+void tfti_point_tangent(const double X[4], double B[12]);
+void tfti_line_complement(const double L[8], double N[8]);
+
+int tfti_lm_state_alloc(tft_problem *p, tfti_lm_state *s);
+void tfti_lm_state_free(tft_problem *p, tfti_lm_state *s);
+void tfti_lm_state_copy(const tft_problem *p, const tfti_lm_state *src,
+                        tfti_lm_state *dst);
+int tfti_lm_normal_alloc(tft_problem *p, tfti_lm_normal *n);
+void tfti_lm_normal_free(tft_problem *p, tfti_lm_normal *n);
+
+/* The LM loop. */
+int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
+                tfti_lm_summary *sum);
+
+#endif
