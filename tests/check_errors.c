@@ -385,7 +385,7 @@ START_TEST(test_options)
     try_option(p, TFT_OPT_TRIANGULATION_ITERATIONS, 2.5, E);
     try_option(p, TFT_OPT_TRIANGULATION_ITERATIONS, NAN, NF);
     ck_assert_int_eq(tft_set_option(p, 0, 1), E);
-    ck_assert_int_eq(tft_set_option(p, 5, 1), E);
+    ck_assert_int_eq(tft_set_option(p, 99, 1), E);
     ck_assert_int_eq(tft_set_option(p, -1, 1), E);
     ck_assert_int_eq(tft_get_option(p, 0, &v), E);
     ck_assert_int_eq(tft_get_option(p, 99, &v), E);
