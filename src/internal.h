@@ -166,6 +166,12 @@ void tfti_transfer_point_raw(const double T[27], const double u1[3],
 int tfti_line_view_from_points(const double *xy, size_t n, double q[2][3],
                                double *xi0, double ends[4]);
 
+/* ---- local coordinates (geom/tangent.c) ----
+ * B (4 x 3, row-major): orthonormal complement of the unit 4-vector X;
+ * N (two 4-vectors): orthonormal complement of the orthonormal pair L. */
+void tfti_point_tangent(const double X[4], double B[12]);
+void tfti_line_complement(const double L[8], double N[8]);
+
 /* ---- residuals (geom/residuals.c), pixel frame ---- */
 double tfti_point_sq(const double P[36], const double xy[6],
                      const double X[4]);

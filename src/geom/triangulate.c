@@ -97,33 +97,12 @@ typedef struct point_fit {
     double X[4], B[12], cost, JtJ[9], Jtr[3];
 } point_fit;
 
-/* Orthonormal basis B (4 x 3, row-major) of the complement of unit X. */
-static void tangent_basis(const double X[4], double B[12])
-{
-    int k = 0;
-    double v[4];
-    for (int i = 1; i < 4; i++)
-        if (fabs(X[i]) > fabs(X[k]))
-            k = i;
-    for (int i = 0; i < 4; i++)
-        v[i] = X[i];
-    v[k] += X[k] < 0.0 ? -1.0 : 1.0;
-    double f = 2.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-    for (int c = 0, col = 0; c < 4; c++) {
-        if (c == k)
-            continue;
-        for (int i = 0; i < 4; i++)
-            B[3 * i + col] = (i == c ? 1.0 : 0.0) - f * v[i] * v[c];
-        col++;
-    }
-}
-
 /* Fills fit for fit->X; returns 0 if X projects to infinity in a view. */
 static int linearise(const tfti_views *vw, const double u[3][3],
                      point_fit *fit)
 {
     const double *X = fit->X;
-    tangent_basis(X, fit->B);
+    tfti_point_tangent(X, fit->B);
     for (int i = 0; i < 9; i++)
         fit->JtJ[i] = 0.0;
     fit->Jtr[0] = fit->Jtr[1] = fit->Jtr[2] = fit->cost = 0.0;

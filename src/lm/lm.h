@@ -76,9 +76,6 @@ int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
 void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
                    const tfti_lm_normal *nrm, const double *step,
                    tfti_lm_state *out);
-/* Tangent bases shared by the Jacobians and the updates. */
-void tfti_point_tangent(const double X[4], double B[12]);
-void tfti_line_complement(const double L[8], double N[8]);
 
 int tfti_lm_state_alloc(tft_problem *p, tfti_lm_state *s);
 void tfti_lm_state_free(tft_problem *p, tfti_lm_state *s);
