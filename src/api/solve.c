@@ -28,6 +28,8 @@ static int estimate(tft_problem *p, const tfti_frames *f, int full,
     if (rc)
         return tfti_fail(p, rc, "equation storage");
     rc = tfti_linear_tensor(p, f, &s, full, t, p->res.sv);
+    if (rc)
+        rc = tfti_fail(p, rc, "solving A t = 0");
     if (!rc && !(p->res.sv[25] > 1e-9 * p->res.sv[0]))
         rc = tfti_fail(p, TFT_ERR_DEGENERATE,
                        "the equations leave the tensor undetermined");

@@ -19,6 +19,7 @@ static void work_free(tft_problem *p, lm_work *w)
     tfti_lm_normal_free(p, &w->nrm);
     tfti_lm_state_free(p, &w->trial);
     tfti_free(p, w->step, w->nstep * sizeof(double));
+    w->step = NULL; /* work_free runs again on the way out */
 }
 
 static int work_alloc(tft_problem *p, lm_work *w)

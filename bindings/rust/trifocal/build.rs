@@ -1,0 +1,19 @@
+//! Records the library directories found by trifocal-sys (DEP_TRIFOCAL_RPATH,
+//! non-system directories only) as rpaths of this crate's tests and examples,
+//! so that `cargo test` and `cargo run --example demo` find libtrifocal.so
+//! without LD_LIBRARY_PATH.
+use std::env;
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    if env::var("CARGO_CFG_TARGET_OS").is_ok_and(|os| os == "windows") {
+        return;
+    }
+    if let Some(dirs) = env::var_os("DEP_TRIFOCAL_RPATH") {
+        for dir in env::split_paths(&dirs) {
+            if !dir.as_os_str().is_empty() {
+                println!("cargo:rustc-link-arg=-Wl,-rpath,{}", dir.display());
+            }
+        }
+    }
+}

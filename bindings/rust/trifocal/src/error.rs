@@ -1,0 +1,164 @@
+//! The error type: one variant per libtrifocal status code.
+use std::ffi::{c_int, CStr};
+use std::fmt;
+use trifocal_sys as sys;
+
+/// A failed libtrifocal call. Each variant is one status code of the C
+/// library (`tft_status`) and carries its message: the handle's
+/// `tft_errmsg` when the call had a handle, else `tft_strerror(code)`
+/// (plus what the wrapper knows, e.g. the line of a text error).
+///
+/// Errors detected on the Rust side before the C library is called (a flat
+/// slice whose length is not a multiple of the row size, a structure array
+/// whose length differs from the number of correspondences) are reported
+/// as [`Error::InvalidArgument`], exactly as the library reports its own.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Error {
+    /// `TFT_ERR_INVALID_ARGUMENT`: wrong shape, count 0, bad option value.
+    InvalidArgument(String),
+    /// `TFT_ERR_NONFINITE`: a NaN or Inf coordinate or value.
+    NonFinite(String),
+    /// `TFT_ERR_ZERO_LENGTH`: a segment whose endpoints coincide.
+    ZeroLength(String),
+    /// `TFT_ERR_TOO_FEW`: `2 * lines + 4 * points < 26`.
+    TooFew(String),
+    /// `TFT_ERR_COINCIDENT`: all points of one image are identical.
+    Coincident(String),
+    /// `TFT_ERR_COLLINEAR`: all points of one image lie on a line.
+    Collinear(String),
+    /// `TFT_ERR_DEGENERATE`: tensor or cameras not determined.
+    Degenerate(String),
+    /// `TFT_ERR_NO_CONVERGENCE`: an iteration did not converge.
+    NoConvergence(String),
+    /// `TFT_ERR_NOMEM`: the allocator returned NULL.
+    NoMem(String),
+    /// `TFT_ERR_LAPACK`: LAPACK reported a failure.
+    Lapack(String),
+    /// `TFT_ERR_MISUSE`: not a live handle (cannot happen through this crate).
+    Misuse(String),
+    /// `TFT_ERR_NOT_SOLVED`: a result was asked before `solve()` (or the
+    /// refinement report before `refine()`).
+    NotSolved(String),
+    /// `TFT_ERR_PARSE`: malformed correspondence text.
+    Parse(String),
+    /// A status code this version of the crate does not know.
+    Unknown(i32, String),
+}
+
+/// `std::result::Result` with this crate's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// The C status code (`TFT_ERR_*`).
+    pub fn code(&self) -> i32 {
+        match self {
+            Error::InvalidArgument(_) => sys::TFT_ERR_INVALID_ARGUMENT,
+            Error::NonFinite(_) => sys::TFT_ERR_NONFINITE,
+            Error::ZeroLength(_) => sys::TFT_ERR_ZERO_LENGTH,
+            Error::TooFew(_) => sys::TFT_ERR_TOO_FEW,
+            Error::Coincident(_) => sys::TFT_ERR_COINCIDENT,
+            Error::Collinear(_) => sys::TFT_ERR_COLLINEAR,
+            Error::Degenerate(_) => sys::TFT_ERR_DEGENERATE,
+            Error::NoConvergence(_) => sys::TFT_ERR_NO_CONVERGENCE,
+            Error::NoMem(_) => sys::TFT_ERR_NOMEM,
+            Error::Lapack(_) => sys::TFT_ERR_LAPACK,
+            Error::Misuse(_) => sys::TFT_ERR_MISUSE,
+            Error::NotSolved(_) => sys::TFT_ERR_NOT_SOLVED,
+            Error::Parse(_) => sys::TFT_ERR_PARSE,
+            Error::Unknown(code, _) => *code,
+        }
+    }
+
+    /// The message (the library's own text where it gave one).
+    pub fn message(&self) -> &str {
+        match self {
+            Error::InvalidArgument(m)
+            | Error::NonFinite(m)
+            | Error::ZeroLength(m)
+            | Error::TooFew(m)
+            | Error::Coincident(m)
+            | Error::Collinear(m)
+            | Error::Degenerate(m)
+            | Error::NoConvergence(m)
+            | Error::NoMem(m)
+            | Error::Lapack(m)
+            | Error::Misuse(m)
+            | Error::NotSolved(m)
+            | Error::Parse(m)
+            | Error::Unknown(_, m) => m,
+        }
+    }
+
+    /// The error for a non-zero status code with the given message.
+    pub fn from_code(code: i32, message: impl Into<String>) -> Error {
+        let m = message.into();
+        match code {
+            sys::TFT_ERR_INVALID_ARGUMENT => Error::InvalidArgument(m),
+            sys::TFT_ERR_NONFINITE => Error::NonFinite(m),
+            sys::TFT_ERR_ZERO_LENGTH => Error::ZeroLength(m),
+            sys::TFT_ERR_TOO_FEW => Error::TooFew(m),
+            sys::TFT_ERR_COINCIDENT => Error::Coincident(m),
+            sys::TFT_ERR_COLLINEAR => Error::Collinear(m),
+            sys::TFT_ERR_DEGENERATE => Error::Degenerate(m),
+            sys::TFT_ERR_NO_CONVERGENCE => Error::NoConvergence(m),
+            sys::TFT_ERR_NOMEM => Error::NoMem(m),
+            sys::TFT_ERR_LAPACK => Error::Lapack(m),
+            sys::TFT_ERR_MISUSE => Error::Misuse(m),
+            sys::TFT_ERR_NOT_SOLVED => Error::NotSolved(m),
+            sys::TFT_ERR_PARSE => Error::Parse(m),
+            other => Error::Unknown(other, m),
+        }
+    }
+
+    /// An invalid-argument error raised by the wrapper itself.
+    pub(crate) fn invalid(what: impl fmt::Display) -> Error {
+        Error::InvalidArgument(format!(
+            "{}: {}",
+            strerror(sys::TFT_ERR_INVALID_ARGUMENT),
+            what
+        ))
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.message())
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// English description of a status code (`tft_strerror`).
+pub fn strerror(code: i32) -> &'static str {
+    // SAFETY: tft_strerror never returns NULL; the text has static storage.
+    unsafe { c_str_static(sys::tft_strerror(code as c_int)) }
+}
+
+/// A NUL-terminated string of static storage as &str (lossy: "?" if not UTF-8).
+///
+/// # Safety
+/// `p` must be NULL or point to a NUL-terminated string that lives forever.
+pub(crate) unsafe fn c_str_static(p: *const std::ffi::c_char) -> &'static str {
+    if p.is_null() {
+        return "";
+    }
+    // SAFETY: the caller guarantees a NUL-terminated static string.
+    unsafe { CStr::from_ptr(p) }.to_str().unwrap_or("?")
+}
+
+/// Ok for TFT_OK, else the error with `tft_strerror(code)` and the context.
+pub(crate) fn check_free(code: c_int, context: &str) -> Result<()> {
+    if code == sys::TFT_OK {
+        return Ok(());
+    }
+    let text = strerror(code);
+    Err(Error::from_code(
+        code,
+        if context.is_empty() {
+            text.to_string()
+        } else {
+            format!("{text} ({context})")
+        },
+    ))
+}

@@ -1,0 +1,649 @@
+//! The problem handle: correspondences in, tensor, cameras and structure out.
+use std::ffi::{c_int, CStr};
+use std::fmt;
+use std::ptr::{self, NonNull};
+use trifocal_sys as sys;
+
+use crate::error::{strerror, Error, Result};
+use crate::options::{OptionKey, ResidualKind, Setting, Termination};
+
+/// RMS residuals in pixels (Section 7 of the paper).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Residuals {
+    /// RMS over (point, view) of the measured-to-reprojected distance.
+    pub points_rms: f64,
+    /// RMS over (line, view, endpoint) of the perpendicular distance of the
+    /// measured endpoint to the reprojected line.
+    pub lines_rms: f64,
+}
+
+/// The report of the last refinement (`tft_get_refine_info`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RefineInfo {
+    pub iterations: u64,
+    pub successful_steps: u64,
+    pub unsuccessful_steps: u64,
+    /// Sum of squared residuals before the refinement, pixels^2.
+    pub initial_cost: f64,
+    /// Sum of squared residuals after it, pixels^2.
+    pub final_cost: f64,
+    pub termination: Termination,
+    pub cost_evaluations: u64,
+    pub jacobian_evaluations: u64,
+}
+
+/// A snapshot of every result of a problem (the refined solution after
+/// [`Problem::refine`]). All arrays follow the library's conventions: pixel
+/// frame, row-major, `tensor[9*i + 3*j + k] = T_i^{jk}`, `P1 = [I | 0]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// The geometrically valid tensor (unit norm, largest entry positive).
+    pub tensor: [f64; 27],
+    /// The raw least-squares solution of `A t = 0` in pixel coordinates.
+    pub tensor_linear: [f64; 27],
+    /// The 27 singular values of the normalised equation matrix, descending.
+    pub singular_values: [f64; 27],
+    /// P1 = [I | 0], P2, P3 (3x4 row-major each).
+    pub cameras: [[f64; 12]; 3],
+    /// Epipole of camera 1's centre in view 2.
+    pub e21: [f64; 3],
+    /// Epipole of camera 1's centre in view 3.
+    pub e31: [f64; 3],
+    /// x2^T F21 x1 = 0 (row-major 3x3).
+    pub f21: [f64; 9],
+    /// x3^T F31 x1 = 0 (row-major 3x3).
+    pub f31: [f64; 9],
+    /// Euclidean 3D points (unit direction where not finite).
+    pub points: Vec<[f64; 3]>,
+    /// Whether each point is finite.
+    pub points_finite: Vec<bool>,
+    /// 3D lines as two points each (X1 Y1 Z1 X2 Y2 Z2).
+    pub lines: Vec<[f64; 6]>,
+    /// Residuals after the linear pipeline.
+    pub residuals_linear: Residuals,
+    /// Residuals after the refinement, if it ran.
+    pub residuals_refined: Option<Residuals>,
+    /// Per-point RMS residual of this solution, pixels.
+    pub point_residuals: Vec<f64>,
+    /// Per-line RMS residual of this solution, pixels.
+    pub line_residuals: Vec<f64>,
+    /// The refinement report, if it ran.
+    pub refine_info: Option<RefineInfo>,
+}
+
+impl Solution {
+    /// The residuals of this solution: refined if it is refined, else linear.
+    pub fn residuals(&self) -> Residuals {
+        self.residuals_refined.unwrap_or(self.residuals_linear)
+    }
+}
+
+/// A libtrifocal problem handle (`tft_problem *`), destroyed on drop.
+///
+/// Add correspondences (points, line segments, or text), optionally set
+/// options, [`solve`](Problem::solve), optionally [`refine`](Problem::refine),
+/// then read the results. Every fallible call returns a [`Result`]; nothing
+/// panics on bad input.
+///
+/// # Threads
+/// `Problem` is `Send` but not `Sync`: one handle per thread. A handle may
+/// be moved to another thread, and different handles may be used from
+/// different threads at the same time (the library has no global mutable
+/// state), but a handle cannot be shared between threads:
+///
+/// ```compile_fail,E0277
+/// fn shared<T: Sync>(_: &T) {}
+/// let p = trifocal::Problem::new().unwrap();
+/// shared(&p); // error: `Problem` is not `Sync`
+/// ```
+///
+/// # Lifetime
+/// The handle is freed exactly once, by `Drop`; using it afterwards is a
+/// compile-time error, not a crash:
+///
+/// ```compile_fail,E0382
+/// let p = trifocal::Problem::new().unwrap();
+/// drop(p);
+/// let _ = p.point_count(); // error: use of moved value
+/// ```
+pub struct Problem {
+    raw: NonNull<sys::tft_problem>,
+}
+
+// SAFETY: the C library keeps no global mutable state and a handle owns all
+// of its memory; it may be used from any thread as long as one thread at a
+// time uses it, which `&mut self` and the absence of `Sync` guarantee.
+unsafe impl Send for Problem {}
+
+impl Drop for Problem {
+    fn drop(&mut self) {
+        // SAFETY: raw is a live handle owned by self and never used again.
+        unsafe { sys::tft_problem_destroy(self.raw.as_ptr()) }
+    }
+}
+
+impl fmt::Debug for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Problem")
+            .field("points", &self.point_count())
+            .field("lines", &self.line_count())
+            .finish()
+    }
+}
+
+/// A buffer of `n` rows for a getter; never empty, so the C side always gets
+/// a valid pointer, then cut to `n` rows.
+fn rows<T: Copy>(n: usize, zero: T) -> Vec<T> {
+    vec![zero; n.max(1)]
+}
+
+impl Problem {
+    /// A new, empty problem with the default options.
+    pub fn new() -> Result<Problem> {
+        let mut raw: *mut sys::tft_problem = ptr::null_mut();
+        // SAFETY: &mut raw is a valid out pointer.
+        let rc = unsafe { sys::tft_problem_create(&mut raw) };
+        crate::error::check_free(rc, "tft_problem_create")?;
+        NonNull::new(raw)
+            .map(|raw| Problem { raw })
+            .ok_or_else(|| Error::NoMem(strerror(sys::TFT_ERR_NOMEM).to_string()))
+    }
+
+    /// The raw handle, for calling trifocal-sys functions directly. It stays
+    /// owned by `self`: do not destroy it.
+    pub fn as_raw(&self) -> *mut sys::tft_problem {
+        self.raw.as_ptr()
+    }
+
+    /// Take ownership of a raw handle, e.g. one made by
+    /// `sys::tft_problem_create_with` with a custom allocator; `None` for NULL.
+    ///
+    /// # Safety
+    /// `raw` must be NULL or a live handle that nothing else destroys or
+    /// uses while the `Problem` lives. Its allocation hook and user data must
+    /// outlive the `Problem` and be usable from any thread it is moved to.
+    pub unsafe fn from_raw(raw: *mut sys::tft_problem) -> Option<Problem> {
+        NonNull::new(raw).map(|raw| Problem { raw })
+    }
+
+    /// Give up ownership: the caller must destroy the handle
+    /// (`sys::tft_problem_destroy`) or pass it back to [`Problem::from_raw`].
+    pub fn into_raw(self) -> *mut sys::tft_problem {
+        let raw = self.raw.as_ptr();
+        std::mem::forget(self);
+        raw
+    }
+
+    fn ptr(&self) -> *const sys::tft_problem {
+        self.raw.as_ptr()
+    }
+
+    fn mut_ptr(&mut self) -> *mut sys::tft_problem {
+        self.raw.as_ptr()
+    }
+
+    /// Ok, or the error with the handle's message. The library's messages
+    /// begin with `tft_strerror(code)`; one that does not (left over from an
+    /// earlier failure) is replaced by the generic text.
+    fn check(&self, code: c_int) -> Result<()> {
+        self.check_with(code, "")
+    }
+
+    fn check_with(&self, code: c_int, suffix: &str) -> Result<()> {
+        if code == sys::TFT_OK {
+            return Ok(());
+        }
+        let generic = strerror(code);
+        // SAFETY: tft_errmsg returns a NUL-terminated string owned by the
+        // handle (or static), valid until the next call on it; copied now.
+        let msg = unsafe {
+            let m = sys::tft_errmsg(self.ptr());
+            if m.is_null() {
+                String::new()
+            } else {
+                CStr::from_ptr(m).to_string_lossy().into_owned()
+            }
+        };
+        let mut text = if msg.starts_with(generic) {
+            msg
+        } else {
+            generic.to_string()
+        };
+        text.push_str(suffix);
+        Err(Error::from_code(code, text))
+    }
+
+    /// Ok, or the error with the generic text of the code and the getter's
+    /// name (const getters do not set the handle's message).
+    fn check_get(code: c_int, what: &str) -> Result<()> {
+        crate::error::check_free(code, what)
+    }
+
+    /// Remove all correspondences and results; options are kept.
+    pub fn clear(&mut self) -> Result<()> {
+        // SAFETY: live handle.
+        let rc = unsafe { sys::tft_problem_clear(self.mut_ptr()) };
+        self.check(rc)
+    }
+
+    // ---- input ------------------------------------------------------------
+
+    /// One point correspondence `[x1, y1, x2, y2, x3, y3]` (pixels).
+    pub fn add_point(&mut self, xy: &[f64; 6]) -> Result<()> {
+        self.add_points(std::slice::from_ref(xy))
+    }
+
+    /// Point correspondences, one `[x1, y1, x2, y2, x3, y3]` per row. All or
+    /// nothing: on an error (empty slice, NaN/Inf) none is added.
+    pub fn add_points(&mut self, xy: &[[f64; 6]]) -> Result<()> {
+        // SAFETY: xy.len() rows of 6 contiguous doubles.
+        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), xy.as_ptr().cast(), xy.len()) };
+        self.check(rc)
+    }
+
+    /// Point correspondences as a flat row-major slice of `6 * n` numbers.
+    /// A length that is not a multiple of 6 gives `Error::InvalidArgument`.
+    pub fn add_points_flat(&mut self, xy: &[f64]) -> Result<()> {
+        if xy.len() % 6 != 0 {
+            return Err(Error::invalid(format_args!(
+                "flat point array of length {} is not n x 6",
+                xy.len()
+            )));
+        }
+        // SAFETY: xy.len() / 6 rows of 6 doubles.
+        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), xy.as_ptr(), xy.len() / 6) };
+        self.check(rc)
+    }
+
+    /// One line correspondence: a segment `[xa, ya, xb, yb]` in each view,
+    /// 12 numbers (views 1, 2, 3).
+    pub fn add_line(&mut self, seg: &[f64; 12]) -> Result<()> {
+        self.add_lines(std::slice::from_ref(seg))
+    }
+
+    /// Line correspondences, 12 numbers per row. All or nothing: on an error
+    /// (empty slice, NaN/Inf, a zero-length segment) none is added.
+    pub fn add_lines(&mut self, seg: &[[f64; 12]]) -> Result<()> {
+        // SAFETY: seg.len() rows of 12 contiguous doubles.
+        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), seg.as_ptr().cast(), seg.len()) };
+        self.check(rc)
+    }
+
+    /// Line correspondences as a flat row-major slice of `12 * m` numbers.
+    /// A length that is not a multiple of 12 gives `Error::InvalidArgument`.
+    pub fn add_lines_flat(&mut self, seg: &[f64]) -> Result<()> {
+        if seg.len() % 12 != 0 {
+            return Err(Error::invalid(format_args!(
+                "flat segment array of length {} is not m x 12",
+                seg.len()
+            )));
+        }
+        // SAFETY: seg.len() / 12 rows of 12 doubles.
+        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), seg.as_ptr(), seg.len() / 12) };
+        self.check(rc)
+    }
+
+    /// One line correspondence given by many points on it in each view
+    /// (Appendix C); each view needs at least 2 points, not all equal.
+    pub fn add_line_points(&mut self, views: [&[[f64; 2]]; 3]) -> Result<()> {
+        let pts: [*const f64; 3] = [
+            views[0].as_ptr().cast(),
+            views[1].as_ptr().cast(),
+            views[2].as_ptr().cast(),
+        ];
+        let n: [usize; 3] = [views[0].len(), views[1].len(), views[2].len()];
+        // SAFETY: view v has n[v] rows of 2 doubles at pts[v].
+        let rc = unsafe { sys::tft_add_line_points(self.mut_ptr(), pts.as_ptr(), n.as_ptr()) };
+        self.check(rc)
+    }
+
+    /// Correspondence text in the project's format (`p` + 6 numbers,
+    /// `l` + 12 numbers per line, `#` comments). All or nothing; an error
+    /// message ends with the 1-based line number, e.g. `(line 3)`.
+    pub fn add_text(&mut self, text: impl AsRef<[u8]>) -> Result<()> {
+        let bytes = text.as_ref();
+        let mut line = 0usize;
+        // SAFETY: bytes.len() readable bytes; &mut line is a valid out pointer.
+        let rc = unsafe {
+            sys::tft_add_text(
+                self.mut_ptr(),
+                bytes.as_ptr().cast(),
+                bytes.len(),
+                &mut line,
+            )
+        };
+        let suffix = if line > 0 {
+            format!(" (line {line})")
+        } else {
+            String::new()
+        };
+        self.check_with(rc, &suffix)
+    }
+
+    /// Number of point correspondences held.
+    pub fn point_count(&self) -> usize {
+        let mut n = 0usize;
+        // SAFETY: live handle, valid out pointer; cannot fail.
+        let rc = unsafe { sys::tft_point_count(self.ptr(), &mut n) };
+        if rc == sys::TFT_OK {
+            n
+        } else {
+            0
+        }
+    }
+
+    /// Number of line correspondences held.
+    pub fn line_count(&self) -> usize {
+        let mut m = 0usize;
+        // SAFETY: live handle, valid out pointer; cannot fail.
+        let rc = unsafe { sys::tft_line_count(self.ptr(), &mut m) };
+        if rc == sys::TFT_OK {
+            m
+        } else {
+            0
+        }
+    }
+
+    // ---- options ------------------------------------------------------------
+
+    /// Set an option. An out-of-range value gives `Error::InvalidArgument`
+    /// (NaN/Inf: `Error::NonFinite`) and the option keeps its value.
+    pub fn set_option(&mut self, setting: Setting) -> Result<()> {
+        self.set_option_raw(setting.key() as i32, setting.value())
+    }
+
+    /// Set an option by its raw `TFT_OPT_*` key (for keys newer than this crate).
+    pub fn set_option_raw(&mut self, key: i32, value: f64) -> Result<()> {
+        // SAFETY: live handle.
+        let rc = unsafe { sys::tft_set_option(self.mut_ptr(), key, value) };
+        self.check(rc)
+    }
+
+    /// The current value of an option (integer options as whole numbers).
+    pub fn option(&self, key: OptionKey) -> Result<f64> {
+        let mut v = 0.0;
+        // SAFETY: live handle, valid out pointer.
+        let rc = unsafe { sys::tft_get_option(self.ptr(), key as i32, &mut v) };
+        Self::check_get(rc, "tft_get_option")?;
+        Ok(v)
+    }
+
+    // ---- solving --------------------------------------------------------------
+
+    /// Run the linear pipeline (normalisation, equations, SVD, epipoles,
+    /// fundamental matrices, cameras, triangulation, residuals) and return
+    /// all its results.
+    pub fn solve(&mut self) -> Result<Solution> {
+        // SAFETY: live handle.
+        let rc = unsafe { sys::tft_solve(self.mut_ptr()) };
+        self.check(rc)?;
+        self.solution()
+    }
+
+    /// Levenberg-Marquardt refinement of P2, P3 and the structure, starting
+    /// from the last `solve()` or `set_cameras()`. Afterwards every getter
+    /// returns the refined solution. Reaching the iteration limit is not an
+    /// error: see [`RefineInfo::termination`].
+    pub fn refine(&mut self) -> Result<RefineInfo> {
+        // SAFETY: live handle.
+        let rc = unsafe { sys::tft_refine(self.mut_ptr()) };
+        self.check(rc)?;
+        self.refine_info()
+    }
+
+    /// The report of the last refinement (`Error::NotSolved` before one).
+    pub fn refine_info(&self) -> Result<RefineInfo> {
+        let get = |key: c_int| -> Result<f64> {
+            let mut v = 0.0;
+            // SAFETY: live handle, valid out pointer.
+            let rc = unsafe { sys::tft_get_refine_info(self.ptr(), key, &mut v) };
+            Self::check_get(rc, "tft_get_refine_info")?;
+            Ok(v)
+        };
+        Ok(RefineInfo {
+            iterations: get(sys::TFT_INFO_ITERATIONS)? as u64,
+            successful_steps: get(sys::TFT_INFO_SUCCESSFUL_STEPS)? as u64,
+            unsuccessful_steps: get(sys::TFT_INFO_UNSUCCESSFUL_STEPS)? as u64,
+            initial_cost: get(sys::TFT_INFO_INITIAL_COST)?,
+            final_cost: get(sys::TFT_INFO_FINAL_COST)?,
+            termination: Termination::from_code(get(sys::TFT_INFO_TERMINATION)? as i32),
+            cost_evaluations: get(sys::TFT_INFO_COST_EVALUATIONS)? as u64,
+            jacobian_evaluations: get(sys::TFT_INFO_JACOBIAN_EVALUATIONS)? as u64,
+        })
+    }
+
+    /// Start from caller-supplied cameras (e.g. from a previous frame)
+    /// instead of `solve()`; P1 needs an invertible left 3x3 block. The
+    /// structure is triangulated from them.
+    pub fn set_cameras(&mut self, cameras: &[[f64; 12]; 3]) -> Result<()> {
+        // SAFETY: 36 contiguous doubles.
+        let rc = unsafe { sys::tft_set_cameras(self.mut_ptr(), cameras.as_ptr().cast()) };
+        self.check(rc)
+    }
+
+    /// [`set_cameras`](Problem::set_cameras) from a flat slice of 36 numbers;
+    /// any other length gives `Error::InvalidArgument`.
+    pub fn set_cameras_flat(&mut self, cameras: &[f64]) -> Result<()> {
+        let c: &[f64; 36] = cameras.try_into().map_err(|_| {
+            Error::invalid(format_args!(
+                "camera array of length {} is not 3 x 12",
+                cameras.len()
+            ))
+        })?;
+        // SAFETY: 36 doubles.
+        let rc = unsafe { sys::tft_set_cameras(self.mut_ptr(), c.as_ptr()) };
+        self.check(rc)
+    }
+
+    /// Replace the 3D points by homogeneous ones (one per point
+    /// correspondence, in the frame of the cameras given to `set_cameras`).
+    /// A slice whose length is not [`point_count`](Problem::point_count)
+    /// gives `Error::InvalidArgument`.
+    pub fn set_points_h(&mut self, x: &[[f64; 4]]) -> Result<()> {
+        let n = self.point_count();
+        if x.len() != n {
+            return Err(Error::invalid(format_args!(
+                "{} homogeneous points given for {} point correspondences",
+                x.len(),
+                n
+            )));
+        }
+        let dummy = [[0.0f64; 4]; 1];
+        let buf = if n == 0 { dummy.as_ptr() } else { x.as_ptr() };
+        // SAFETY: n rows of 4 doubles (the library reads point_count rows).
+        let rc = unsafe { sys::tft_set_points_h(self.mut_ptr(), buf.cast()) };
+        self.check(rc)
+    }
+
+    /// Replace the 3D lines by two homogeneous points each (8 numbers per
+    /// line correspondence). A slice whose length is not
+    /// [`line_count`](Problem::line_count) gives `Error::InvalidArgument`.
+    pub fn set_lines_h(&mut self, l: &[[f64; 8]]) -> Result<()> {
+        let m = self.line_count();
+        if l.len() != m {
+            return Err(Error::invalid(format_args!(
+                "{} homogeneous lines given for {} line correspondences",
+                l.len(),
+                m
+            )));
+        }
+        let dummy = [[0.0f64; 8]; 1];
+        let buf = if m == 0 { dummy.as_ptr() } else { l.as_ptr() };
+        // SAFETY: m rows of 8 doubles (the library reads line_count rows).
+        let rc = unsafe { sys::tft_set_lines_h(self.mut_ptr(), buf.cast()) };
+        self.check(rc)
+    }
+
+    // ---- results ----------------------------------------------------------------
+
+    fn get27(
+        &self,
+        f: unsafe extern "C" fn(*const sys::tft_problem, *mut f64) -> c_int,
+        what: &str,
+    ) -> Result<[f64; 27]> {
+        let mut t = [0.0; 27];
+        // SAFETY: 27 writable doubles.
+        let rc = unsafe { f(self.ptr(), t.as_mut_ptr()) };
+        Self::check_get(rc, what)?;
+        Ok(t)
+    }
+
+    /// The geometrically valid tensor, `T[9*i + 3*j + k] = T_i^{jk}`.
+    pub fn tensor(&self) -> Result<[f64; 27]> {
+        self.get27(sys::tft_get_tensor, "tensor")
+    }
+
+    /// The raw least-squares tensor in pixel coordinates.
+    pub fn tensor_linear(&self) -> Result<[f64; 27]> {
+        self.get27(sys::tft_get_tensor_linear, "tensor_linear")
+    }
+
+    /// The 27 singular values of the normalised equation matrix, descending.
+    pub fn singular_values(&self) -> Result<[f64; 27]> {
+        self.get27(sys::tft_get_singular_values, "singular_values")
+    }
+
+    /// The cameras P1 = [I | 0], P2, P3 (3x4 row-major each).
+    pub fn cameras(&self) -> Result<[[f64; 12]; 3]> {
+        let mut p = [[0.0; 12]; 3];
+        // SAFETY: 36 contiguous writable doubles.
+        let rc = unsafe { sys::tft_get_cameras(self.ptr(), p.as_mut_ptr().cast()) };
+        Self::check_get(rc, "cameras")?;
+        Ok(p)
+    }
+
+    /// The epipoles `(e21, e31)`.
+    pub fn epipoles(&self) -> Result<([f64; 3], [f64; 3])> {
+        let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
+        // SAFETY: 3 + 3 writable doubles.
+        let rc = unsafe { sys::tft_get_epipoles(self.ptr(), a.as_mut_ptr(), b.as_mut_ptr()) };
+        Self::check_get(rc, "epipoles")?;
+        Ok((a, b))
+    }
+
+    /// The fundamental matrices `(F21, F31)`, row-major 3x3.
+    pub fn fundamental(&self) -> Result<([f64; 9], [f64; 9])> {
+        let (mut a, mut b) = ([0.0; 9], [0.0; 9]);
+        // SAFETY: 9 + 9 writable doubles.
+        let rc = unsafe { sys::tft_get_fundamental(self.ptr(), a.as_mut_ptr(), b.as_mut_ptr()) };
+        Self::check_get(rc, "fundamental")?;
+        Ok((a, b))
+    }
+
+    /// The 3D points (Euclidean) and whether each is finite.
+    pub fn points_with_finite(&self) -> Result<(Vec<[f64; 3]>, Vec<bool>)> {
+        let n = self.point_count();
+        let mut xyz = rows(n, [0.0; 3]);
+        let mut fin = rows(n, 0 as c_int);
+        // SAFETY: n rows of 3 doubles and n ints (buffers have >= 1 row).
+        let rc =
+            unsafe { sys::tft_get_points(self.ptr(), xyz.as_mut_ptr().cast(), fin.as_mut_ptr()) };
+        Self::check_get(rc, "points")?;
+        xyz.truncate(n);
+        fin.truncate(n);
+        Ok((xyz, fin.into_iter().map(|f| f != 0).collect()))
+    }
+
+    /// The 3D points, Euclidean (a unit direction for points at infinity).
+    pub fn points(&self) -> Result<Vec<[f64; 3]>> {
+        Ok(self.points_with_finite()?.0)
+    }
+
+    /// The 3D points, homogeneous with unit norm and last coordinate >= 0.
+    pub fn points_h(&self) -> Result<Vec<[f64; 4]>> {
+        let n = self.point_count();
+        let mut x = rows(n, [0.0; 4]);
+        // SAFETY: n rows of 4 doubles.
+        let rc = unsafe { sys::tft_get_points_h(self.ptr(), x.as_mut_ptr().cast()) };
+        Self::check_get(rc, "points_h")?;
+        x.truncate(n);
+        Ok(x)
+    }
+
+    /// The 3D lines, two points each (X1 Y1 Z1 X2 Y2 Z2).
+    pub fn lines(&self) -> Result<Vec<[f64; 6]>> {
+        let m = self.line_count();
+        let mut l = rows(m, [0.0; 6]);
+        // SAFETY: m rows of 6 doubles.
+        let rc = unsafe { sys::tft_get_lines(self.ptr(), l.as_mut_ptr().cast()) };
+        Self::check_get(rc, "lines")?;
+        l.truncate(m);
+        Ok(l)
+    }
+
+    /// The 3D lines, two homogeneous unit-norm points each.
+    pub fn lines_h(&self) -> Result<Vec<[f64; 8]>> {
+        let m = self.line_count();
+        let mut l = rows(m, [0.0; 8]);
+        // SAFETY: m rows of 8 doubles.
+        let rc = unsafe { sys::tft_get_lines_h(self.ptr(), l.as_mut_ptr().cast()) };
+        Self::check_get(rc, "lines_h")?;
+        l.truncate(m);
+        Ok(l)
+    }
+
+    /// RMS residuals in pixels; `ResidualKind::Refined` gives
+    /// `Error::NotSolved` before a refinement.
+    pub fn residuals(&self, kind: ResidualKind) -> Result<Residuals> {
+        let mut r = Residuals::default();
+        // SAFETY: two writable doubles.
+        let rc = unsafe {
+            sys::tft_get_residuals(
+                self.ptr(),
+                kind as c_int,
+                &mut r.points_rms,
+                &mut r.lines_rms,
+            )
+        };
+        Self::check_get(rc, "residuals")?;
+        Ok(r)
+    }
+
+    /// Per-feature RMS residuals of the current solution: `(points, lines)`.
+    pub fn feature_residuals(&self) -> Result<(Vec<f64>, Vec<f64>)> {
+        let (n, m) = (self.point_count(), self.line_count());
+        let (mut a, mut b) = (rows(n, 0.0), rows(m, 0.0));
+        // SAFETY: n and m writable doubles (buffers have >= 1 entry).
+        let rc =
+            unsafe { sys::tft_get_feature_residuals(self.ptr(), a.as_mut_ptr(), b.as_mut_ptr()) };
+        Self::check_get(rc, "feature_residuals")?;
+        a.truncate(n);
+        b.truncate(m);
+        Ok((a, b))
+    }
+
+    /// Every result at once (`Error::NotSolved` before `solve()`).
+    pub fn solution(&self) -> Result<Solution> {
+        let (e21, e31) = self.epipoles()?;
+        let (f21, f31) = self.fundamental()?;
+        let (points, points_finite) = self.points_with_finite()?;
+        let (point_residuals, line_residuals) = self.feature_residuals()?;
+        let refine_info = match self.refine_info() {
+            Ok(info) => Some(info),
+            Err(Error::NotSolved(_)) => None,
+            Err(e) => return Err(e),
+        };
+        let residuals_refined = match refine_info {
+            Some(_) => Some(self.residuals(ResidualKind::Refined)?),
+            None => None,
+        };
+        Ok(Solution {
+            tensor: self.tensor()?,
+            tensor_linear: self.tensor_linear()?,
+            singular_values: self.singular_values()?,
+            cameras: self.cameras()?,
+            e21,
+            e31,
+            f21,
+            f31,
+            points,
+            points_finite,
+            lines: self.lines()?,
+            residuals_linear: self.residuals(ResidualKind::Linear)?,
+            residuals_refined,
+            point_residuals,
+            line_residuals,
+            refine_info,
+        })
+    }
+}
