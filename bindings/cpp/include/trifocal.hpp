@@ -1,0 +1,1105 @@
+/*
+ * trifocal.hpp - header-only C++17 wrapper of libtrifocal (trifocal.h).
+ *
+ *   trifocal::Problem     move-only RAII owner of a tft_problem handle
+ *   trifocal::span<T>     pointer + size view; built from std::vector,
+ *                         std::array, C arrays, std::span, braced lists or
+ *                         any contiguous range whose data() is a T*
+ *   trifocal::solve()     one call: correspondences in, a Result struct out
+ *   free functions        tensor_from_cameras, transfer_point, transfer_line,
+ *                         tensor_transform, epipoles_from_tensor,
+ *                         fundamental_from_tensor
+ *
+ * Error model (exceptions, never a crash):
+ *   - a wrong-sized array (checked here, before the C library is called)
+ *     throws std::invalid_argument naming the argument and both sizes;
+ *   - a status != TFT_OK from the C library throws a subclass of
+ *     trifocal::error (itself a std::runtime_error) with code(), kind(),
+ *     function() (the C function) and line() (tft_add_text only); what() is
+ *     the library's message. One subclass per status: invalid_argument_error,
+ *     nonfinite_error (NaN / Inf input), zero_length_error, too_few_error,
+ *     coincident_error, collinear_error, degenerate_error,
+ *     no_convergence_error, out_of_memory_error, lapack_error, misuse_error,
+ *     not_solved_error, parse_error;
+ *   - using a Problem that was moved from or close()d throws
+ *     std::logic_error;
+ *   - Result::T(i, j, k) / tensor_at with an index outside 0..2 throws
+ *     std::out_of_range.
+ * A failed call leaves the Problem as the C library leaves the handle (input
+ * functions are all-or-nothing; a failed solve keeps the input).
+ *
+ * Conventions are those of trifocal.h: pixel coordinates, row-major
+ * doubles, a camera is 12 doubles (3x4), the tensor is 27 doubles with
+ * T[9*i + 3*j + k] = T_i^{jk}. Values are passed through unchanged, so the
+ * results are bit-identical to direct C calls.
+ */
+#ifndef TRIFOCAL_HPP
+#define TRIFOCAL_HPP
+
+#if !(__cplusplus >= 201703L || (defined(_MSVC_LANG) && _MSVC_LANG >= 201703L))
+#error "trifocal.hpp needs C++17 or later"
+#endif
+
+#include <trifocal.h>
+
+#include <array>
+#include <cstddef>
+#include <cstring>
+#include <initializer_list>
+#include <iterator>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace trifocal {
+
+/* ---- version ------------------------------------------------------------ */
+
+/* Version of the linked library ("M.m.p"). */
+inline std::string_view version() noexcept { return tft_version(); }
+inline int version_number() noexcept { return tft_version_number(); }
+inline int abi_version() noexcept { return tft_abi_version(); }
+/* True when the linked library has the ABI of the header compiled against. */
+inline bool abi_compatible() noexcept
+{
+    return tft_abi_version() == TFT_ABI_VERSION;
+}
+
+/* ---- a lightweight span (C++17 has no std::span) ------------------------ */
+
+namespace detail {
+template <class R, class T, class = void>
+struct is_range_of : std::false_type {};
+template <class R, class T>
+struct is_range_of<
+    R, T,
+    std::void_t<decltype(std::data(std::declval<R &>())),
+                decltype(std::size(std::declval<R &>()))>>
+    : std::bool_constant<
+          std::is_pointer_v<decltype(std::data(std::declval<R &>()))> &&
+          std::is_convertible_v<
+              std::remove_pointer_t<decltype(std::data(std::declval<R &>()))>
+                  (*)[],
+              T (*)[]>> {};
+} // namespace detail
+
+/*
+ * A view of n contiguous T (no ownership). Converts implicitly from any
+ * contiguous range r with a T-compatible std::data(r) and std::size(r)
+ * (std::vector, std::array, C arrays, std::span, ...),
+ * and for const T from a braced list: p.add_point({x1, y1, x2, y2, x3, y3}).
+ * A span built from a braced list must not outlive the full expression.
+ */
+template <class T>
+class span {
+public:
+    using element_type = T;
+    using value_type = std::remove_cv_t<T>;
+    using size_type = std::size_t;
+    using pointer = T *;
+    using reference = T &;
+    using iterator = T *;
+
+    constexpr span() noexcept = default;
+    constexpr span(T *ptr, std::size_t count) noexcept : ptr_(ptr), n_(count)
+    {
+    }
+    template <class R,
+              class = std::enable_if_t<
+                  !std::is_same_v<std::remove_cv_t<std::remove_reference_t<R>>,
+                                  span> &&
+                  detail::is_range_of<R, T>::value>>
+    constexpr span(R &&r) noexcept(noexcept(std::data(r)) &&
+                                   noexcept(std::size(r)))
+        : ptr_(std::data(r)), n_(static_cast<std::size_t>(std::size(r)))
+    {
+    }
+    /* Like C++26 std::span: the list's array lives until the end of the
+     * full expression, which is all a function argument needs. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Winit-list-lifetime"
+#endif
+    template <class U = T, class = std::enable_if_t<std::is_const_v<U>>>
+    constexpr span(std::initializer_list<value_type> list) noexcept
+        : ptr_(list.begin()), n_(list.size())
+    {
+    }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+    constexpr T *data() const noexcept { return ptr_; }
+    constexpr std::size_t size() const noexcept { return n_; }
+    constexpr bool empty() const noexcept { return n_ == 0; }
+    constexpr T *begin() const noexcept { return ptr_; }
+    constexpr T *end() const noexcept { return ptr_ + n_; }
+    constexpr T &operator[](std::size_t i) const noexcept { return ptr_[i]; }
+
+private:
+    T *ptr_ = nullptr;
+    std::size_t n_ = 0;
+};
+
+/* ---- value types --------------------------------------------------------- */
+
+using Tensor = std::array<double, 27>; /* T[9*i + 3*j + k] = T_i^{jk} */
+using Camera = std::array<double, 12>; /* 3x4 row-major */
+using Cameras = std::array<Camera, 3>; /* P1 = [I | 0], P2, P3 */
+using Vec2 = std::array<double, 2>;
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<double, 9>; /* row-major */
+
+struct Epipoles {
+    Vec3 e21{}; /* image of camera 1's centre in view 2 */
+    Vec3 e31{};
+};
+
+struct FundamentalMatrices {
+    Mat3 F21{}; /* x2^T F21 x1 = 0 */
+    Mat3 F31{}; /* x3^T F31 x1 = 0 */
+};
+
+/* RMS residuals in pixels (Section 7 of the paper). */
+struct Residuals {
+    double points_rms = 0.0;
+    double lines_rms = 0.0;
+};
+
+/* Per-feature RMS residuals of the current solution, pixels. */
+struct FeatureResiduals {
+    std::vector<double> points{};
+    std::vector<double> lines{};
+};
+
+/* ---- enums (values are those of trifocal.h) ------------------------------ */
+
+enum class status : int {
+    ok = TFT_OK,
+    invalid_argument = TFT_ERR_INVALID_ARGUMENT,
+    nonfinite = TFT_ERR_NONFINITE,
+    zero_length = TFT_ERR_ZERO_LENGTH,
+    too_few = TFT_ERR_TOO_FEW,
+    coincident = TFT_ERR_COINCIDENT,
+    collinear = TFT_ERR_COLLINEAR,
+    degenerate = TFT_ERR_DEGENERATE,
+    no_convergence = TFT_ERR_NO_CONVERGENCE,
+    out_of_memory = TFT_ERR_NOMEM,
+    lapack = TFT_ERR_LAPACK,
+    misuse = TFT_ERR_MISUSE,
+    not_solved = TFT_ERR_NOT_SOLVED,
+    parse = TFT_ERR_PARSE
+};
+
+enum class option : int {
+    equations_per_point = TFT_OPT_EQUATIONS_PER_POINT,
+    camera_method = TFT_OPT_CAMERA_METHOD,
+    line_reweight = TFT_OPT_LINE_REWEIGHT,
+    triangulation_iterations = TFT_OPT_TRIANGULATION_ITERATIONS,
+    max_iterations = TFT_OPT_MAX_ITERATIONS,
+    function_tolerance = TFT_OPT_FUNCTION_TOLERANCE,
+    parameter_tolerance = TFT_OPT_PARAMETER_TOLERANCE,
+    gradient_tolerance = TFT_OPT_GRADIENT_TOLERANCE,
+    initial_damping = TFT_OPT_INITIAL_DAMPING,
+    loss = TFT_OPT_LOSS,
+    loss_scale = TFT_OPT_LOSS_SCALE
+};
+
+enum class camera_method : int {
+    recompute = TFT_CAMERAS_RECOMPUTE,
+    closed_form = TFT_CAMERAS_CLOSED_FORM,
+    direct = TFT_CAMERAS_DIRECT
+};
+
+enum class loss : int {
+    none = TFT_LOSS_NONE,
+    huber = TFT_LOSS_HUBER,
+    cauchy = TFT_LOSS_CAUCHY
+};
+
+enum class termination : int {
+    convergence = TFT_TERM_CONVERGENCE,
+    no_convergence = TFT_TERM_NO_CONVERGENCE,
+    failure = TFT_TERM_FAILURE
+};
+
+enum class info : int {
+    iterations = TFT_INFO_ITERATIONS,
+    successful_steps = TFT_INFO_SUCCESSFUL_STEPS,
+    unsuccessful_steps = TFT_INFO_UNSUCCESSFUL_STEPS,
+    initial_cost = TFT_INFO_INITIAL_COST,
+    final_cost = TFT_INFO_FINAL_COST,
+    termination = TFT_INFO_TERMINATION,
+    cost_evaluations = TFT_INFO_COST_EVALUATIONS,
+    jacobian_evaluations = TFT_INFO_JACOBIAN_EVALUATIONS
+};
+
+enum class residual_kind : int {
+    linear = TFT_RESIDUALS_LINEAR,
+    refined = TFT_RESIDUALS_REFINED
+};
+
+/* Summary of the last tft_refine(). Costs are sums of squares, pixels^2. */
+struct RefineSummary {
+    int iterations = 0;
+    int successful_steps = 0;
+    int unsuccessful_steps = 0;
+    int cost_evaluations = 0;
+    int jacobian_evaluations = 0;
+    double initial_cost = 0.0;
+    double final_cost = 0.0;
+    termination reason = termination::convergence;
+};
+
+inline const char *to_string(termination t) noexcept
+{
+    switch (t) {
+    case termination::convergence: return "convergence";
+    case termination::no_convergence: return "no_convergence";
+    case termination::failure: return "failure";
+    }
+    return "unknown";
+}
+
+/* English description of a status code (tft_strerror). */
+inline const char *strerror(int code) noexcept { return tft_strerror(code); }
+
+/* ---- exceptions ----------------------------------------------------------- */
+
+class error : public std::runtime_error {
+public:
+    error(int code, const std::string &message, const char *function = "",
+          std::size_t line = 0)
+        : std::runtime_error(message), code_(code),
+          function_(function ? function : ""), line_(line)
+    {
+    }
+    error(const error &) = default;
+    error &operator=(const error &) = default;
+    /* The tft_status value. */
+    int code() const noexcept { return code_; }
+    status kind() const noexcept { return static_cast<status>(code_); }
+    /* The C function that failed ("tft_solve", ...), or "". */
+    const char *function() const noexcept { return function_; }
+    /* 1-based line of the text given to add_text(), else 0. */
+    std::size_t line() const noexcept { return line_; }
+
+private:
+    int code_;
+    const char *function_;
+    std::size_t line_;
+};
+
+#define TRIFOCAL_HPP_ERROR_(name, value)                                      \
+    class name : public error {                                               \
+    public:                                                                   \
+        explicit name(const std::string &message, const char *function = "", \
+                      std::size_t line = 0)                                   \
+            : error(value, message, function, line)                           \
+        {                                                                     \
+        }                                                                     \
+    };
+TRIFOCAL_HPP_ERROR_(invalid_argument_error, TFT_ERR_INVALID_ARGUMENT)
+TRIFOCAL_HPP_ERROR_(nonfinite_error, TFT_ERR_NONFINITE)
+TRIFOCAL_HPP_ERROR_(zero_length_error, TFT_ERR_ZERO_LENGTH)
+TRIFOCAL_HPP_ERROR_(too_few_error, TFT_ERR_TOO_FEW)
+TRIFOCAL_HPP_ERROR_(coincident_error, TFT_ERR_COINCIDENT)
+TRIFOCAL_HPP_ERROR_(collinear_error, TFT_ERR_COLLINEAR)
+TRIFOCAL_HPP_ERROR_(degenerate_error, TFT_ERR_DEGENERATE)
+TRIFOCAL_HPP_ERROR_(no_convergence_error, TFT_ERR_NO_CONVERGENCE)
+TRIFOCAL_HPP_ERROR_(out_of_memory_error, TFT_ERR_NOMEM)
+TRIFOCAL_HPP_ERROR_(lapack_error, TFT_ERR_LAPACK)
+TRIFOCAL_HPP_ERROR_(misuse_error, TFT_ERR_MISUSE)
+TRIFOCAL_HPP_ERROR_(not_solved_error, TFT_ERR_NOT_SOLVED)
+TRIFOCAL_HPP_ERROR_(parse_error, TFT_ERR_PARSE)
+#undef TRIFOCAL_HPP_ERROR_
+
+/*
+ * Throws the trifocal::error subclass of a non-zero status code (a code the
+ * header does not know gives a plain trifocal::error). An empty message is
+ * replaced by tft_strerror(code). function must have static storage (a
+ * string literal). code == TFT_OK throws std::logic_error.
+ */
+[[noreturn]] inline void throw_status(int code, std::string message = {},
+                                      const char *function = "",
+                                      std::size_t line = 0)
+{
+    if (message.empty())
+        message = tft_strerror(code);
+    switch (code) {
+    case TFT_OK:
+        throw std::logic_error("trifocal::throw_status: TFT_OK is not an error");
+    case TFT_ERR_INVALID_ARGUMENT:
+        throw invalid_argument_error(message, function, line);
+    case TFT_ERR_NONFINITE: throw nonfinite_error(message, function, line);
+    case TFT_ERR_ZERO_LENGTH: throw zero_length_error(message, function, line);
+    case TFT_ERR_TOO_FEW: throw too_few_error(message, function, line);
+    case TFT_ERR_COINCIDENT: throw coincident_error(message, function, line);
+    case TFT_ERR_COLLINEAR: throw collinear_error(message, function, line);
+    case TFT_ERR_DEGENERATE: throw degenerate_error(message, function, line);
+    case TFT_ERR_NO_CONVERGENCE:
+        throw no_convergence_error(message, function, line);
+    case TFT_ERR_NOMEM: throw out_of_memory_error(message, function, line);
+    case TFT_ERR_LAPACK: throw lapack_error(message, function, line);
+    case TFT_ERR_MISUSE: throw misuse_error(message, function, line);
+    case TFT_ERR_NOT_SOLVED: throw not_solved_error(message, function, line);
+    case TFT_ERR_PARSE: throw parse_error(message, function, line);
+    default: throw error(code, message, function, line);
+    }
+}
+
+namespace detail {
+
+/* The handle's message when it belongs to this failure (every message the
+ * library writes starts with tft_strerror(code); some failures, e.g. of the
+ * getters, leave an older message in place), else tft_strerror(code). */
+inline std::string message_for(int code, const tft_problem *p)
+{
+    const char *generic = tft_strerror(code);
+    if (p) {
+        const char *m = tft_errmsg(p);
+        std::size_t n = std::strlen(generic);
+        if (m && std::strncmp(m, generic, n) == 0)
+            return m;
+    }
+    return generic;
+}
+
+inline void check(int code, const char *function,
+                  const tft_problem *p = nullptr, std::size_t line = 0)
+{
+    if (code != TFT_OK)
+        throw_status(code, message_for(code, p), function, line);
+}
+
+[[noreturn]] inline void bad_size(const char *what, std::size_t expected,
+                                  std::size_t got, const char *unit)
+{
+    throw std::invalid_argument(std::string("trifocal: ") + what +
+                                ": expected " + std::to_string(expected) +
+                                " " + unit + ", got " + std::to_string(got));
+}
+
+/* Exactly n doubles. */
+inline const double *exact(span<const double> s, std::size_t n,
+                           const char *what)
+{
+    if (s.size() != n)
+        bad_size(what, n, s.size(), "doubles");
+    return s.data();
+}
+
+/* A whole number of rows of cols doubles; returns the row count. */
+inline std::size_t rows(span<const double> s, std::size_t cols,
+                        const char *what)
+{
+    if (s.size() % cols != 0)
+        throw std::invalid_argument(
+            std::string("trifocal: ") + what + ": " +
+            std::to_string(s.size()) + " doubles is not a multiple of " +
+            std::to_string(cols));
+    return s.size() / cols;
+}
+
+template <std::size_t N>
+inline std::vector<double> flatten(span<const std::array<double, N>> rows_)
+{
+    std::vector<double> flat;
+    flat.reserve(rows_.size() * N);
+    for (const auto &r : rows_)
+        flat.insert(flat.end(), r.begin(), r.end());
+    return flat;
+}
+
+template <std::size_t N>
+inline std::vector<std::array<double, N>>
+unflatten(const std::vector<double> &flat)
+{
+    std::vector<std::array<double, N>> out(flat.size() / N);
+    for (std::size_t i = 0; i < out.size(); i++)
+        for (std::size_t c = 0; c < N; c++)
+            out[i][c] = flat[N * i + c];
+    return out;
+}
+
+inline std::size_t index3(int i, int j, int k)
+{
+    if (i < 0 || i > 2 || j < 0 || j > 2 || k < 0 || k > 2)
+        throw std::out_of_range("trifocal: tensor index (" +
+                                std::to_string(i) + ", " + std::to_string(j) +
+                                ", " + std::to_string(k) +
+                                ") outside 0..2");
+    return static_cast<std::size_t>(9 * i + 3 * j + k);
+}
+
+inline Cameras split_cameras(const double P[36])
+{
+    Cameras out{};
+    for (std::size_t v = 0; v < 3; v++)
+        for (std::size_t c = 0; c < 12; c++)
+            out[v][c] = P[12 * v + c];
+    return out;
+}
+
+} // namespace detail
+
+/* T_i^{jk} of a tensor (0-based); std::out_of_range outside 0..2. */
+inline double tensor_at(const Tensor &T, int i, int j, int k)
+{
+    return T[detail::index3(i, j, k)];
+}
+
+/* Everything a solve produces (see solve() and Problem::result()). */
+struct Result {
+    Tensor tensor{};        /* geometrically valid, unit norm, pixel frame */
+    Tensor tensor_linear{}; /* raw least-squares solution of A t = 0 */
+    std::array<double, 27> singular_values{}; /* of A, descending */
+    Cameras cameras{};      /* P1 = [I | 0], P2, P3 */
+    Epipoles epipoles{};
+    FundamentalMatrices fundamental{};
+    std::vector<std::array<double, 3>> points{}; /* Euclidean, or direction */
+    std::vector<bool> points_finite{};           /* false: point at infinity */
+    std::vector<std::array<double, 6>> lines{};  /* two points per line */
+    struct {
+        Residuals linear{};                 /* after the linear pipeline */
+        std::optional<Residuals> refined{}; /* after refine() */
+    } residuals{};
+    std::optional<RefineSummary> refinement{}; /* set after refine() */
+    FeatureResiduals feature_residuals{};      /* of the final solution */
+
+    /* T_i^{jk} of tensor; std::out_of_range outside 0..2. */
+    double T(int i, int j, int k) const { return tensor_at(tensor, i, j, k); }
+};
+
+/* ---- the problem handle --------------------------------------------------- */
+
+class Problem {
+public:
+    /* A handle using malloc; out_of_memory_error on failure. */
+    Problem()
+    {
+        int rc = tft_problem_create(&h_);
+        detail::check(rc, "tft_problem_create");
+    }
+    /* A handle whose every allocation goes through fn(ud, ...) (see
+     * tft_alloc_fn; fn is called from C and must not throw). */
+    Problem(tft_alloc_fn fn, void *ud)
+    {
+        int rc = tft_problem_create_with(fn, ud, &h_);
+        detail::check(rc, "tft_problem_create_with");
+    }
+    /* Take ownership of a handle created by the C API (not NULL). */
+    static Problem adopt(tft_problem *handle)
+    {
+        if (!handle)
+            throw std::invalid_argument("trifocal::Problem::adopt: NULL handle");
+        return Problem(handle, adopt_tag{});
+    }
+
+    ~Problem() { tft_problem_destroy(h_); }
+    Problem(const Problem &) = delete;
+    Problem &operator=(const Problem &) = delete;
+    Problem(Problem &&other) noexcept : h_(std::exchange(other.h_, nullptr)) {}
+    Problem &operator=(Problem &&other) noexcept
+    {
+        if (this != &other) {
+            tft_problem_destroy(h_);
+            h_ = std::exchange(other.h_, nullptr);
+        }
+        return *this;
+    }
+
+    /* Destroy the handle now; later use throws std::logic_error. */
+    void close() noexcept
+    {
+        tft_problem_destroy(h_);
+        h_ = nullptr;
+    }
+    /* Give the handle up (the caller must tft_problem_destroy it). */
+    tft_problem *release() noexcept { return std::exchange(h_, nullptr); }
+    /* The C handle, or nullptr after a move / close() / release(). */
+    tft_problem *native_handle() const noexcept { return h_; }
+    bool valid() const noexcept { return h_ != nullptr; }
+    explicit operator bool() const noexcept { return h_ != nullptr; }
+
+    /* ---- input (all-or-nothing; adding input discards results) ---- */
+
+    /* Remove all correspondences and results; options are kept. */
+    Problem &clear()
+    {
+        check(tft_problem_clear(live()), "tft_problem_clear");
+        return *this;
+    }
+
+    /* {x1, y1, x2, y2, x3, y3} in pixels. */
+    Problem &add_point(span<const double> xy)
+    {
+        tft_problem *p = live();
+        const double *d = detail::exact(xy, 6, "add_point: xy");
+        check(tft_add_point(p, d), "tft_add_point");
+        return *this;
+    }
+    /* n x 6 row-major. An empty range adds nothing. */
+    Problem &add_points(span<const double> xy)
+    {
+        tft_problem *p = live();
+        std::size_t n = detail::rows(xy, 6, "add_points: xy");
+        if (n)
+            check(tft_add_points(p, xy.data(), n), "tft_add_points");
+        return *this;
+    }
+    Problem &add_points(span<const std::array<double, 6>> xy)
+    {
+        live();
+        return add_points(span<const double>(detail::flatten<6>(xy)));
+    }
+
+    /* {x1a, y1a, x1b, y1b, x2a, ..., x3b, y3b}: a segment in each view. */
+    Problem &add_line(span<const double> seg)
+    {
+        tft_problem *p = live();
+        const double *d = detail::exact(seg, 12, "add_line: seg");
+        check(tft_add_line(p, d), "tft_add_line");
+        return *this;
+    }
+    /* m x 12 row-major. An empty range adds nothing. */
+    Problem &add_lines(span<const double> seg)
+    {
+        tft_problem *p = live();
+        std::size_t m = detail::rows(seg, 12, "add_lines: seg");
+        if (m)
+            check(tft_add_lines(p, seg.data(), m), "tft_add_lines");
+        return *this;
+    }
+    Problem &add_lines(span<const std::array<double, 12>> seg)
+    {
+        live();
+        return add_lines(span<const double>(detail::flatten<12>(seg)));
+    }
+
+    /* A line given by >= 2 points on it in each view (Appendix C); each
+     * view is n_v x 2 row-major. */
+    Problem &add_line_points(span<const double> view1, span<const double> view2,
+                             span<const double> view3)
+    {
+        static const char *const names[3] = {"add_line_points: view1",
+                                             "add_line_points: view2",
+                                             "add_line_points: view3"};
+        tft_problem *p = live();
+        const span<const double> v[3] = {view1, view2, view3};
+        const double *pts[3];
+        std::size_t n[3];
+        for (int i = 0; i < 3; i++) {
+            n[i] = detail::rows(v[i], 2, names[i]);
+            if (n[i] < 2)
+                detail::bad_size(names[i], 4, v[i].size(),
+                                 "doubles or more (2 points)");
+            pts[i] = v[i].data();
+        }
+        check(tft_add_line_points(p, pts, n), "tft_add_line_points");
+        return *this;
+    }
+    Problem &add_line_points(span<const Vec2> view1, span<const Vec2> view2,
+                             span<const Vec2> view3)
+    {
+        live();
+        std::vector<double> a = detail::flatten<2>(view1),
+                            b = detail::flatten<2>(view2),
+                            c = detail::flatten<2>(view3);
+        return add_line_points(span<const double>(a), span<const double>(b),
+                               span<const double>(c));
+    }
+
+    /* Correspondence text ("p" + 6 numbers, "l" + 12, '#' comments).
+     * parse_error (and value errors) carry the 1-based line in line(). */
+    Problem &add_text(std::string_view text)
+    {
+        std::size_t line = 0;
+        tft_problem *p = live();
+        int rc = tft_add_text(p, text.empty() ? "" : text.data(), text.size(),
+                              &line);
+        detail::check(rc, "tft_add_text", p, line);
+        return *this;
+    }
+
+    [[nodiscard]] std::size_t point_count() const
+    {
+        std::size_t n = 0;
+        check(tft_point_count(live(), &n), "tft_point_count");
+        return n;
+    }
+    [[nodiscard]] std::size_t line_count() const
+    {
+        std::size_t m = 0;
+        check(tft_line_count(live(), &m), "tft_line_count");
+        return m;
+    }
+
+    /* ---- options ---- */
+
+    Problem &set_option(option key, double value)
+    {
+        check(tft_set_option(live(), static_cast<int>(key), value),
+              "tft_set_option");
+        return *this;
+    }
+    [[nodiscard]] double get_option(option key) const
+    {
+        double v = 0.0;
+        check(tft_get_option(live(), static_cast<int>(key), &v),
+              "tft_get_option");
+        return v;
+    }
+    Problem &set_equations_per_point(int n) /* 9 or 4 */
+    {
+        return set_option(option::equations_per_point, n);
+    }
+    Problem &set_camera_method(camera_method m)
+    {
+        return set_option(option::camera_method, static_cast<int>(m));
+    }
+    Problem &set_line_reweight(int iterations)
+    {
+        return set_option(option::line_reweight, iterations);
+    }
+    Problem &set_triangulation_iterations(int iterations)
+    {
+        return set_option(option::triangulation_iterations, iterations);
+    }
+    Problem &set_max_iterations(int iterations)
+    {
+        return set_option(option::max_iterations, iterations);
+    }
+    Problem &set_function_tolerance(double tol)
+    {
+        return set_option(option::function_tolerance, tol);
+    }
+    Problem &set_parameter_tolerance(double tol)
+    {
+        return set_option(option::parameter_tolerance, tol);
+    }
+    Problem &set_gradient_tolerance(double tol)
+    {
+        return set_option(option::gradient_tolerance, tol);
+    }
+    Problem &set_initial_damping(double damping)
+    {
+        return set_option(option::initial_damping, damping);
+    }
+    Problem &set_loss(loss kind)
+    {
+        return set_option(option::loss, static_cast<int>(kind));
+    }
+    Problem &set_loss_scale(double pixels)
+    {
+        return set_option(option::loss_scale, pixels);
+    }
+
+    /* ---- solving ---- */
+
+    /* The linear pipeline (tft_solve). */
+    Problem &solve()
+    {
+        check(tft_solve(live()), "tft_solve");
+        return *this;
+    }
+
+    /* Levenberg-Marquardt refinement (tft_refine) of the current solution.
+     * Reaching the iteration limit is not an error: see reason. */
+    RefineSummary refine()
+    {
+        check(tft_refine(live()), "tft_refine");
+        return refine_summary();
+    }
+
+    /* Start from given cameras (3 x 12 = 36 doubles) instead of solve(). */
+    Problem &set_cameras(span<const double> P)
+    {
+        tft_problem *p = live();
+        const double *d = detail::exact(P, 36, "set_cameras: P");
+        check(tft_set_cameras(p, d), "tft_set_cameras");
+        return *this;
+    }
+    Problem &set_cameras(const Cameras &P)
+    {
+        live();
+        double flat[36];
+        for (std::size_t v = 0; v < 3; v++)
+            for (std::size_t c = 0; c < 12; c++)
+                flat[12 * v + c] = P[v][c];
+        return set_cameras(span<const double>(flat, 36));
+    }
+    /* point_count() x 4 homogeneous points, frame of set_cameras(). */
+    Problem &set_points_h(span<const double> X)
+    {
+        tft_problem *p = live();
+        const double *d = detail::exact(X, 4 * point_count(), "set_points_h: X");
+        double dummy[4] = {0, 0, 0, 1};
+        check(tft_set_points_h(p, X.empty() ? dummy : d), "tft_set_points_h");
+        return *this;
+    }
+    Problem &set_points_h(span<const std::array<double, 4>> X)
+    {
+        live();
+        return set_points_h(span<const double>(detail::flatten<4>(X)));
+    }
+    /* line_count() x 8: two homogeneous points per line. */
+    Problem &set_lines_h(span<const double> L)
+    {
+        tft_problem *p = live();
+        const double *d = detail::exact(L, 8 * line_count(), "set_lines_h: L");
+        double dummy[8] = {0, 0, 0, 1, 0, 0, 0, 1};
+        check(tft_set_lines_h(p, L.empty() ? dummy : d), "tft_set_lines_h");
+        return *this;
+    }
+    Problem &set_lines_h(span<const std::array<double, 8>> L)
+    {
+        live();
+        return set_lines_h(span<const double>(detail::flatten<8>(L)));
+    }
+
+    /* ---- results (not_solved_error before a solution) ---- */
+
+    [[nodiscard]] Tensor tensor() const
+    {
+        Tensor T{};
+        getter(tft_get_tensor(live(), T.data()), "tft_get_tensor");
+        return T;
+    }
+    [[nodiscard]] Tensor tensor_linear() const
+    {
+        Tensor T{};
+        getter(tft_get_tensor_linear(live(), T.data()), "tft_get_tensor_linear");
+        return T;
+    }
+    [[nodiscard]] std::array<double, 27> singular_values() const
+    {
+        std::array<double, 27> sv{};
+        getter(tft_get_singular_values(live(), sv.data()),
+               "tft_get_singular_values");
+        return sv;
+    }
+    [[nodiscard]] Cameras cameras() const
+    {
+        double P[36];
+        getter(tft_get_cameras(live(), P), "tft_get_cameras");
+        return detail::split_cameras(P);
+    }
+    [[nodiscard]] Epipoles epipoles() const
+    {
+        Epipoles e;
+        getter(tft_get_epipoles(live(), e.e21.data(), e.e31.data()),
+               "tft_get_epipoles");
+        return e;
+    }
+    [[nodiscard]] FundamentalMatrices fundamental() const
+    {
+        FundamentalMatrices f;
+        getter(tft_get_fundamental(live(), f.F21.data(), f.F31.data()),
+               "tft_get_fundamental");
+        return f;
+    }
+
+    /* n x 3 Euclidean points (unit direction for points at infinity). */
+    [[nodiscard]] std::vector<std::array<double, 3>> points() const
+    {
+        return detail::unflatten<3>(flat(3 * point_count(), &Problem::points));
+    }
+    /* Into a caller-owned view of exactly 3 * point_count() doubles. */
+    void points(span<double> xyz) const
+    {
+        tft_problem *p = live();
+        out_size(xyz, 3 * point_count(), "points: xyz");
+        double dummy[3];
+        getter(tft_get_points(p, xyz.empty() ? dummy : xyz.data(), nullptr),
+               "tft_get_points");
+    }
+    /* Whether each point is finite. */
+    [[nodiscard]] std::vector<bool> points_finite() const
+    {
+        tft_problem *p = live();
+        std::size_t n = point_count();
+        std::vector<double> xyz(3 * n + 3);
+        std::vector<int> fin(n + 1);
+        getter(tft_get_points(p, xyz.data(), fin.data()), "tft_get_points");
+        return std::vector<bool>(fin.begin(), fin.begin() +
+                                                  static_cast<std::ptrdiff_t>(n));
+    }
+    /* n x 4 homogeneous points, unit norm, last coordinate >= 0. */
+    [[nodiscard]] std::vector<std::array<double, 4>> points_h() const
+    {
+        return detail::unflatten<4>(flat(4 * point_count(), &Problem::points_h));
+    }
+    void points_h(span<double> X) const
+    {
+        tft_problem *p = live();
+        out_size(X, 4 * point_count(), "points_h: X");
+        double dummy[4];
+        getter(tft_get_points_h(p, X.empty() ? dummy : X.data()),
+               "tft_get_points_h");
+    }
+    /* m x 6: two points (X1 Y1 Z1 X2 Y2 Z2) on each 3D line. */
+    [[nodiscard]] std::vector<std::array<double, 6>> lines() const
+    {
+        return detail::unflatten<6>(flat(6 * line_count(), &Problem::lines));
+    }
+    void lines(span<double> seg3d) const
+    {
+        tft_problem *p = live();
+        out_size(seg3d, 6 * line_count(), "lines: seg3d");
+        double dummy[6];
+        getter(tft_get_lines(p, seg3d.empty() ? dummy : seg3d.data()),
+               "tft_get_lines");
+    }
+    /* m x 8: the same two points, homogeneous. */
+    [[nodiscard]] std::vector<std::array<double, 8>> lines_h() const
+    {
+        return detail::unflatten<8>(flat(8 * line_count(), &Problem::lines_h));
+    }
+    void lines_h(span<double> seg3d_h) const
+    {
+        tft_problem *p = live();
+        out_size(seg3d_h, 8 * line_count(), "lines_h: seg3d_h");
+        double dummy[8];
+        getter(tft_get_lines_h(p, seg3d_h.empty() ? dummy : seg3d_h.data()),
+               "tft_get_lines_h");
+    }
+
+    /* RMS residuals (pixels); residual_kind::refined needs refine(). */
+    [[nodiscard]] Residuals residuals(residual_kind kind = residual_kind::linear) const
+    {
+        Residuals r;
+        getter(tft_get_residuals(live(), static_cast<int>(kind), &r.points_rms,
+                                 &r.lines_rms),
+               "tft_get_residuals");
+        return r;
+    }
+    /* Per-feature RMS residuals of the current solution. */
+    [[nodiscard]] FeatureResiduals feature_residuals() const
+    {
+        FeatureResiduals f;
+        f.points.resize(point_count());
+        f.lines.resize(line_count());
+        feature_residuals(f.points, f.lines);
+        return f;
+    }
+    /* Into caller-owned views of point_count() and line_count() doubles. */
+    void feature_residuals(span<double> points_rms, span<double> lines_rms) const
+    {
+        tft_problem *p = live();
+        out_size(points_rms, point_count(), "feature_residuals: points_rms");
+        out_size(lines_rms, line_count(), "feature_residuals: lines_rms");
+        double dp = 0.0, dl = 0.0;
+        getter(tft_get_feature_residuals(
+                   p, points_rms.empty() ? &dp : points_rms.data(),
+                   lines_rms.empty() ? &dl : lines_rms.data()),
+               "tft_get_feature_residuals");
+    }
+
+    /* Whether the current solution is a refined one. */
+    [[nodiscard]] bool refined() const
+    {
+        double v = 0.0;
+        int rc = tft_get_refine_info(live(), TFT_INFO_ITERATIONS, &v);
+        if (rc == TFT_ERR_NOT_SOLVED)
+            return false;
+        getter(rc, "tft_get_refine_info");
+        return true;
+    }
+    /* One figure of the last refinement (not_solved_error before one). */
+    [[nodiscard]] double refine_info(info key) const
+    {
+        double v = 0.0;
+        getter(tft_get_refine_info(live(), static_cast<int>(key), &v),
+               "tft_get_refine_info");
+        return v;
+    }
+    [[nodiscard]] RefineSummary refine_summary() const
+    {
+        RefineSummary s;
+        s.iterations = static_cast<int>(refine_info(info::iterations));
+        s.successful_steps = static_cast<int>(refine_info(info::successful_steps));
+        s.unsuccessful_steps =
+            static_cast<int>(refine_info(info::unsuccessful_steps));
+        s.cost_evaluations = static_cast<int>(refine_info(info::cost_evaluations));
+        s.jacobian_evaluations =
+            static_cast<int>(refine_info(info::jacobian_evaluations));
+        s.initial_cost = refine_info(info::initial_cost);
+        s.final_cost = refine_info(info::final_cost);
+        s.reason = static_cast<termination>(
+            static_cast<int>(refine_info(info::termination)));
+        return s;
+    }
+
+    /* Every result of the current solution in one struct. */
+    [[nodiscard]] Result result() const
+    {
+        Result r;
+        r.tensor = tensor();
+        r.tensor_linear = tensor_linear();
+        r.singular_values = singular_values();
+        r.cameras = cameras();
+        r.epipoles = epipoles();
+        r.fundamental = fundamental();
+        r.points = points();
+        r.points_finite = points_finite();
+        r.lines = lines();
+        r.residuals.linear = residuals(residual_kind::linear);
+        if (refined()) {
+            r.residuals.refined = residuals(residual_kind::refined);
+            r.refinement = refine_summary();
+        }
+        r.feature_residuals = feature_residuals();
+        return r;
+    }
+
+private:
+    struct adopt_tag {};
+    Problem(tft_problem *handle, adopt_tag) noexcept : h_(handle) {}
+
+    tft_problem *live() const
+    {
+        if (!h_)
+            throw std::logic_error(
+                "trifocal::Problem: use of a moved-from or closed Problem");
+        return h_;
+    }
+    /* Input, option and solve functions write the handle's message. */
+    void check(int rc, const char *function) const
+    {
+        detail::check(rc, function, h_);
+    }
+    /* The getters leave the message alone: use tft_strerror(rc). */
+    static void getter(int rc, const char *function)
+    {
+        detail::check(rc, function, nullptr);
+    }
+    static void out_size(span<double> s, std::size_t n, const char *what)
+    {
+        if (s.size() != n)
+            detail::bad_size(what, n, s.size(), "doubles");
+    }
+    std::vector<double> flat(std::size_t count,
+                             void (Problem::*get)(span<double>) const) const
+    {
+        std::vector<double> v(count);
+        (this->*get)(v);
+        return v;
+    }
+
+    tft_problem *h_ = nullptr;
+};
+
+/* ---- one-call solve -------------------------------------------------------- */
+
+/* solve() (and refine() unless refine == false) on p, then p.result(). */
+inline Result solve(Problem &p, bool refine = true)
+{
+    p.solve();
+    if (refine)
+        p.refine();
+    return p.result();
+}
+
+/* Correspondence text (DESIGN.md format), default options. */
+inline Result solve(std::string_view text, bool refine = true)
+{
+    Problem p;
+    p.add_text(text);
+    return solve(p, refine);
+}
+
+/* n x 6 points and m x 12 line segments, default options. */
+inline Result solve(span<const double> points_xy, span<const double> lines_seg,
+                    bool refine = true)
+{
+    Problem p;
+    p.add_points(points_xy);
+    p.add_lines(lines_seg);
+    return solve(p, refine);
+}
+
+/* ---- free functions on raw arrays ---------------------------------------- */
+
+/* Tensor of three 3x4 cameras (eq. 3 generalised), unit norm. */
+inline Tensor tensor_from_cameras(span<const double> P1, span<const double> P2,
+                                  span<const double> P3)
+{
+    Tensor T{};
+    const double *a = detail::exact(P1, 12, "tensor_from_cameras: P1");
+    const double *b = detail::exact(P2, 12, "tensor_from_cameras: P2");
+    const double *c = detail::exact(P3, 12, "tensor_from_cameras: P3");
+    detail::check(tft_tensor_from_cameras(a, b, c, T.data()),
+                  "tft_tensor_from_cameras");
+    return T;
+}
+inline Tensor tensor_from_cameras(const Cameras &P)
+{
+    return tensor_from_cameras(P[0], P[1], P[2]);
+}
+
+/* Point transfer to view 3 (eq. 7). */
+inline Vec2 transfer_point(span<const double> T, span<const double> x1,
+                           span<const double> x2)
+{
+    Vec2 x3{};
+    const double *t = detail::exact(T, 27, "transfer_point: T");
+    const double *a = detail::exact(x1, 2, "transfer_point: x1");
+    const double *b = detail::exact(x2, 2, "transfer_point: x2");
+    detail::check(tft_transfer_point(t, a, b, x3.data()), "tft_transfer_point");
+    return x3;
+}
+
+/* Line transfer to view 1 (eq. 4), unit norm. */
+inline Vec3 transfer_line(span<const double> T, span<const double> l2,
+                          span<const double> l3)
+{
+    Vec3 l1{};
+    const double *t = detail::exact(T, 27, "transfer_line: T");
+    const double *a = detail::exact(l2, 3, "transfer_line: l2");
+    const double *b = detail::exact(l3, 3, "transfer_line: l3");
+    detail::check(tft_transfer_line(t, a, b, l1.data()), "tft_transfer_line");
+    return l1;
+}
+
+/* The tensor in new image coordinates x'_v = H_v x_v (eq. 12). */
+inline Tensor tensor_transform(span<const double> T, span<const double> H1,
+                               span<const double> H2, span<const double> H3)
+{
+    Tensor out{};
+    const double *t = detail::exact(T, 27, "tensor_transform: T");
+    const double *a = detail::exact(H1, 9, "tensor_transform: H1");
+    const double *b = detail::exact(H2, 9, "tensor_transform: H2");
+    const double *c = detail::exact(H3, 9, "tensor_transform: H3");
+    detail::check(tft_tensor_transform(t, a, b, c, out.data()),
+                  "tft_tensor_transform");
+    return out;
+}
+
+/* Epipoles e21, e31 of a tensor (Proposition 2). */
+inline Epipoles epipoles_from_tensor(span<const double> T)
+{
+    Epipoles e;
+    const double *t = detail::exact(T, 27, "epipoles_from_tensor: T");
+    detail::check(tft_epipoles_from_tensor(t, e.e21.data(), e.e31.data()),
+                  "tft_epipoles_from_tensor");
+    return e;
+}
+
+/* Fundamental matrices F21, F31 of a tensor (eq. 15), unit norm. */
+inline FundamentalMatrices fundamental_from_tensor(span<const double> T)
+{
+    FundamentalMatrices f;
+    const double *t = detail::exact(T, 27, "fundamental_from_tensor: T");
+    detail::check(tft_fundamental_from_tensor(t, f.F21.data(), f.F31.data()),
+                  "tft_fundamental_from_tensor");
+    return f;
+}
+
+} // namespace trifocal
+
+#endif /* TRIFOCAL_HPP */

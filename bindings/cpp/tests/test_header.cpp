@@ -1,0 +1,42 @@
+/* test_header.cpp - the header is self-contained (included first, and
+ * twice), and with -Wall -Wextra -Werror -pedantic (and more, see
+ * CMakeLists.txt) it compiles cleanly under every standard it is built
+ * with (C++17 and C++20 targets). A minimal use, end to end. */
+#include <trifocal.hpp>
+#include <trifocal.hpp>
+
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+static_assert(std::is_same_v<trifocal::Tensor, std::array<double, 27>>, "");
+static_assert(std::is_same_v<trifocal::Cameras, std::array<std::array<double, 12>, 3>>, "");
+static_assert(static_cast<int>(trifocal::status::parse) == TFT_ERR_PARSE, "");
+static_assert(static_cast<int>(trifocal::option::loss_scale) == TFT_OPT_LOSS_SCALE, "");
+static_assert(static_cast<int>(trifocal::info::jacobian_evaluations) ==
+                  TFT_INFO_JACOBIAN_EVALUATIONS, "");
+
+int main(int argc, char **argv)
+{
+    const char *scene = argc > 1 ? argv[1] : TRIFOCAL_CPP_DEMO_SCENE;
+    std::FILE *f = std::fopen(scene, "rb");
+    if (!f) {
+        std::fprintf(stderr, "cannot read %s\n", scene);
+        return 1;
+    }
+    std::string text;
+    char buf[4096];
+    std::size_t got;
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0)
+        text.append(buf, got);
+    std::fclose(f);
+    try {
+        trifocal::Result r = trifocal::solve(text);
+        std::printf("C++ %ld: points %.4f px -> %.4f px\n", __cplusplus, r.residuals.linear.points_rms,
+                    r.residuals.refined ? r.residuals.refined->points_rms : -1.0);
+        return r.residuals.refined ? 0 : 1;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    }
+}
