@@ -1,0 +1,10 @@
+package trifocal
+
+// Test hooks (cgo is not allowed in _test files, so these live in the
+// package and are exported to the tests here).
+
+// LiveHandles is the number of C handles created and not yet destroyed.
+func LiveHandles() int64 { return liveHandles.Load() }
+
+// HeaderConstantMismatches lists Go constants that differ from trifocal.h.
+func HeaderConstantMismatches() []string { return headerConstantMismatches() }

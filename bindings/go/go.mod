@@ -1,0 +1,3 @@
+module github.com/libtrifocal/trifocal-go
+
+go 1.21

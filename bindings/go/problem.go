@@ -1,0 +1,715 @@
+package trifocal
+
+/*
+#include <stddef.h>
+#include <trifocal.h>
+
+// tft_add_line_points takes an array of three pointers; building it on the
+// C side keeps Go pointers out of memory that C reads (cgo pointer rules).
+static int tftgo_add_line_points(tft_problem *p, const double *a, size_t na,
+                                 const double *b, size_t nb,
+                                 const double *c, size_t nc)
+{
+    const double *pts[3];
+    size_t n[3];
+    pts[0] = a; pts[1] = b; pts[2] = c;
+    n[0] = na; n[1] = nb; n[2] = nc;
+    return tft_add_line_points(p, pts, n);
+}
+*/
+import "C"
+
+import (
+	"fmt"
+	"runtime"
+	"strings"
+	"sync"
+	"sync/atomic"
+	"unsafe"
+)
+
+// liveHandles counts the C handles created and not yet destroyed (tests).
+var liveHandles atomic.Int64
+
+func destroyHandle(h *C.tft_problem) {
+	C.tft_problem_destroy(h)
+	liveHandles.Add(-1)
+}
+
+// Problem owns a libtrifocal handle (tft_problem *): add correspondences
+// (points, line segments or text), optionally set options, Solve, optionally
+// Refine, then read the results.
+//
+// Close frees the handle; it is idempotent, and every method called after it
+// returns an error matching ErrClosed (the freed handle is never passed to
+// the library). A Problem that becomes unreachable without Close is freed by
+// the garbage collector (runtime.AddCleanup, or a finalizer before Go 1.24),
+// but Close releases the C memory at once and is the normal way.
+//
+// A Problem is safe for use by several goroutines: its calls are serialised
+// by a mutex. Separate Problems are independent and run in parallel (the
+// library has no global mutable state). The zero Problem is closed: use
+// NewProblem.
+type Problem struct {
+	mu    sync.Mutex
+	h     *C.tft_problem // nil once closed
+	guard guard
+}
+
+// NewProblem creates an empty problem with the default options.
+func NewProblem() (*Problem, error) {
+	var h *C.tft_problem
+	if err := statusError(C.tft_problem_create(&h), "NewProblem"); err != nil {
+		return nil, err
+	}
+	if h == nil {
+		return nil, &Error{Code: StatusNoMem, Message: StatusNoMem.Text(), Op: "NewProblem"}
+	}
+	liveHandles.Add(1)
+	p := &Problem{h: h}
+	p.arm()
+	return p, nil
+}
+
+// Close frees the handle. It is idempotent and always returns nil (the
+// signature satisfies io.Closer).
+func (p *Problem) Close() error {
+	if p == nil {
+		return nil
+	}
+	p.mu.Lock()
+	defer p.mu.Unlock()
+	if p.h != nil {
+		p.disarm()
+		destroyHandle(p.h)
+		p.h = nil
+	}
+	return nil
+}
+
+// Closed reports whether Close has been called.
+func (p *Problem) Closed() bool {
+	if p == nil {
+		return true
+	}
+	p.mu.Lock()
+	defer p.mu.Unlock()
+	return p.h == nil
+}
+
+// do runs f with the live handle under the lock, or returns ErrClosed.
+func (p *Problem) do(op string, f func(h *C.tft_problem) error) error {
+	if p == nil {
+		return &Error{Code: StatusMisuse, Message: "nil *Problem", Op: op}
+	}
+	p.mu.Lock()
+	defer p.mu.Unlock()
+	if p.h == nil {
+		return closedError(op)
+	}
+	err := f(p.h)
+	runtime.KeepAlive(p) // the handle must outlive the C call
+	return err
+}
+
+// fail is the error for status rc of a call that sets the handle's message.
+// The library's messages begin with tft_strerror(rc); one that does not (left
+// over from an earlier failure) is replaced by the generic text.
+func fail(h *C.tft_problem, rc C.int, op string) error {
+	if rc == C.TFT_OK {
+		return nil
+	}
+	s := Status(rc)
+	generic := s.Text()
+	msg := C.GoString(C.tft_errmsg(h))
+	if !strings.HasPrefix(msg, generic) {
+		msg = generic
+	}
+	return &Error{Code: s, Message: msg, Op: op}
+}
+
+// cd converts a pointer to the first of contiguous float64s; Go memory with
+// no pointers inside may be passed to C for the duration of a call.
+func cd(p *float64) *C.double { return (*C.double)(unsafe.Pointer(p)) }
+
+func counts(h *C.tft_problem) (n, m int) {
+	var a, b C.size_t
+	C.tft_point_count(h, &a)
+	C.tft_line_count(h, &b)
+	return int(a), int(b)
+}
+
+func atLeast1(n int) int {
+	if n < 1 {
+		return 1
+	}
+	return n
+}
+
+// Clear removes all correspondences and results; options are kept.
+func (p *Problem) Clear() error {
+	return p.do("Clear", func(h *C.tft_problem) error {
+		return fail(h, C.tft_problem_clear(h), "Clear")
+	})
+}
+
+// PointCount is the number of point correspondences held.
+func (p *Problem) PointCount() (int, error) {
+	var n int
+	err := p.do("PointCount", func(h *C.tft_problem) error { n, _ = counts(h); return nil })
+	return n, err
+}
+
+// LineCount is the number of line correspondences held.
+func (p *Problem) LineCount() (int, error) {
+	var m int
+	err := p.do("LineCount", func(h *C.tft_problem) error { _, m = counts(h); return nil })
+	return m, err
+}
+
+// ---- input ----------------------------------------------------------------
+// Every input call is all or nothing: on an error nothing is added. Adding
+// input discards earlier results.
+
+// AddPoint adds one point correspondence {x1, y1, x2, y2, x3, y3} (pixels).
+func (p *Problem) AddPoint(xy [6]float64) error {
+	return p.do("AddPoint", func(h *C.tft_problem) error {
+		return fail(h, C.tft_add_point(h, cd(&xy[0])), "AddPoint")
+	})
+}
+
+// AddPoints adds point correspondences, one {x1, y1, x2, y2, x3, y3} per
+// row. An empty slice gives ErrInvalidArgument, NaN/Inf ErrNonFinite.
+func (p *Problem) AddPoints(xy [][6]float64) error {
+	return p.do("AddPoints", func(h *C.tft_problem) error {
+		var ptr *C.double
+		if len(xy) > 0 {
+			ptr = cd(&xy[0][0])
+		}
+		return fail(h, C.tft_add_points(h, ptr, C.size_t(len(xy))), "AddPoints")
+	})
+}
+
+// AddPointsFlat adds point correspondences from a flat row-major slice of
+// 6*n numbers; another length gives ErrInvalidArgument.
+func (p *Problem) AddPointsFlat(xy []float64) error {
+	return p.do("AddPointsFlat", func(h *C.tft_problem) error {
+		if len(xy)%6 != 0 {
+			return invalid("AddPointsFlat", "flat point array of length %d is not n x 6", len(xy))
+		}
+		var ptr *C.double
+		if len(xy) > 0 {
+			ptr = cd(&xy[0])
+		}
+		return fail(h, C.tft_add_points(h, ptr, C.size_t(len(xy)/6)), "AddPointsFlat")
+	})
+}
+
+// AddPointRows adds point correspondences from rows of any slice type; every
+// row must hold exactly 6 numbers (else ErrInvalidArgument naming the row,
+// and nothing is added).
+func (p *Problem) AddPointRows(rows [][]float64) error {
+	xy := make([][6]float64, len(rows))
+	for i, r := range rows {
+		if len(r) != 6 {
+			return p.do("AddPointRows", func(*C.tft_problem) error {
+				return invalid("AddPointRows", "row %d has %d numbers, not 6", i, len(r))
+			})
+		}
+		xy[i] = [6]float64(r)
+	}
+	return p.AddPoints(xy)
+}
+
+// AddLine adds one line correspondence: a segment {xa, ya, xb, yb} in each
+// of the views 1, 2, 3 (12 numbers). The endpoints need not correspond
+// between views; a zero-length segment gives ErrZeroLength.
+func (p *Problem) AddLine(seg [12]float64) error {
+	return p.do("AddLine", func(h *C.tft_problem) error {
+		return fail(h, C.tft_add_line(h, cd(&seg[0])), "AddLine")
+	})
+}
+
+// AddLines adds line correspondences, 12 numbers per row.
+func (p *Problem) AddLines(seg [][12]float64) error {
+	return p.do("AddLines", func(h *C.tft_problem) error {
+		var ptr *C.double
+		if len(seg) > 0 {
+			ptr = cd(&seg[0][0])
+		}
+		return fail(h, C.tft_add_lines(h, ptr, C.size_t(len(seg))), "AddLines")
+	})
+}
+
+// AddLinesFlat adds line correspondences from a flat row-major slice of
+// 12*m numbers; another length gives ErrInvalidArgument.
+func (p *Problem) AddLinesFlat(seg []float64) error {
+	return p.do("AddLinesFlat", func(h *C.tft_problem) error {
+		if len(seg)%12 != 0 {
+			return invalid("AddLinesFlat", "flat segment array of length %d is not m x 12", len(seg))
+		}
+		var ptr *C.double
+		if len(seg) > 0 {
+			ptr = cd(&seg[0])
+		}
+		return fail(h, C.tft_add_lines(h, ptr, C.size_t(len(seg)/12)), "AddLinesFlat")
+	})
+}
+
+// AddLineRows adds line correspondences from rows of 12 numbers each (else
+// ErrInvalidArgument naming the row, and nothing is added).
+func (p *Problem) AddLineRows(rows [][]float64) error {
+	seg := make([][12]float64, len(rows))
+	for i, r := range rows {
+		if len(r) != 12 {
+			return p.do("AddLineRows", func(*C.tft_problem) error {
+				return invalid("AddLineRows", "row %d has %d numbers, not 12", i, len(r))
+			})
+		}
+		seg[i] = [12]float64(r)
+	}
+	return p.AddLines(seg)
+}
+
+// AddLinePoints adds one line correspondence given by many points on it in
+// each view (Appendix C): views[v] holds at least 2 points (x, y) of view
+// v+1, not all equal.
+func (p *Problem) AddLinePoints(views [3][][2]float64) error {
+	return p.do("AddLinePoints", func(h *C.tft_problem) error {
+		var ptr [3]*C.double
+		for v := range views {
+			if len(views[v]) > 0 {
+				ptr[v] = cd(&views[v][0][0])
+			}
+		}
+		rc := C.tftgo_add_line_points(h,
+			ptr[0], C.size_t(len(views[0])),
+			ptr[1], C.size_t(len(views[1])),
+			ptr[2], C.size_t(len(views[2])))
+		return fail(h, rc, "AddLinePoints")
+	})
+}
+
+// AddText parses correspondence text ("p x1 y1 x2 y2 x3 y3", "l" + 12
+// numbers, '#' comments) and adds all of it, or nothing on an error. The
+// error's Line field (and its message) gives the 1-based line at fault.
+func (p *Problem) AddText(text string) error {
+	return p.addText("AddText", unsafe.StringData(text), len(text))
+}
+
+// AddTextBytes is AddText for a byte slice (need not be UTF-8).
+func (p *Problem) AddTextBytes(text []byte) error {
+	var ptr *byte
+	if len(text) > 0 {
+		ptr = &text[0]
+	}
+	return p.addText("AddTextBytes", ptr, len(text))
+}
+
+func (p *Problem) addText(op string, ptr *byte, n int) error {
+	return p.do(op, func(h *C.tft_problem) error {
+		if n == 0 {
+			return nil // nothing to add; the C call would change nothing either
+		}
+		var line C.size_t
+		rc := C.tft_add_text(h, (*C.char)(unsafe.Pointer(ptr)), C.size_t(n), &line)
+		if rc == C.TFT_OK {
+			return nil
+		}
+		e := fail(h, rc, op).(*Error)
+		if line > 0 {
+			e.Line = int(line)
+			e.Message += fmt.Sprintf(" (line %d)", e.Line)
+		}
+		return e
+	})
+}
+
+// ---- options ----------------------------------------------------------------
+
+// SetOption sets an option (see Option). A value out of range or an unknown
+// key gives ErrInvalidArgument, NaN/Inf ErrNonFinite; the option then keeps
+// its value.
+func (p *Problem) SetOption(key Option, value float64) error {
+	return p.do("SetOption", func(h *C.tft_problem) error {
+		rc := C.tft_set_option(h, C.int(key), C.double(value))
+		if rc == C.TFT_OK {
+			return nil
+		}
+		e := fail(h, rc, "SetOption").(*Error)
+		e.Message += fmt.Sprintf(" (%v = %v)", key, value)
+		return e
+	})
+}
+
+// GetOption reads an option's current value.
+func (p *Problem) GetOption(key Option) (float64, error) {
+	var v C.double
+	err := p.do("GetOption", func(h *C.tft_problem) error {
+		if rc := C.tft_get_option(h, C.int(key), &v); rc != C.TFT_OK {
+			e := statusError(rc, "GetOption").(*Error)
+			e.Message += fmt.Sprintf(" (%v)", key)
+			return e
+		}
+		return nil
+	})
+	return float64(v), err
+}
+
+// ---- solving ------------------------------------------------------------------
+
+// Solve runs the linear pipeline: normalisation, equations, SVD, epipoles,
+// fundamental matrices, cameras, triangulation, residuals. On failure
+// (ErrTooFew, ErrCoincident, ErrCollinear, ErrDegenerate, ...) earlier
+// results are gone and the input is kept.
+func (p *Problem) Solve() error {
+	return p.do("Solve", func(h *C.tft_problem) error {
+		return fail(h, C.tft_solve(h), "Solve")
+	})
+}
+
+// Refine runs the Levenberg-Marquardt refinement of P2, P3 and the structure,
+// starting from the last Solve or SetCameras, and returns its report.
+// Afterwards every getter returns the refined solution; the linear residuals
+// stay readable. Reaching the iteration limit is not an error (see
+// RefineInfo.Termination).
+func (p *Problem) Refine() (RefineInfo, error) {
+	var info RefineInfo
+	err := p.do("Refine", func(h *C.tft_problem) error {
+		if err := fail(h, C.tft_refine(h), "Refine"); err != nil {
+			return err
+		}
+		var err error
+		info, err = refineInfo(h)
+		return err
+	})
+	return info, err
+}
+
+// RefineInfo is the report of the last refinement (ErrNotSolved before one).
+func (p *Problem) RefineInfo() (RefineInfo, error) {
+	var info RefineInfo
+	err := p.do("RefineInfo", func(h *C.tft_problem) error {
+		var err error
+		info, err = refineInfo(h)
+		return err
+	})
+	return info, err
+}
+
+func refineInfo(h *C.tft_problem) (RefineInfo, error) {
+	var v [8]C.double
+	for k := range v {
+		if rc := C.tft_get_refine_info(h, C.int(k+1), &v[k]); rc != C.TFT_OK {
+			return RefineInfo{}, statusError(rc, "RefineInfo")
+		}
+	}
+	return RefineInfo{
+		Iterations:          int(v[C.TFT_INFO_ITERATIONS-1]),
+		SuccessfulSteps:     int(v[C.TFT_INFO_SUCCESSFUL_STEPS-1]),
+		UnsuccessfulSteps:   int(v[C.TFT_INFO_UNSUCCESSFUL_STEPS-1]),
+		InitialCost:         float64(v[C.TFT_INFO_INITIAL_COST-1]),
+		FinalCost:           float64(v[C.TFT_INFO_FINAL_COST-1]),
+		Termination:         Termination(v[C.TFT_INFO_TERMINATION-1]),
+		CostEvaluations:     int(v[C.TFT_INFO_COST_EVALUATIONS-1]),
+		JacobianEvaluations: int(v[C.TFT_INFO_JACOBIAN_EVALUATIONS-1]),
+	}, nil
+}
+
+// SetCameras starts from caller-supplied cameras (P1, P2, P3, 3x4 row-major
+// each) instead of Solve; P1 needs an invertible left 3x3 block. The cameras
+// are re-expressed so that P1 = [I | 0] and the structure is triangulated.
+func (p *Problem) SetCameras(cams [3][12]float64) error {
+	return p.do("SetCameras", func(h *C.tft_problem) error {
+		return fail(h, C.tft_set_cameras(h, cd(&cams[0][0])), "SetCameras")
+	})
+}
+
+// SetCamerasFlat is SetCameras from 36 numbers; another length gives
+// ErrInvalidArgument.
+func (p *Problem) SetCamerasFlat(cams []float64) error {
+	if len(cams) != 36 {
+		return p.do("SetCamerasFlat", func(*C.tft_problem) error {
+			return invalid("SetCamerasFlat", "camera array of length %d is not 3 x 12", len(cams))
+		})
+	}
+	var c [3][12]float64
+	for v := 0; v < 3; v++ {
+		copy(c[v][:], cams[12*v:12*v+12])
+	}
+	return p.SetCameras(c)
+}
+
+// SetPointsH replaces the 3D points by homogeneous ones, one per point
+// correspondence, in the frame of the cameras given to SetCameras. A length
+// other than PointCount gives ErrInvalidArgument; before a solution,
+// ErrNotSolved.
+func (p *Problem) SetPointsH(X [][4]float64) error {
+	return p.do("SetPointsH", func(h *C.tft_problem) error {
+		n, _ := counts(h)
+		if len(X) != n {
+			return invalid("SetPointsH", "%d homogeneous points given for %d point correspondences", len(X), n)
+		}
+		var dummy [4]float64
+		ptr := cd(&dummy[0])
+		if n > 0 {
+			ptr = cd(&X[0][0])
+		}
+		return fail(h, C.tft_set_points_h(h, ptr), "SetPointsH")
+	})
+}
+
+// SetLinesH replaces the 3D lines by two homogeneous points each (8 numbers
+// per line correspondence). A length other than LineCount gives
+// ErrInvalidArgument.
+func (p *Problem) SetLinesH(L [][8]float64) error {
+	return p.do("SetLinesH", func(h *C.tft_problem) error {
+		_, m := counts(h)
+		if len(L) != m {
+			return invalid("SetLinesH", "%d homogeneous lines given for %d line correspondences", len(L), m)
+		}
+		var dummy [8]float64
+		ptr := cd(&dummy[0])
+		if m > 0 {
+			ptr = cd(&L[0][0])
+		}
+		return fail(h, C.tft_set_lines_h(h, ptr), "SetLinesH")
+	})
+}
+
+// ---- results (ErrNotSolved before a successful Solve or SetCameras) -----------
+
+// Tensor is the geometrically valid tensor, T[9*i+3*j+k] = T_i^{jk}, pixel
+// frame, unit norm, largest entry positive (the refined one after Refine).
+func (p *Problem) Tensor() ([27]float64, error) {
+	var t [27]float64
+	err := p.do("Tensor", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_tensor(h, cd(&t[0])), "Tensor")
+	})
+	return t, err
+}
+
+// TensorLinear is the raw least-squares solution of A t = 0 in pixel
+// coordinates (eq. 12).
+func (p *Problem) TensorLinear() ([27]float64, error) {
+	var t [27]float64
+	err := p.do("TensorLinear", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_tensor_linear(h, cd(&t[0])), "TensorLinear")
+	})
+	return t, err
+}
+
+// SingularValues are the 27 singular values of the normalised equation
+// matrix, descending.
+func (p *Problem) SingularValues() ([27]float64, error) {
+	var t [27]float64
+	err := p.do("SingularValues", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_singular_values(h, cd(&t[0])), "SingularValues")
+	})
+	return t, err
+}
+
+// Cameras are P1 = [I | 0], P2, P3 (3x4 row-major each, pixel frame).
+func (p *Problem) Cameras() ([3][12]float64, error) {
+	var c [3][12]float64
+	err := p.do("Cameras", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_cameras(h, cd(&c[0][0])), "Cameras")
+	})
+	return c, err
+}
+
+// Epipoles are e21 and e31 (images of camera 1's centre in views 2 and 3).
+func (p *Problem) Epipoles() (e21, e31 [3]float64, err error) {
+	err = p.do("Epipoles", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_epipoles(h, cd(&e21[0]), cd(&e31[0])), "Epipoles")
+	})
+	return e21, e31, err
+}
+
+// Fundamental matrices F21, F31 (row-major 3x3), x2^T F21 x1 = 0.
+func (p *Problem) Fundamental() (f21, f31 [9]float64, err error) {
+	err = p.do("Fundamental", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_fundamental(h, cd(&f21[0]), cd(&f31[0])), "Fundamental")
+	})
+	return f21, f31, err
+}
+
+func points(h *C.tft_problem) ([][3]float64, []bool, error) {
+	n, _ := counts(h)
+	xyz := make([][3]float64, atLeast1(n))
+	fin := make([]C.int, atLeast1(n))
+	if err := statusError(C.tft_get_points(h, cd(&xyz[0][0]), &fin[0]), "Points"); err != nil {
+		return nil, nil, err
+	}
+	finite := make([]bool, n)
+	for i := range finite {
+		finite[i] = fin[i] != 0
+	}
+	return xyz[:n], finite, nil
+}
+
+// Points are the 3D points, Euclidean (X, Y, Z); a point at infinity holds
+// its unit direction (see PointsFinite).
+func (p *Problem) Points() ([][3]float64, error) {
+	var xyz [][3]float64
+	err := p.do("Points", func(h *C.tft_problem) (err error) {
+		xyz, _, err = points(h)
+		return err
+	})
+	return xyz, err
+}
+
+// PointsFinite tells for each 3D point whether it is finite.
+func (p *Problem) PointsFinite() ([]bool, error) {
+	var fin []bool
+	err := p.do("PointsFinite", func(h *C.tft_problem) (err error) {
+		_, fin, err = points(h)
+		return err
+	})
+	return fin, err
+}
+
+// PointsH are the 3D points, homogeneous, unit norm, last coordinate >= 0.
+func (p *Problem) PointsH() ([][4]float64, error) {
+	var x [][4]float64
+	err := p.do("PointsH", func(h *C.tft_problem) error {
+		n, _ := counts(h)
+		x = make([][4]float64, atLeast1(n))
+		if err := statusError(C.tft_get_points_h(h, cd(&x[0][0])), "PointsH"); err != nil {
+			x = nil
+			return err
+		}
+		x = x[:n]
+		return nil
+	})
+	return x, err
+}
+
+func lines(h *C.tft_problem) ([][6]float64, error) {
+	_, m := counts(h)
+	l := make([][6]float64, atLeast1(m))
+	if err := statusError(C.tft_get_lines(h, cd(&l[0][0])), "Lines"); err != nil {
+		return nil, err
+	}
+	return l[:m], nil
+}
+
+// Lines are the 3D lines, two points (X1 Y1 Z1 X2 Y2 Z2) each: the points
+// of the line that project nearest the segment's endpoints in view 1.
+func (p *Problem) Lines() ([][6]float64, error) {
+	var l [][6]float64
+	err := p.do("Lines", func(h *C.tft_problem) (err error) {
+		l, err = lines(h)
+		return err
+	})
+	return l, err
+}
+
+// LinesH are the same two points of each 3D line, homogeneous, unit norm.
+func (p *Problem) LinesH() ([][8]float64, error) {
+	var l [][8]float64
+	err := p.do("LinesH", func(h *C.tft_problem) error {
+		_, m := counts(h)
+		l = make([][8]float64, atLeast1(m))
+		if err := statusError(C.tft_get_lines_h(h, cd(&l[0][0])), "LinesH"); err != nil {
+			l = nil
+			return err
+		}
+		l = l[:m]
+		return nil
+	})
+	return l, err
+}
+
+func residuals(h *C.tft_problem, kind ResidualKind) (Residuals, error) {
+	var a, b C.double
+	if err := statusError(C.tft_get_residuals(h, C.int(kind), &a, &b), "Residuals"); err != nil {
+		return Residuals{}, err
+	}
+	return Residuals{PointsRMS: float64(a), LinesRMS: float64(b)}, nil
+}
+
+// Residuals are the RMS residuals in pixels after the linear pipeline
+// (ResidualsLinear) or after Refine (ResidualsRefined; ErrNotSolved before
+// a refinement). Another kind gives ErrInvalidArgument.
+func (p *Problem) Residuals(kind ResidualKind) (Residuals, error) {
+	var r Residuals
+	err := p.do("Residuals", func(h *C.tft_problem) (err error) {
+		r, err = residuals(h, kind)
+		return err
+	})
+	return r, err
+}
+
+func featureResiduals(h *C.tft_problem) ([]float64, []float64, error) {
+	n, m := counts(h)
+	a := make([]float64, atLeast1(n))
+	b := make([]float64, atLeast1(m))
+	if err := statusError(C.tft_get_feature_residuals(h, cd(&a[0]), cd(&b[0])), "FeatureResiduals"); err != nil {
+		return nil, nil, err
+	}
+	return a[:n], b[:m], nil
+}
+
+// FeatureResiduals are the per-point and per-line RMS residuals (pixels) of
+// the current solution.
+func (p *Problem) FeatureResiduals() (pointRMS, lineRMS []float64, err error) {
+	err = p.do("FeatureResiduals", func(h *C.tft_problem) (err error) {
+		pointRMS, lineRMS, err = featureResiduals(h)
+		return err
+	})
+	return pointRMS, lineRMS, err
+}
+
+// Solution returns every result at once, read under one lock (ErrNotSolved
+// before Solve).
+func (p *Problem) Solution() (*Solution, error) {
+	s := &Solution{}
+	err := p.do("Solution", func(h *C.tft_problem) error {
+		gets := []struct {
+			rc C.int
+			op string
+		}{
+			{C.tft_get_tensor(h, cd(&s.Tensor[0])), "Tensor"},
+			{C.tft_get_tensor_linear(h, cd(&s.TensorLinear[0])), "TensorLinear"},
+			{C.tft_get_singular_values(h, cd(&s.SingularValues[0])), "SingularValues"},
+			{C.tft_get_cameras(h, cd(&s.Cameras[0][0])), "Cameras"},
+			{C.tft_get_epipoles(h, cd(&s.E21[0]), cd(&s.E31[0])), "Epipoles"},
+			{C.tft_get_fundamental(h, cd(&s.F21[0]), cd(&s.F31[0])), "Fundamental"},
+		}
+		for _, g := range gets {
+			if err := statusError(g.rc, "Solution: "+g.op); err != nil {
+				return err
+			}
+		}
+		var err error
+		if s.Points, s.PointsFinite, err = points(h); err != nil {
+			return err
+		}
+		if s.Lines, err = lines(h); err != nil {
+			return err
+		}
+		if s.PointResiduals, s.LineResiduals, err = featureResiduals(h); err != nil {
+			return err
+		}
+		if s.Linear, err = residuals(h, ResidualsLinear); err != nil {
+			return err
+		}
+		info, err := refineInfo(h)
+		switch {
+		case err == nil:
+			r, err := residuals(h, ResidualsRefined)
+			if err != nil {
+				return err
+			}
+			s.RefineInfo, s.Refined = &info, &r
+		case err.(*Error).Code != StatusNotSolved:
+			return err
+		}
+		return nil
+	})
+	if err != nil {
+		return nil, err
+	}
+	return s, nil
+}
