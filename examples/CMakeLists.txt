@@ -14,3 +14,9 @@ if(TFT_VECTORS_DIR AND EXISTS "${TFT_VECTORS_DIR}/exact-7-points.txt")
   add_test(NAME example_solve_file
            COMMAND solve_file ${TFT_VECTORS_DIR}/exact-7-points.txt)
 endif()
+
+# The paper's Graphs 1-5 (examples/experiments/).
+add_subdirectory(experiments)
+
+# Real data (Oxford VGG multi-view sets), read from TFT_DATA_DIR.
+add_subdirectory(realdata)

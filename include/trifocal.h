@@ -168,7 +168,7 @@ typedef enum tft_option {
     /* Gauss-Newton iterations of each point's own triangulation refinement
      * (cameras fixed); 0 = linear triangulation only. Default 20. */
     TFT_OPT_TRIANGULATION_ITERATIONS = 4,
-    /* Refinement (tft_refine): iteration limit (default 100). */
+    /* Refinement (tft_refine): iteration limit (default 500). */
     TFT_OPT_MAX_ITERATIONS = 5,
     /* Stop when the cost decreases by less than this fraction (1e-12). */
     TFT_OPT_FUNCTION_TOLERANCE = 6,

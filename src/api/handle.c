@@ -9,7 +9,7 @@ static void set_defaults(tft_problem *p)
     p->camera_method = TFT_CAMERAS_RECOMPUTE;
     p->line_reweight = 0;
     p->tri_iters = 20;
-    p->lm.max_iterations = 100;
+    p->lm.max_iterations = 500;
     p->lm.ftol = 1e-12;
     p->lm.ptol = 1e-12;
     p->lm.gtol = 1e-14;

@@ -49,6 +49,7 @@ int tft_refine(tft_problem *p)
     tfti_frames f;
     tfti_lm_state s;
     tfti_lm_problem lp;
+    tfti_lm_summary sum;
     int rc = tfti_check(p);
     if (rc)
         return rc;
@@ -64,10 +65,11 @@ int tft_refine(tft_problem *p)
     for (int v = 0; v < 3; v++)
         lp.scale[v] = f.N[v][0];
     rc = load_state(p, &f, &s);
-    if (!rc && (rc = tfti_lm_run(&lp, &s, &p->res.summary)) != TFT_OK)
+    if (!rc && (rc = tfti_lm_run(&lp, &s, &sum)) != TFT_OK)
         rc = tfti_fail(p, rc, "Levenberg-Marquardt step");
-    if (!rc) {
+    if (!rc) { /* a failed run leaves the previous solution and report */
         store_state(p, &f, &s);
+        p->res.summary = sum;
         p->res.refined = 1;
     }
     tfti_lm_state_free(p, &s);
@@ -76,10 +78,11 @@ int tft_refine(tft_problem *p)
 
 int tft_get_refine_info(const tft_problem *p, int key, double *value)
 {
+    const tfti_lm_summary *m;
     int rc = tfti_check(p);
-    const tfti_lm_summary *m = &p->res.summary;
     if (rc)
         return rc;
+    m = &p->res.summary;
     if (!value)
         return TFT_ERR_INVALID_ARGUMENT;
     if (!p->solved || !p->res.refined)

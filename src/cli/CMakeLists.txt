@@ -1,7 +1,7 @@
 # tft: the command-line program, the project's only place with I/O.
 add_executable(tft
-  main.c args.c solve_opts.c read_file.c status.c result.c output.c
-  json_out.c json_result.c ply_out.c cmd_solve.c
+  main.c args.c solve_opts.c refine_opts.c read_file.c status.c result.c
+  output.c json_out.c json_result.c ply_out.c cmd_solve.c
   demo.c demo_args.c demo_print.c demo_truth.c dump.c)
 target_include_directories(tft PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tft PRIVATE ${TFT_WARN})

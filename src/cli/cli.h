@@ -25,9 +25,20 @@ typedef struct cli_opts {
     int equations;     /* 4 or 9 */
     int cameras;       /* tft_camera_method */
     int line_reweight; /* iterations */
-    int refine;        /* 0 after --no-refine */
-    const char *ply;   /* PLY output path or NULL */
+    int refine;         /* 0 after --no-refine */
+    int max_iterations; /* refinement iteration limit */
+    int loss;           /* tft_loss */
+    double loss_scale;  /* robust loss scale, pixels */
+    const char *ply;    /* PLY output path or NULL */
 } cli_opts;
+
+/* tft_get_refine_info figures of the refinement (TFT_INFO_* order). */
+typedef struct cli_refinement {
+    double iterations, successful, unsuccessful;
+    double initial_cost, final_cost;
+    int termination; /* tft_termination */
+    double cost_evaluations, jacobian_evaluations;
+} cli_refinement;
 
 /* Everything the library returns after a solve, in caller-owned memory. */
 typedef struct cli_result {
@@ -38,10 +49,11 @@ typedef struct cli_result {
     int *finite;    /* n flags, 0 = point at infinity (row = direction) */
     double *lines;  /* m x 6 */
     double linear_points_rms, linear_lines_rms;
-    /* Refinement is not in the library yet; once it is, fill these and the
-     * JSON gains "residuals.refined" and a "refinement" summary. */
+    /* Set after tft_refine (everything above is then the refined
+     * solution, except T_linear, sv and the linear residuals). */
     int has_refined;
     double refined_points_rms, refined_lines_rms;
+    cli_refinement refinement;
 } cli_result;
 
 /* main.c */
@@ -64,8 +76,18 @@ void cli_opts_init(cli_opts *o);
 int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
                    const char *usage);
 int cli_opts_apply(const cli_opts *o, tft_problem *p);
+
+/* refine_opts.c: --max-iterations, --loss, --loss-scale; same returns as
+ * cli_opts_parse. */
+int cli_refine_opts_parse(cli_opts *o, int argc, char **argv, int *i,
+                          const char *usage);
+int cli_refine_opts_apply(const cli_opts *o, tft_problem *p);
 /* "recompute", "closed-form", "direct" (the --cameras values). */
 const char *cli_camera_name(int method);
+/* "none", "huber", "cauchy" (the --loss values). */
+const char *cli_loss_name(int loss);
+/* "convergence", "no_convergence", "failure". */
+const char *cli_termination_name(int termination);
 
 /* read_file.c: path "-" is stdin. 0, or -1 with errno set. */
 int cli_read_file(const char *path, char **buf, size_t *len);
@@ -79,7 +101,10 @@ tft_problem *cli_problem_new(const cli_opts *o, int *code);
 /* result.c */
 int cli_result_get(const tft_problem *p, cli_result *r);
 void cli_result_free(cli_result *r);
-int cli_solve_and_get(tft_problem *p, const char *name, cli_result *r);
+/* tft_solve, then tft_refine when refine is set, then the results; on
+ * failure the error is reported and the exit code returned. */
+int cli_solve_and_get(tft_problem *p, const char *name, int refine,
+                      cli_result *r);
 
 /* json_out.c: JSON primitives. Numbers use %.17g (round-trip exact); a
  * NaN or infinity, which JSON cannot hold, becomes null. */

@@ -89,7 +89,8 @@ int cli_solve(int argc, char **argv)
         return code;
     code = load(p, file);
     if (code == CLI_OK)
-        code = cli_solve_and_get(p, cli_display_name(file), &r);
+        code = cli_solve_and_get(p, cli_display_name(file), o.refine,
+                                 &r);
     if (code == CLI_OK) {
         code = write_outputs(p, &r, file, &o);
         cli_result_free(&r);

@@ -60,7 +60,7 @@ static int solve_scene(const demo_opts *o, const tfs_scene *s,
         return code;
     code = add_scene(p, s);
     if (code == CLI_OK)
-        code = cli_solve_and_get(p, "demo", &r);
+        code = cli_solve_and_get(p, "demo", o->solve.refine, &r);
     if (code == CLI_OK) {
         code = show(p, o, s, &r, desc);
         cli_result_free(&r);

@@ -65,13 +65,27 @@ static void print_residuals(FILE *f, const tfs_scene *s, const cli_result *r)
     print_residual_row(f, "true cameras and 3D structure", tp, tl, r);
 }
 
+/* One line on how the refinement went, or that it was skipped. */
+static void print_refinement(FILE *f, const cli_result *r)
+{
+    const cli_refinement *s = &r->refinement;
+    if (!r->has_refined) {
+        fputs("refinement: skipped (--no-refine)\n", f);
+        return;
+    }
+    fprintf(f, "refinement: %g iterations (%g successful), cost %.6g -> "
+            "%.6g px^2, %s\n", s->iterations, s->successful,
+            s->initial_cost, s->final_cost,
+            cli_termination_name(s->termination));
+}
+
 static void print_accuracy(FILE *f, const tfs_scene *s, const cli_result *r)
 {
     fprintf(f, "singular values of A: smallest %.3e, sv[25]/sv[0] = %.3e\n",
             r->sv[26], r->sv[0] > 0 ? r->sv[25] / r->sv[0] : 0.0);
-    fprintf(f, "distance to the true tensor (up to sign): valid %.3e, "
-            "linear %.3e\n", demo_tensor_error(s, r->T),
-            demo_tensor_error(s, r->T_linear));
+    fprintf(f, "distance to the true tensor (up to sign): %s %.3e, "
+            "linear %.3e\n", r->has_refined ? "refined" : "valid",
+            demo_tensor_error(s, r->T), demo_tensor_error(s, r->T_linear));
 }
 
 void demo_print(FILE *f, const tft_problem *p, const tfs_scene *s,
@@ -91,6 +105,7 @@ void demo_print(FILE *f, const tft_problem *p, const tfs_scene *s,
     print_vec3(f, "e31", r->e31);
     fputc('\n', f);
     print_accuracy(f, s, r);
+    print_refinement(f, r);
     fputc('\n', f);
     print_residuals(f, s, r);
 }

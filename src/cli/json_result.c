@@ -5,23 +5,33 @@
 #include <stdio.h>
 #include "cli.h"
 
+/* ", "key": value" of one numeric option as the library holds it. */
+static void write_option(FILE *f, const tft_problem *p, const char *key,
+                         int option)
+{
+    double v = 0;
+    tft_get_option(p, option, &v);
+    fprintf(f, ", \"%s\": ", key);
+    json_number(f, v);
+}
+
 /* Echo the options as the library holds them, defaults included. */
 static void write_options(FILE *f, const tft_problem *p, const cli_opts *o)
 {
-    double eq = 0, cam = 0, rw = 0, tri = 0;
-    tft_get_option(p, TFT_OPT_EQUATIONS_PER_POINT, &eq);
+    double cam = 0, loss = 0;
     tft_get_option(p, TFT_OPT_CAMERA_METHOD, &cam);
-    tft_get_option(p, TFT_OPT_LINE_REWEIGHT, &rw);
-    tft_get_option(p, TFT_OPT_TRIANGULATION_ITERATIONS, &tri);
-    fputs("  \"options\": {\"equations\": ", f);
-    json_number(f, eq);
-    fputs(", \"cameras\": ", f);
+    tft_get_option(p, TFT_OPT_LOSS, &loss);
+    fputs("  \"options\": {\"cameras\": ", f);
     json_string(f, cli_camera_name((int)cam));
-    fputs(", \"line_reweight\": ", f);
-    json_number(f, rw);
-    fputs(", \"triangulation_iterations\": ", f);
-    json_number(f, tri);
+    write_option(f, p, "equations", TFT_OPT_EQUATIONS_PER_POINT);
+    write_option(f, p, "line_reweight", TFT_OPT_LINE_REWEIGHT);
+    write_option(f, p, "triangulation_iterations",
+                 TFT_OPT_TRIANGULATION_ITERATIONS);
     fprintf(f, ", \"refine\": %s", o->refine ? "true" : "false");
+    write_option(f, p, "max_iterations", TFT_OPT_MAX_ITERATIONS);
+    fputs(", \"loss\": ", f);
+    json_string(f, cli_loss_name((int)loss));
+    write_option(f, p, "loss_scale", TFT_OPT_LOSS_SCALE);
     fputs(", \"ply\": ", f);
     if (o->ply)
         json_string(f, o->ply);
@@ -82,7 +92,7 @@ static void write_rms_pair(FILE *f, const char *key, double p, double l,
     fputc('}', f);
 }
 
-/* "refined" appears once the library refines. */
+/* "refined" only after a refinement. */
 static void write_residuals(FILE *f, const cli_result *r)
 {
     fputs("  \"residuals\": {", f);
@@ -96,12 +106,33 @@ static void write_residuals(FILE *f, const cli_result *r)
     fputs("},\n", f);
 }
 
-/* null while the library has no refinement; then iterations, initial and
- * final cost and the termination reason go here. */
+static void write_count(FILE *f, const char *key, double v, int last)
+{
+    fprintf(f, "\"%s\": ", key);
+    json_number(f, v);
+    fputs(last ? "" : ", ", f);
+}
+
+/* The tft_get_refine_info summary, or null after --no-refine. */
 static void write_refinement(FILE *f, const cli_result *r)
 {
-    (void)r;
-    fputs("  \"refinement\": null\n", f);
+    const cli_refinement *s = &r->refinement;
+    if (!r->has_refined) {
+        fputs("  \"refinement\": null\n", f);
+        return;
+    }
+    fputs("  \"refinement\": {", f);
+    write_count(f, "iterations", s->iterations, 0);
+    write_count(f, "successful_steps", s->successful, 0);
+    write_count(f, "unsuccessful_steps", s->unsuccessful, 0);
+    write_count(f, "initial_cost", s->initial_cost, 0);
+    write_count(f, "final_cost", s->final_cost, 0);
+    fputs("\"termination\": ", f);
+    json_string(f, cli_termination_name(s->termination));
+    fputs(", ", f);
+    write_count(f, "cost_evaluations", s->cost_evaluations, 0);
+    write_count(f, "jacobian_evaluations", s->jacobian_evaluations, 1);
+    fputs("}\n", f);
 }
 
 void cli_json_result(FILE *f, const tft_problem *p, const cli_result *r,

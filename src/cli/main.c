@@ -8,7 +8,8 @@
 const char cli_solve_usage[] =
     "usage: tft solve [--equations 4|9] [--cameras recompute|closed-form|"
     "direct]\n                 [--line-reweight N] [--no-refine] "
-    "[--ply OUT.ply] FILE\n";
+    "[--max-iterations N]\n                 [--loss none|huber|cauchy] "
+    "[--loss-scale PX]\n                 [--ply OUT.ply] FILE\n";
 
 const char cli_demo_usage[] =
     "usage: tft demo [--seed N] [--points N] [--lines M] [--noise SIGMA]\n"
@@ -18,8 +19,9 @@ static const char help_text[] =
     "tft - trifocal tensor from points and lines in three views\n"
     "      (Hartley, IJCV 1997)\n\n"
     "commands:\n"
-    "  tft solve [options] FILE   solve a correspondence file ('-' = stdin)\n"
-    "                             and print one JSON object\n"
+    "  tft solve [options] FILE   solve a correspondence file ('-' = stdin),\n"
+    "                             refine (Levenberg-Marquardt) and print\n"
+    "                             one JSON object\n"
     "  tft demo [options]         solve the built-in synthetic scene\n"
     "  tft version                print the library version\n"
     "  tft help                   print this text\n\n"
@@ -27,7 +29,12 @@ static const char help_text[] =
     "  --equations 4|9            equations per point (default 9)\n"
     "  --cameras METHOD           recompute (default), closed-form, direct\n"
     "  --line-reweight N          line re-weighting iterations (default 0)\n"
-    "  --no-refine                skip the refinement (not implemented yet)\n"
+    "  --no-refine                report the linear solution, unrefined\n"
+    "  --max-iterations N         refinement iteration limit (default 500)\n"
+    "  --loss none|huber|cauchy   robust loss of the refinement (default\n"
+    "                             none: least squares)\n"
+    "  --loss-scale PX            scale of the robust loss in pixels\n"
+    "                             (default 1)\n"
     "  --ply OUT.ply              write 3D points and lines as ASCII PLY\n\n"
     "demo options (plus the solve options):\n"
     "  --seed N                   scene seed (default 1)\n"

@@ -47,6 +47,32 @@ static int get_structure(const tft_problem *p, cli_result *r)
     return st;
 }
 
+/* The refined residuals and the summary, when there was a refinement. */
+static int get_refinement(const tft_problem *p, cli_result *r)
+{
+    cli_refinement *f = &r->refinement;
+    double v[8];
+    int k, st = tft_get_residuals(p, TFT_RESIDUALS_REFINED,
+                                  &r->refined_points_rms,
+                                  &r->refined_lines_rms);
+    if (st == TFT_ERR_NOT_SOLVED)
+        return TFT_OK; /* not refined (--no-refine) */
+    for (k = 0; st == TFT_OK && k < 8; k++) /* TFT_INFO_* are 1 .. 8 */
+        st = tft_get_refine_info(p, TFT_INFO_ITERATIONS + k, &v[k]);
+    if (st != TFT_OK)
+        return st;
+    f->iterations = v[0];
+    f->successful = v[1];
+    f->unsuccessful = v[2];
+    f->initial_cost = v[3];
+    f->final_cost = v[4];
+    f->termination = (int)v[5];
+    f->cost_evaluations = v[6];
+    f->jacobian_evaluations = v[7];
+    r->has_refined = 1;
+    return TFT_OK;
+}
+
 int cli_result_get(const tft_problem *p, cli_result *r)
 {
     int st;
@@ -58,6 +84,8 @@ int cli_result_get(const tft_problem *p, cli_result *r)
         st = get_arrays(p, r);
     if (st == TFT_OK)
         st = get_structure(p, r);
+    if (st == TFT_OK)
+        st = get_refinement(p, r);
     if (st != TFT_OK)
         cli_result_free(r);
     return st;
@@ -73,11 +101,12 @@ void cli_result_free(cli_result *r)
     r->lines = NULL;
 }
 
-/* tft_solve() and the results; on failure the error is reported and the
- * exit code returned. */
-int cli_solve_and_get(tft_problem *p, const char *name, cli_result *r)
+int cli_solve_and_get(tft_problem *p, const char *name, int refine,
+                      cli_result *r)
 {
     int st = tft_solve(p);
+    if (st == TFT_OK && refine)
+        st = tft_refine(p);
     if (st != TFT_OK)
         return cli_report(p, name, st);
     st = cli_result_get(p, r);

@@ -12,6 +12,9 @@ void cli_opts_init(cli_opts *o)
     o->cameras = -1;
     o->line_reweight = -1;
     o->refine = 1;
+    o->max_iterations = -1;
+    o->loss = -1;
+    o->loss_scale = -1;
     o->ply = NULL;
 }
 
@@ -99,7 +102,7 @@ int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
         cli_usage_error(usage, "option %s needs a value", argv[*i]);
         return -1;
     }
-    return 0;
+    return cli_refine_opts_parse(o, argc, argv, i, usage);
 }
 
 /* Set only what the user asked for, so the echo shows library defaults. */
@@ -112,5 +115,7 @@ int cli_opts_apply(const cli_opts *o, tft_problem *p)
         st = tft_set_option(p, TFT_OPT_CAMERA_METHOD, o->cameras);
     if (st == TFT_OK && o->line_reweight >= 0)
         st = tft_set_option(p, TFT_OPT_LINE_REWEIGHT, o->line_reweight);
+    if (st == TFT_OK)
+        st = cli_refine_opts_apply(o, p);
     return st;
 }

@@ -1,8 +1,12 @@
 #!/usr/bin/env python3
-"""check_json.py JSON N M [exact]: the output of 'tft solve' has every
-required key, the right shapes for N points and M lines, P1 = [I | 0], a
-unit-norm tensor, null residuals for absent features and "refinement": null;
-with 'exact', residuals below 1e-6 px. Prints the problems, exits 1 if any."""
+"""check_json.py JSON N M [exact] [norefine]: the output of 'tft solve' has
+every required key, the right shapes for N points and M lines, P1 = [I | 0],
+a unit-norm tensor equal to the tensor of the cameras (eq. 3), null
+residuals for absent features, and either (default) a refinement whose
+summary is complete, whose final cost is the refined residuals' sum of
+squares and not above the linear one, or (norefine) "refinement": null and
+no refined residuals. With 'exact', residuals below 1e-6 px. Prints the
+problems, exits 1 if any."""
 import json
 import math
 import sys
@@ -10,12 +14,18 @@ import sys
 KEYS = ["input", "counts", "options", "tensor", "tensor_linear",
         "singular_values", "cameras", "epipoles", "fundamental", "points",
         "points_at_infinity", "lines", "residuals", "refinement"]
+SUMMARY = ["iterations", "successful_steps", "unsuccessful_steps",
+           "initial_cost", "final_cost", "termination", "cost_evaluations",
+           "jacobian_evaluations"]
+TERMINATIONS = ("convergence", "no_convergence", "failure")
+
+
+def is_number(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
 
 
 def numbers(v, n):
-    return (isinstance(v, list) and len(v) == n and
-            all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                for x in v))
+    return isinstance(v, list) and len(v) == n and all(map(is_number, v))
 
 
 def rows(v, n, cols):
@@ -41,39 +51,103 @@ def check_shapes(d, n, m, err):
         err.append("lines is not %d x 6" % m)
 
 
-def check_values(d, n, m, exact, err):
+def tensor_of_cameras(P):
+    """Eq. (3) for P1 = [I | 0], unit norm, sign of the reported tensor."""
+    P2, P3 = P[1], P[2]
+    T = [P2[4 * j + i] * P3[4 * k + 3] - P2[4 * j + 3] * P3[4 * k + i]
+         for i in range(3) for j in range(3) for k in range(3)]
+    s = math.sqrt(sum(x * x for x in T))
+    return [x / s for x in T]
+
+
+def check_rms(d, kind, n, m, exact, err):
+    res = d["residuals"].get(kind, {})
+    for key, count in (("points_rms", n), ("lines_rms", m)):
+        v = res.get(key, "missing")
+        if count == 0 and v is not None:
+            err.append("residuals.%s.%s should be null" % (kind, key))
+        if count and not is_number(v):
+            err.append("residuals.%s.%s is %r" % (kind, key, v))
+        if count and exact and is_number(v) and v > 1e-6:
+            err.append("residuals.%s.%s = %g on exact data" % (kind, key, v))
+
+
+def rms_cost(d, kind, n, m):
+    """3 n points_rms^2 + 6 m lines_rms^2: the sum of squared residuals."""
+    res = d["residuals"][kind]
+    return (3 * n * (res["points_rms"] or 0) ** 2 +
+            6 * m * (res["lines_rms"] or 0) ** 2)
+
+
+def check_refinement(d, n, m, err):
+    s = d["refinement"]
+    if not isinstance(s, dict):
+        err.append("refinement is %r, expected an object" % (s,))
+        return
+    for k in SUMMARY:
+        if k not in s:
+            err.append("refinement.%s missing" % k)
+    if err:
+        return
+    if s["termination"] not in TERMINATIONS:
+        err.append("refinement.termination is %r" % s["termination"])
+    if s["iterations"] != s["successful_steps"] + s["unsuccessful_steps"]:
+        err.append("iterations != successful + unsuccessful steps")
+    if not s["final_cost"] <= s["initial_cost"]:
+        err.append("final cost %g above initial %g" % (s["final_cost"],
+                                                      s["initial_cost"]))
+    lin, ref = rms_cost(d, "linear", n, m), rms_cost(d, "refined", n, m)
+    if not ref <= lin * (1 + 1e-12) + 1e-20:
+        err.append("refined residuals (%g px^2) above linear (%g)" %
+                   (ref, lin))
+    if d["options"].get("loss") == "none" and \
+            abs(ref - s["final_cost"]) > 1e-9 * max(ref, 1e-12):
+        err.append("final_cost %g is not the refined residuals' %g" %
+                   (s["final_cost"], ref))
+
+
+def check_values(d, n, m, exact, refined, err):
     if d["counts"] != {"points": n, "lines": m}:
         err.append("counts is %r" % d["counts"])
     if abs(math.sqrt(sum(x * x for x in d["tensor"])) - 1) > 1e-12:
         err.append("tensor is not unit norm")
     if d["cameras"][0] != [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]:
         err.append("P1 is not [I | 0]")
-    lin = d["residuals"].get("linear", {})
-    for key, count in (("points_rms", n), ("lines_rms", m)):
-        v = lin.get(key, "missing")
-        if count == 0 and v is not None:
-            err.append("residuals.linear.%s should be null" % key)
-        if count and not isinstance(v, (int, float)):
-            err.append("residuals.linear.%s is %r" % (key, v))
-        if count and exact and isinstance(v, (int, float)) and v > 1e-6:
-            err.append("residuals.linear.%s = %g on exact data" % (key, v))
-    if d["refinement"] is not None:
-        err.append("refinement should be null (not implemented)")
-    for k in ("equations", "cameras", "line_reweight", "refine"):
+    Tc = tensor_of_cameras(d["cameras"])
+    if max(abs(a - b) for a, b in zip(Tc, d["tensor"])) > 1e-9:
+        err.append("tensor is not the tensor of the cameras")
+    check_rms(d, "linear", n, m, exact, err)
+    for k in ("equations", "cameras", "line_reweight", "refine",
+              "max_iterations", "loss", "loss_scale"):
         if k not in d["options"]:
             err.append("options." + k + " missing")
+    if d["options"].get("refine") is not refined:
+        err.append("options.refine is %r" % d["options"].get("refine"))
+    if not refined:
+        if d["refinement"] is not None:
+            err.append("refinement should be null with --no-refine")
+        if "refined" in d["residuals"]:
+            err.append("residuals.refined present with --no-refine")
+        return
+    if "refined" not in d["residuals"]:
+        err.append("residuals.refined missing")
+        return
+    check_rms(d, "refined", n, m, exact, err)
+    if not err:
+        check_refinement(d, n, m, err)
 
 
 def main():
     n, m = int(sys.argv[2]), int(sys.argv[3])
-    exact = len(sys.argv) > 4 and sys.argv[4] == "exact"
+    flags = sys.argv[4:]
     with open(sys.argv[1]) as f:
         d = json.load(f)
     err = ["missing key " + k for k in KEYS if k not in d]
     if not err:
         check_shapes(d, n, m, err)
     if not err:
-        check_values(d, n, m, exact, err)
+        check_values(d, n, m, "exact" in flags, "norefine" not in flags,
+                     err)
     for e in err:
         print(e)
     return 1 if err else 0

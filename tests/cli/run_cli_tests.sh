@@ -44,23 +44,28 @@ expect() {
     fi
 }
 
-# json NAME N M [exact]: the last stdout is a complete solve result.
+# json NAME N M [exact] [norefine]: the last stdout is a complete solve
+# result (refined unless norefine).
 json() {
+    jn=$1 jp=$2 jl=$3
+    shift 3
     if [ "$rc" -ne 0 ]; then
-        bad "$1: exit $rc"
-    elif python3 "$HERE/check_json.py" "$T/out" "$2" "$3" "${4:-}" \
+        bad "$jn: exit $rc"
+    elif python3 "$HERE/check_json.py" "$T/out" "$jp" "$jl" "$@" \
             >"$T/why" 2>&1; then
-        ok "$1"
+        ok "$jn"
     else
         cat "$T/why" >>"$T/err"
-        bad "$1: $(head -n 1 "$T/why")"
+        bad "$jn: $(head -n 1 "$T/why")"
     fi
 }
 
-# pyexpr NAME EXPR: EXPR (Python, d = the JSON of the last stdout) is true.
+# pyexpr NAME EXPR: EXPR (Python, d = the JSON of the last stdout) is true;
+# EXPR may span lines.
 pyexpr() {
     if python3 -c 'import json,sys; d=json.load(open(sys.argv[1]));
-sys.exit(0 if eval(sys.argv[2]) else 1)' "$T/out" "$2" 2>"$T/why"; then
+sys.exit(0 if eval("(" + sys.argv[2] + ")") else 1)' "$T/out" "$2" \
+            2>"$T/why"; then
         ok "$1"
     else
         bad "$1: $2"
@@ -97,8 +102,10 @@ fi
 run solve "$T/exact12.txt"; json "solve: 12 exact points" 12 0 exact
 pyexpr "solve: lines_rms null without lines" \
     'd["residuals"]["linear"]["lines_rms"] is None and d["lines"] == []'
-pyexpr "solve: refinement null, options echoed" \
-    'd["refinement"] is None and d["options"]["equations"] == 9'
+pyexpr "solve: refined by default, options echoed" \
+    'd["refinement"]["termination"] == "convergence" and
+d["options"]["equations"] == 9 and d["options"]["refine"] is True and
+d["options"]["loss"] == "none" and d["options"]["max_iterations"] >= 1'
 runin "$T/exact12.txt" solve -; json "solve - (stdin)" 12 0 exact
 
 dump mixed --points 8 --lines 6 --noise 0 --seed 7
@@ -120,9 +127,46 @@ for m in recompute closed-form direct; do
 done
 run solve --line-reweight 2 "$T/mixed.txt"; json "--line-reweight 2" 8 6
 pyexpr "--line-reweight echoed" 'd["options"]["line_reweight"] == 2'
-run solve --no-refine "$T/mixed.txt"; json "--no-refine" 8 6 exact
-pyexpr "--no-refine echoed" 'd["options"]["refine"] is False'
+run solve --no-refine "$T/mixed.txt"; json "--no-refine" 8 6 exact norefine
+pyexpr "--no-refine: refinement null" \
+    'd["options"]["refine"] is False and d["refinement"] is None'
 run solve --help; expect "solve --help" 0 "usage: tft solve" out
+
+# ---- refinement ----------------------------------------------------------
+# Noisy data: the refined solution replaces the linear one everywhere but
+# in tensor_linear, the singular values and residuals.linear.
+dump noisy --points 20 --lines 10 --noise 1 --seed 4
+run solve --no-refine "$T/noisy.txt"; cp "$T/out" "$T/noisy-linear.json"
+json "noisy, --no-refine" 20 10 norefine
+run solve "$T/noisy.txt"; cp "$T/out" "$T/noisy-refined.json"
+json "noisy, refined (refined <= linear residuals)" 20 10
+pyexpr "refined: linear parts as with --no-refine" \
+    'all(d[k] == json.load(open("'"$T/noisy-linear.json"'"))[k] for k in
+("tensor_linear", "singular_values")) and d["residuals"]["linear"] ==
+json.load(open("'"$T/noisy-linear.json"'"))["residuals"]["linear"]'
+pyexpr "refined: tensor, cameras, points, lines are the refined ones" \
+    'all(d[k] != json.load(open("'"$T/noisy-linear.json"'"))[k] for k in
+("tensor", "cameras", "points", "lines", "epipoles", "fundamental"))'
+pyexpr "refined: cost went down, summary counts" \
+    'd["refinement"]["final_cost"] < d["refinement"]["initial_cost"] and
+d["refinement"]["iterations"] >= 1 and
+d["refinement"]["jacobian_evaluations"] >= 1 and
+d["refinement"]["cost_evaluations"] > d["refinement"]["iterations"]'
+run solve --max-iterations 0 "$T/noisy.txt"
+json "--max-iterations 0" 20 10
+pyexpr "--max-iterations 0: no step, no_convergence" \
+    'd["refinement"]["iterations"] == 0 and d["options"]["max_iterations"]
+== 0 and d["refinement"]["termination"] == "no_convergence" and
+d["refinement"]["final_cost"] == d["refinement"]["initial_cost"]'
+run solve --max-iterations=1 "$T/noisy.txt"
+pyexpr "--max-iterations=1" 'd["refinement"]["iterations"] <= 1'
+for l in huber cauchy; do
+    run solve --loss "$l" --loss-scale 2 "$T/noisy.txt"
+    json "--loss $l --loss-scale 2" 20 10
+    pyexpr "--loss $l echoed" \
+        "d['options']['loss'] == '$l' and d['options']['loss_scale'] == 2"
+done
+run solve --loss none "$T/noisy.txt"; json "--loss none" 20 10
 
 # ---- PLY --------------------------------------------------------------------
 run solve --ply "$T/out.ply" "$T/mixed.txt"
@@ -189,12 +233,37 @@ expect "--line-reweight -1" 64 "usage:"
 run solve "$T/exact12.txt" --equations; expect "missing value" 64 "needs"
 run solve; expect "missing FILE" 64 "missing FILE"
 run solve "$T/exact12.txt" "$T/mixed.txt"; expect "two files" 64 "one FILE"
+run solve --max-iterations -1 "$T/exact12.txt"
+expect "--max-iterations -1" 64 "--max-iterations"
+run solve --max-iterations 2.5 "$T/exact12.txt"
+expect "--max-iterations 2.5" 64 "--max-iterations"
+run solve --loss l2 "$T/exact12.txt"; expect "--loss l2" 64 "huber"
+run solve --loss-scale 0 "$T/exact12.txt"; expect "--loss-scale 0" 64 "> 0"
+run solve --loss-scale nan "$T/exact12.txt"
+expect "--loss-scale nan" 64 "--loss-scale"
+run solve "$T/exact12.txt" --loss-scale; expect "--loss-scale: no value" 64 \
+    "needs"
 run demo --points many; expect "demo --points many" 64 "usage: tft demo"
 run demo --bogus; expect "demo unknown option" 64 "usage: tft demo"
 
 # ---- demo ----------------------------------------------------------------
 run demo; expect "demo: exit 0, residuals" 0 "residuals" out
 expect "demo: linear and true-camera residuals" 0 "true cameras" out
+if grep -q '^  refined  ' "$T/out" && grep -q '^refinement: .* iterations' \
+        "$T/out"; then
+    ok "demo: refined residuals and the refinement"
+else
+    bad "demo: refined residuals and the refinement"
+fi
+run demo --no-refine
+if [ "$rc" -eq 0 ] && ! grep -q '^  refined  ' "$T/out" &&
+   grep -q '^refinement: skipped' "$T/out"; then
+    ok "demo --no-refine: linear and true only"
+else
+    bad "demo --no-refine: linear and true only"
+fi
+run demo --json --house --loss huber --max-iterations 20
+json "demo --json --house --loss huber" 20 34
 run demo --json; json "demo --json: 30 points, 15 lines" 30 15
 run demo --json --noise 0; json "demo --json --noise 0 is exact" 30 15 exact
 run demo --house --json
@@ -218,7 +287,8 @@ if [ -n "$VEC" ] && [ -d "$VEC" ]; then
         e=${f%.txt}.expected.json
         [ -f "$e" ] || continue
         name=$(basename "$f" .txt)
-        run solve "$f"
+        # The vectors hold the linear algorithm's results.
+        run solve --no-refine "$f"
         if [ "$rc" -ne 0 ]; then
             bad "vector $name: exit $rc"
         elif python3 "$HERE/compare_vector.py" "$T/out" "$e" >"$T/err"; then
@@ -226,6 +296,12 @@ if [ -n "$VEC" ] && [ -d "$VEC" ]; then
         else
             bad "vector $name"
         fi
+        cp "$T/out" "$T/vec-linear.json"
+        run solve "$f"
+        pyexpr "vector $name refined: linear parts unchanged" \
+            'd["tensor_linear"] == json.load(open("'"$T/vec-linear.json"'"))[
+"tensor_linear"] and d["refinement"]["final_cost"] <=
+d["refinement"]["initial_cost"]'
     done
 else
     echo "skip - conformance vectors: folder '${VEC:-(none given)}' absent"

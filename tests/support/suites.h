@@ -19,5 +19,12 @@ Suite *alloc_suite(void);
 Suite *parse_suite(void);
 Suite *vectors_suite(void);
 Suite *line_points_suite(void);
+Suite *refine_suite(void);
+Suite *refine_api_suite(void);
+Suite *refine_start_suite(void);
+Suite *refine_stats_suite(void);
+Suite *refine_jac_suite(void);
+Suite *refine_robust_suite(void);
+Suite *refine_alloc_suite(void);
 
 #endif

@@ -1,0 +1,158 @@
+/*
+ * vgg_triples.c - libtrifocal on real data: every triple of consecutive
+ * views of the Oxford VGG multi-view sets, linear and refined residuals
+ * against the residual of the reference cameras and structure.
+ *
+ *   vgg_triples [options] [DATA_DIR [SET...]]   (default: $TFT_DATA_DIR)
+ *
+ * Exit status: 0 all triples pass (or DATA_DIR absent: skipped), 1 some
+ * triple fails, 2 unreadable data, 64 bad usage.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "report.h"
+
+#define VGG_MAX_SETS 16
+
+static void usage(FILE *f, const char *argv0)
+{
+    fprintf(f,
+        "usage: %s [options] [DATA_DIR [SET...]]\n\n"
+        "Runs libtrifocal (linear solution, then refinement) on every triple\n"
+        "of consecutive views of each set in DATA_DIR (default: the\n"
+        "environment's TFT_DATA_DIR; sets model_house, corridor,\n"
+        "merton_college_1..3, or the SETs named) on the points and lines\n"
+        "matched in all three views, and prints the point and line RMS\n"
+        "residuals next to those of the reference cameras and 3D structure.\n"
+        "Fails if a solve or refinement fails or a refined cost (sum of\n"
+        "squares over points and line endpoints) exceeds the reference's.\n\n"
+        "  --max-iterations N  refinement iteration limit (default: the\n"
+        "                      library's, 100)\n"
+        "  --linear-factor F   also fail if the linear combined RMS exceeds\n"
+        "                      F times the refined one\n"
+        "  --from-reference    also refine from the reference solution\n"
+        "  --per-view          reference residuals of each view\n\n"
+        "Data: Visual Geometry Group, University of Oxford, VGG Multiview\n"
+        "Dataset, http://www.robots.ox.ac.uk/~vgg/data/data-mview.html\n"
+        "(not distributed with libtrifocal).\n", argv0);
+}
+
+/* Options into o; returns the index of DATA_DIR (argc if absent), 0 for
+ * --help, -1 bad. */
+static int parse_args(int argc, char **argv, vgg_options *o)
+{
+    int i;
+    memset(o, 0, sizeof *o);
+    for (i = 1; i < argc && strncmp(argv[i], "--", 2) == 0; i++) {
+        if (strcmp(argv[i], "--help") == 0)
+            return 0;
+        else if (strcmp(argv[i], "--from-reference") == 0)
+            o->from_reference = 1;
+        else if (strcmp(argv[i], "--per-view") == 0)
+            o->per_view = 1;
+        else if (strcmp(argv[i], "--linear-factor") == 0 && i + 1 < argc &&
+                 (o->linear_factor = atof(argv[i + 1])) > 0)
+            i++;
+        else if (strcmp(argv[i], "--max-iterations") == 0 && i + 1 < argc &&
+                 (o->max_iterations = atoi(argv[i + 1])) > 0)
+            i++;
+        else
+            return -1;
+    }
+    return i;
+}
+
+/* Every consecutive triple of s; returns the number that failed. */
+static int run_set(const vgg_set *s, const vgg_options *o, vgg_summary *sum)
+{
+    int failed = 0;
+    for (int v0 = 0; v0 + 2 < s->nviews; v0++) {
+        vgg_triple t;
+        vgg_result r;
+        if (vgg_triple_build(s, v0, &t) != 0) {
+            fprintf(stderr, "%s: out of memory\n", s->info->name);
+            return failed + 1;
+        }
+        vgg_run_triple(&t, o, &r);
+        failed += !vgg_report_row(s, &t, &r, o, sum);
+        if (o->per_view)
+            vgg_report_views(s, &t);
+        vgg_triple_free(&t);
+    }
+    return failed;
+}
+
+/* The sets named after DATA_DIR, or all of them; -1 for an unknown name. */
+static int select_sets(int argc, char **argv, int first,
+                       const vgg_set_info **info)
+{
+    size_t count;
+    const vgg_set_info *all = vgg_set_list(&count);
+    int n = 0;
+    for (int i = first + 1; i < argc && n < VGG_MAX_SETS; i++) {
+        size_t k = 0;
+        while (k < count && strcmp(all[k].name, argv[i]) != 0)
+            k++;
+        if (k == count) {
+            fprintf(stderr, "unknown set: %s\n", argv[i]);
+            return -1;
+        }
+        info[n++] = &all[k];
+    }
+    for (size_t k = 0; n == 0 && k < count; k++)
+        info[k] = &all[k];
+    return n ? n : (int)count;
+}
+
+/* Load every set first: all absent means no data folder (-1); otherwise
+ * the number of sets missing or unreadable. */
+static int load_all(const char *dir, const vgg_set_info **info, int n,
+                    vgg_set *sets)
+{
+    char err[VGG_MAX_SETS][4352];
+    int rc[VGG_MAX_SETS], missing = 0, bad = 0;
+    for (int i = 0; i < n; i++) {
+        rc[i] = vgg_set_load(dir, info[i], &sets[i], err[i], sizeof err[i]);
+        missing += rc[i] == VGG_READ_MISSING;
+        bad += rc[i] != VGG_READ_OK;
+    }
+    if (missing == n) {
+        printf("data folder not found: skipped (%s)\n", dir);
+        return -1;
+    }
+    for (int i = 0; i < n; i++)
+        if (rc[i] != VGG_READ_OK)
+            fprintf(stderr, "%s: %s\n", info[i]->name, err[i]);
+    return bad;
+}
+
+int main(int argc, char **argv)
+{
+    const vgg_set_info *info[VGG_MAX_SETS];
+    static vgg_set sets[VGG_MAX_SETS];
+    vgg_options o;
+    vgg_summary sum = {0};
+    int first = parse_args(argc, argv, &o), n, failed = 0, bad;
+    const char *dir = first > 0 && first < argc ? argv[first]
+                                                : getenv("TFT_DATA_DIR");
+
+    if (first <= 0 || !dir) {
+        usage(first ? stderr : stdout, argv[0]);
+        return first ? 64 : 0;
+    }
+    if ((n = select_sets(argc, argv, first, info)) < 0)
+        return 64;
+    if ((bad = load_all(dir, info, n, sets)) < 0)
+        return 0;
+    if (bad == n)
+        return 2;
+    vgg_report_header(&o);
+    for (int i = 0; i < n; i++)
+        if (sets[i].nviews)
+            failed += run_set(&sets[i], &o, &sum);
+    vgg_report_summary(&sum);
+    for (int i = 0; i < n; i++)
+        vgg_set_free(&sets[i]);
+    return bad ? 2 : failed ? 1 : 0;
+}

@@ -1,0 +1,107 @@
+/*
+ * tlm.c - the LM problem of a solved handle, set up as tft_refine() does
+ * (normalised frames, unit cameras and points, orthonormal line pairs).
+ */
+#include <check.h>
+#include <stdlib.h>
+#include <string.h>
+#include "api/pipeline.h"
+#include "tlm.h"
+
+static void load_state(tft_problem *p, const tfti_frames *f,
+                       tfti_lm_state *s)
+{
+    size_t i;
+    int v;
+    memset(s->P[0], 0, sizeof s->P[0]);
+    s->P[0][0] = s->P[0][5] = s->P[0][10] = 1.0;
+    for (v = 1; v < 3; v++)
+        tfti_camera_to_normalised(f, v, p->res.P + 12 * v, s->P[v]);
+    for (i = 0; i < p->n_points; i++)
+        tfti_point_to_normalised(f, p->res.X + 4 * i, s->X + 4 * i);
+    for (i = 0; i < p->n_lines; i++) {
+        double L[8];
+        tfti_point_to_normalised(f, p->res.L + 8 * i, L);
+        tfti_point_to_normalised(f, p->res.L + 8 * i + 4, L + 4);
+        ck_assert(tfti_line_basis(L, s->L + 8 * i));
+    }
+}
+
+void tlm_init(tlm_setup *t, tft_problem *p, int loss, double loss_scale)
+{
+    int v;
+    memset(t, 0, sizeof *t);
+    ck_assert_int_eq(tfti_make_frames(p, &t->f), TFT_OK);
+    t->lp.p = p;
+    t->lp.f = &t->f;
+    t->lp.opt = p->lm;
+    t->lp.opt.loss = loss;
+    t->lp.opt.loss_scale = loss_scale;
+    for (v = 0; v < 3; v++)
+        t->lp.scale[v] = t->f.N[v][0];
+    ck_assert_int_eq(tfti_lm_state_alloc(p, &t->s), TFT_OK);
+    ck_assert_int_eq(tfti_lm_state_alloc(p, &t->trial), TFT_OK);
+    ck_assert_int_eq(tfti_lm_normal_alloc(p, &t->nrm), TFT_OK);
+    load_state(p, &t->f, &t->s);
+    ck_assert_int_eq(tfti_lm_gauge_basis(t->s.P[1], t->s.P[2], t->nrm.Bc),
+                     TFT_OK);
+    tfti_lm_evaluate(&t->lp, &t->s, &t->nrm);
+    t->nstep = 18 + 3 * p->n_points + 4 * p->n_lines;
+}
+
+void tlm_free(tlm_setup *t)
+{
+    tft_problem *p = t->lp.p;
+    tfti_lm_state_free(p, &t->s);
+    tfti_lm_state_free(p, &t->trial);
+    tfti_lm_normal_free(p, &t->nrm);
+}
+
+double tlm_cost_along(tlm_setup *t, size_t k, double h, tfti_lm_normal *nrm2)
+{
+    double *step = calloc(t->nstep, sizeof *step), cost;
+    ck_assert_ptr_nonnull(step);
+    step[k] = h;
+    tfti_lm_apply(&t->lp, &t->s, &t->nrm, step, &t->trial);
+    if (nrm2)
+        memcpy(nrm2->Bc, t->nrm.Bc, sizeof nrm2->Bc);
+    cost = tfti_lm_evaluate(&t->lp, &t->trial, nrm2);
+    free(step);
+    return cost;
+}
+
+double tlm_gradient(const tfti_lm_normal *nrm, size_t k)
+{
+    return k < 18 ? nrm->gc[k] : nrm->g[k - 18];
+}
+
+/* Feature holding step coordinate k >= 18, and k's place in its block. */
+static size_t feature_of(const tft_problem *p, size_t k, size_t *local)
+{
+    size_t j = k - 18;
+    if (j < 3 * p->n_points) {
+        *local = j % 3;
+        return j / 3;
+    }
+    j -= 3 * p->n_points;
+    *local = j % 4;
+    return p->n_points + j / 4;
+}
+
+double tlm_gn_entry(const tlm_setup *t, size_t r, size_t c)
+{
+    const tft_problem *p = t->lp.p;
+    size_t a, b, fr, fc, k;
+    if (r < 18 && c < 18)
+        return t->nrm.U[18 * r + c];
+    if (r >= 18 && c < 18)
+        return tlm_gn_entry(t, c, r);
+    fc = feature_of(p, c, &b);
+    k = tfti_lm_feature_dim(p, fc);
+    if (r < 18)
+        return t->nrm.W[tfti_lm_w_offset(p, fc) + k * r + b];
+    fr = feature_of(p, r, &a);
+    if (fr != fc)
+        return 0.0;
+    return t->nrm.V[tfti_lm_v_offset(p, fc) + k * a + b];
+}
