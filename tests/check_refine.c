@@ -77,7 +77,7 @@ static void check_summary(const tft_problem *p, const tfs_scene *s,
     ck_assert_double_le(fc, ic);
     ck_assert_double_eq(it, ok + bad);
     ck_assert_double_le(it, max_iterations(p));
-    ck_assert_double_ge(tr_info(p, TFT_INFO_JACOBIAN_EVALUATIONS), ok + 1);
+    ck_assert_double_ge(tr_info(p, TFT_INFO_JACOBIAN_EVALUATIONS), ok);
     ck_assert_double_ge(tr_info(p, TFT_INFO_COST_EVALUATIONS), it + 1);
 }
 

@@ -24,19 +24,12 @@ size_t tfti_lm_g_offset(const tft_problem *p, size_t i)
     return i < p->n_points ? 3 * i : 3 * p->n_points + 4 * (i - p->n_points);
 }
 
-/* W18 = Bc^T W24 (18 x k), V and g copied into the packed arrays. */
+/* W (18 x k, already gauge-free), V and g into the packed arrays. */
 static void store_feature(const tft_problem *p, tfti_lm_normal *nrm,
                           size_t i, const tfti_lm_block *b)
 {
     int k = b->k;
-    double *W = nrm->W + tfti_lm_w_offset(p, i);
-    for (int r = 0; r < 18; r++)
-        for (int c = 0; c < k; c++) {
-            double acc = 0.0;
-            for (int a = 0; a < 24; a++)
-                acc += nrm->Bc[a + 24 * r] * b->W[k * a + c];
-            W[k * r + c] = acc;
-        }
+    memcpy(nrm->W + tfti_lm_w_offset(p, i), b->W, (size_t)(18 * k) * sizeof(double));
     memcpy(nrm->V + tfti_lm_v_offset(p, i), b->V, (size_t)(k * k) * sizeof(double));
     memcpy(nrm->g + tfti_lm_g_offset(p, i), b->g, (size_t)k * sizeof(double));
 }
@@ -75,6 +68,7 @@ double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
     tfti_lm_block blk, *b = nrm ? &blk : NULL;
     blk.U = U24;
     blk.gc = g24;
+    blk.Bc = nrm ? nrm->Bc : NULL;
     for (size_t i = 0; i < p->n_points + p->n_lines; i++) {
         cost += i < p->n_points
                     ? tfti_lm_point_terms(lp, s, i, b)

@@ -18,9 +18,9 @@ static void project(const double P[12], const double X[4], double x[3])
 static void line_jacobian(const double P[12], const double L[8],
                           const double N[8], const double a[3],
                           const double b[3], const double g[3], double jc[12],
-                          double jf[4])
+                          double jf[4], double da[3], double db[3])
 {
-    double da[3], db[3], pn[2][3];
+    double pn[2][3];
     tfti_cross(b, g, da); /* dr/da */
     tfti_cross(g, a, db); /* dr/db */
     for (int r = 0; r < 3; r++)
@@ -50,9 +50,14 @@ double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
         project(s->P[v], L + 4, bb);
         tfti_cross(a, bb, l);
         double h = hypot(l[0], l[1]), is = 1.0 / lp->scale[v];
+        double YA[3 * 18], YB[3 * 18];
         cost += ln->xi0[v];
+        if (b && v > 0) {
+            tfti_lm_project_rows(b->Bc, v - 1, L, YA);
+            tfti_lm_project_rows(b->Bc, v - 1, L + 4, YB);
+        }
         for (int e = 0; e < 2; e++) {
-            double q[3], rho, w, g[3], jc[12], jf[4];
+            double q[3], rho, w, g[3], jc[12], jf[4], jc18[18];
             tfti_mat3_vec(lp->f->N[v], ln->q[v][e], q);
             double f = tfti_dot3(q, l), r = f / h * is;
             tfti_loss(&lp->opt, r * r, &rho, &w);
@@ -62,8 +67,13 @@ double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
             double c = f / (h * h);
             for (int k = 0; k < 3; k++)
                 g[k] = (q[k] - (k < 2 ? c * l[k] : 0.0)) / h * is;
-            line_jacobian(s->P[v], L, N, a, bb, g, jc, jf);
-            tfti_lm_accumulate(b, v - 1, jc, jf, r, w);
+            double da[3], db[3];
+            line_jacobian(s->P[v], L, N, a, bb, g, jc, jf, da, db);
+            for (int j = 0; j < 18 && v > 0; j++)
+                jc18[j] = da[0] * YA[j] + da[1] * YA[18 + j] +
+                          da[2] * YA[36 + j] + db[0] * YB[j] +
+                          db[1] * YB[18 + j] + db[2] * YB[36 + j];
+            tfti_lm_accumulate(b, v - 1, jc, jc18, jf, r, w);
         }
     }
     return cost;

@@ -125,11 +125,13 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
         }
         sum->successful++;
         lambda = fmax(lambda / 10.0, 1e-15);
-        rc = relinearise(lp, s, &w, &cost, sum);
         if (rel <= o->ftol || dn <= o->ptol * (param_norm(lp->p) + o->ptol)) {
             sum->termination = TFT_TERM_CONVERGENCE;
             break;
         }
+        if (sum->iterations >= o->max_iterations)
+            break;
+        rc = relinearise(lp, s, &w, &cost, sum);
     }
     sum->final_cost = cost;
     work_free(lp->p, &w);

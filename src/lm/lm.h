@@ -25,6 +25,7 @@ typedef struct tfti_lm_normal {
     double Bc[24 * 18];
     double U[18 * 18], gc[18];
     double *W, *V, *g;  /* packed: points first (k = 3), then lines (4) */
+    double *Vi;         /* damped inverses of V (solve workspace) */
 } tfti_lm_normal;
 
 /* Everything constant during one refinement. */
@@ -55,13 +56,19 @@ double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
 /* Contribution of point i / line i; accumulates into local blocks. */
 typedef struct tfti_lm_block {
     double *U, *gc; /* shared 24 x 24 and 24 accumulators of all features */
-    double W[24 * 4], V[16], g[4];
+    const double *Bc; /* gauge basis (24 x 18, column-major) */
+    double W[24 * 4], V[16], g[4]; /* W: 18 x k (gauge-free) */
     int k;
 } tfti_lm_block;
 /* Add one residual r (weight w) with camera Jacobian jc (camera cam, -1
- * for the fixed P1) and feature Jacobian jf to the block. */
+ * for the fixed P1), its projection jc18 = Bc_cam^T jc and feature
+ * Jacobian jf to the block. */
 void tfti_lm_accumulate(tfti_lm_block *b, int cam, const double jc[12],
-                        const double *jf, double r, double w);
+                        const double *jc18, const double *jf, double r,
+                        double w);
+/* Y (3 x 18) = rows 4r..4r+3 of camera cam's Bc block applied to X. */
+void tfti_lm_project_rows(const double *Bc, int cam, const double X[4],
+                          double Y[3 * 18]);
 void tfti_lm_block_reset(tfti_lm_block *b, int k);
 double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                            size_t i, tfti_lm_block *b);

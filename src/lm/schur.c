@@ -16,7 +16,7 @@ static double damped(double d, double lambda)
 }
 
 /* Inverse of the damped k x k block by Cholesky; 0 if not PD. */
-static int damped_inverse(const double *V, int k, double lambda, double *Vi)
+static inline int damped_inverse(const double *V, int k, double lambda, double *Vi)
 {
     double L[16] = {0.0};
     for (int i = 0; i < k; i++)
@@ -51,7 +51,7 @@ static int damped_inverse(const double *V, int k, double lambda, double *Vi)
 }
 
 /* S -= W Vi W^T, b += W Vi g for one feature. */
-static void eliminate(const double *W, const double *Vi, const double *g,
+static inline void eliminate(const double *W, const double *Vi, const double *g,
                       int k, double *S, double *b)
 {
     double Y[18 * 4];
@@ -74,7 +74,7 @@ static void eliminate(const double *W, const double *Vi, const double *g,
     }
 }
 
-static void back_substitute(const double *W, const double *Vi,
+static inline void back_substitute(const double *W, const double *Vi,
                             const double *g, int k, const double *dc,
                             double *d)
 {
@@ -91,12 +91,36 @@ static void back_substitute(const double *W, const double *Vi,
     }
 }
 
+static int elim_k(const double *V, const double *W, const double *g, int k,
+                  double lambda, double *vi, double *S, double *b)
+{
+    if (k == 3) {
+        if (!damped_inverse(V, 3, lambda, vi))
+            return 0;
+        eliminate(W, vi, g, 3, S, b);
+    } else {
+        if (!damped_inverse(V, 4, lambda, vi))
+            return 0;
+        eliminate(W, vi, g, 4, S, b);
+    }
+    return 1;
+}
+
+static void back_k(const double *W, const double *vi, const double *g, int k,
+                   const double *dc, double *d)
+{
+    if (k == 3)
+        back_substitute(W, vi, g, 3, dc, d);
+    else
+        back_substitute(W, vi, g, 4, dc, d);
+}
+
 int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
                        double lambda, double *step)
 {
     const tft_problem *p = lp->p;
     size_t nf = p->n_points + p->n_lines;
-    double S[18 * 18], Vi[16];
+    double S[18 * 18], *Vi = nrm->Vi;
     for (int r = 0; r < 18; r++) {
         step[r] = -nrm->gc[r];
         for (int c = 0; c < 18; c++)
@@ -105,10 +129,11 @@ int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
     }
     for (size_t i = 0; i < nf; i++) {
         int k = (int)tfti_lm_feature_dim(p, i);
-        if (!damped_inverse(nrm->V + tfti_lm_v_offset(p, i), k, lambda, Vi))
+        double *vi = Vi + tfti_lm_v_offset(p, i);
+        if (!elim_k(nrm->V + tfti_lm_v_offset(p, i),
+                    nrm->W + tfti_lm_w_offset(p, i),
+                    nrm->g + tfti_lm_g_offset(p, i), k, lambda, vi, S, step))
             return TFT_ERR_DEGENERATE;
-        eliminate(nrm->W + tfti_lm_w_offset(p, i), Vi,
-                  nrm->g + tfti_lm_g_offset(p, i), k, S, step);
     }
     int rc = tfti_spd_solve(18, S, step);
     if (rc)
@@ -116,9 +141,8 @@ int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
     double *d = step + 18;
     for (size_t i = 0; i < nf; i++) {
         int k = (int)tfti_lm_feature_dim(p, i);
-        damped_inverse(nrm->V + tfti_lm_v_offset(p, i), k, lambda, Vi);
-        back_substitute(nrm->W + tfti_lm_w_offset(p, i), Vi,
-                        nrm->g + tfti_lm_g_offset(p, i), k, step, d);
+        back_k(nrm->W + tfti_lm_w_offset(p, i), Vi + tfti_lm_v_offset(p, i),
+               nrm->g + tfti_lm_g_offset(p, i), k, step, d);
         d += k;
     }
     return TFT_OK;

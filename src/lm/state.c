@@ -43,7 +43,8 @@ int tfti_lm_normal_alloc(tft_problem *p, tfti_lm_normal *n)
     n->W = tfti_alloc(p, feature_doubles(p, 54, 72) * sizeof(double));
     n->V = tfti_alloc(p, feature_doubles(p, 9, 16) * sizeof(double));
     n->g = tfti_alloc(p, feature_doubles(p, 3, 4) * sizeof(double));
-    if (!n->W || !n->V || !n->g) {
+    n->Vi = tfti_alloc(p, feature_doubles(p, 9, 16) * sizeof(double));
+    if (!n->W || !n->V || !n->g || !n->Vi) {
         tfti_lm_normal_free(p, n);
         return TFT_ERR_NOMEM;
     }
@@ -55,5 +56,6 @@ void tfti_lm_normal_free(tft_problem *p, tfti_lm_normal *n)
     tfti_free(p, n->W, feature_doubles(p, 54, 72) * sizeof(double));
     tfti_free(p, n->V, feature_doubles(p, 9, 16) * sizeof(double));
     tfti_free(p, n->g, feature_doubles(p, 3, 4) * sizeof(double));
-    n->W = n->V = n->g = NULL;
+    tfti_free(p, n->Vi, feature_doubles(p, 9, 16) * sizeof(double));
+    n->W = n->V = n->g = n->Vi = NULL;
 }
