@@ -108,6 +108,8 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3]);
 double tfti_det3(const double A[9]);
 int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
+/* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
+void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
 
 /* ---- LAPACK (linalg/lapack.c is the only user of lapacke.h) ----
  * All matrices here are column-major. Small calls use stack workspace;
@@ -123,13 +125,15 @@ int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
 /* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
+/* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
+int tfti_cholesky_upper(int n, double *A);
+/* A x = b for n x n SPD A by Cholesky (dposv); A destroyed, b <- x. */
+int tfti_spd_solve(int n, double *A, double *b);
 /* QR update: R (n x n upper, ld n) and B (b x n, ld ldb) -> new R of
  * [R; B]; B is destroyed. work holds tfti_qr_work_size(n, b) doubles. */
 size_t tfti_qr_work_size(int n, int b);
 int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
                    double *work);
-/* A x = b for n x n SPD A by Cholesky (dposv); A destroyed, b <- x. */
-int tfti_spd_solve(int n, double *A, double *b);
 /* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
 int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 

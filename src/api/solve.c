@@ -22,12 +22,7 @@ static int estimate(tft_problem *p, const tfti_frames *f, int full,
 {
     tfti_sys s;
     double a4[3], b4[3];
-    size_t rows = p->n_points * (size_t)(full ? p->eq_per_point : 4) +
-                  2 * p->n_lines;
-    int rc = tfti_sys_init(p, &s, full, rows);
-    if (rc)
-        return tfti_fail(p, rc, "equation storage");
-    rc = tfti_linear_tensor(p, f, &s, full, t, p->res.sv);
+    int rc = tfti_linear_tensor(p, f, &s, full, t, p->res.sv);
     if (rc)
         rc = tfti_fail(p, rc, "solving A t = 0");
     if (!rc && !(p->res.sv[25] > 1e-9 * p->res.sv[0]))
@@ -41,7 +36,7 @@ static int estimate(tft_problem *p, const tfti_frames *f, int full,
         else if (p->camera_method == TFT_CAMERAS_DIRECT)
             rc = tfti_cameras_direct(t, a4, b4, Pn[1], Pn[2]);
         else
-            rc = tfti_cameras_recompute(p, &s, a4, b4, Pn[1], Pn[2]);
+            rc = tfti_cameras_recompute(p, f, &s, a4, b4, Pn[1], Pn[2]);
         if (rc)
             rc = tfti_fail(p, rc, "camera matrices");
     }

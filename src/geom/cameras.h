@@ -16,9 +16,9 @@ void tfti_cameras_from_y(const double a4[3], const double b4[3],
 /* V' (18 x 15, column-major): basis of {y : sum_j a_i^j a_4^j = 0}. */
 int tfti_constraint_basis(const double a4[3], double Vp[18 * 15]);
 
-int tfti_cameras_recompute(tft_problem *p, const tfti_sys *s,
-                           const double a4[3], const double b4[3],
-                           double P2[12], double P3[12]);
+int tfti_cameras_recompute(tft_problem *p, const tfti_frames *f,
+                           const tfti_sys *s, const double a4[3],
+                           const double b4[3], double P2[12], double P3[12]);
 int tfti_cameras_closed_form(const double t[27], const double a4[3],
                              const double b4[3], double P2[12],
                              double P3[12]);

@@ -11,25 +11,28 @@ static int intersect_planes(const tft_problem *p, const tfti_frames *f,
                             const tfti_views *vw, size_t i, double A[4],
                             double B[4])
 {
-    double M[3 * 4], s[3], Vt[16];
+    double G[16] = {0.0}, V[16], w[4];
     for (int v = 0; v < 3; v++) {
         double q[2][3], l[3], pi[4];
         tfti_norm_line(p, f, i, v, q, l);
         for (int c = 0; c < 4; c++)
             pi[c] = vw->P[v][c] * l[0] + vw->P[v][4 + c] * l[1] +
                     vw->P[v][8 + c] * l[2];
-        double w = tfti_norm(pi, 4);
-        if (!(w > 0.0))
+        double n2 = pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] + pi[3] * pi[3];
+        if (!(n2 > 0.0))
             return TFT_ERR_DEGENERATE;
-        for (int c = 0; c < 4; c++)
-            M[v + 3 * c] = pi[c] / w;
+        for (int r = 0; r < 4; r++) /* G = sum of unit pi pi^T */
+            for (int c = 0; c < 4; c++)
+                G[4 * r + c] += pi[r] * pi[c] / n2;
     }
-    int rc = tfti_svd_small(3, 4, M, s, NULL, Vt);
+    /* the two smallest eigenvectors of G = the two smallest right singular
+     * vectors of [pi_1; pi_2; pi_3] */
+    tfti_sym4_eigen(G, V, w);
     for (int c = 0; c < 4; c++) {
-        A[c] = Vt[2 + 4 * c];
-        B[c] = Vt[3 + 4 * c];
+        A[c] = V[4 * c];
+        B[c] = V[4 * c + 1];
     }
-    return rc;
+    return TFT_OK;
 }
 
 /* Smallest eigenvector of the 2x2 Gram of columns m1, m2 (3-vectors):

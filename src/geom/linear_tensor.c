@@ -1,23 +1,29 @@
 /*
  * linear_tensor.c - Section 4: t minimising |A t| with |t| = 1 is the
- * right singular vector of the smallest singular value of A (or of R, as
- * R^T R = A^T A). dgesvd runs with jobu = 'N': U is never formed.
+ * right singular vector of the smallest singular value of A, or of the
+ * triangle R with R^T R = A^T A. dgesvd runs with jobu = 'N': U is never
+ * formed (Table 1).
  */
+#include <math.h>
 #include <string.h>
 #include "geom/system.h"
 
-/* SVD of the stored system; t = last right singular vector. */
-static int null_vector(tft_problem *p, const tfti_sys *s, int full_u,
-                       double t[27], double sv[27])
+/* SVD of the stored system (R or A); t = last right singular vector.
+ * With R from the normal matrix, t is then refined against the equations
+ * and sv[26] = |A t| exactly. */
+static int null_vector(tft_problem *p, const tfti_frames *f,
+                       const tfti_sys *s, int full_u, double t[27],
+                       double sv[27])
 {
-    size_t h = tfti_sys_height(s);
+    size_t h = tfti_sys_height(s), ld = 0;
+    const double *M = tfti_sys_matrix(s, &ld);
     size_t bytes = tfti_mul(tfti_mul(h, 27), sizeof(double));
-    double Vt[27 * 27], *A = tfti_alloc(p, bytes);
+    double Vt[27 * 27], *A = tfti_alloc(p, bytes), e = 0.0;
     int rc;
     if (!A)
         return TFT_ERR_NOMEM;
     for (int c = 0; c < 27; c++)
-        memcpy(A + h * (size_t)c, s->M + s->ld * (size_t)c, h * sizeof(double));
+        memcpy(A + h * (size_t)c, M + ld * (size_t)c, h * sizeof(double));
     for (int i = 0; i < 27; i++)
         sv[i] = 0.0; /* fewer than 27 rows: the missing values are 0 */
     rc = full_u ? tfti_svd_full_u(p, (int)h, 27, A, sv, Vt)
@@ -25,7 +31,13 @@ static int null_vector(tft_problem *p, const tfti_sys *s, int full_u,
     tfti_free(p, A, bytes);
     for (int c = 0; c < 27; c++)
         t[c] = Vt[26 + 27 * c];
-    return rc;
+    if (rc || s->mode != TFTI_SYS_GRAM)
+        return rc;
+    tfti_refine_null(p, f, s, sv, Vt, t, &e);
+    for (int i = 0; i < 26; i++) /* singular values of A, not of R */
+        sv[i] = sqrt(fmax(sv[i] * sv[i] - s->shift, 0.0));
+    sv[26] = sqrt(e);
+    return TFT_OK;
 }
 
 static int build(tft_problem *p, const tfti_frames *f, tfti_sys *s,
@@ -35,19 +47,20 @@ static int build(tft_problem *p, const tfti_frames *f, tfti_sys *s,
     return rc ? rc : tfti_sys_flush(s);
 }
 
-/* full: 0 streaming, 1 whole A with jobu = 'A', 2 whole A with 'N'. */
-int tfti_linear_tensor(tft_problem *p, const tfti_frames *f, tfti_sys *s,
-                       int full, double t[27], double sv[27])
+static int solve_in(tft_problem *p, const tfti_frames *f, tfti_sys *s,
+                    double t[27], double sv[27])
 {
     double saved[27 * 27];
     size_t saved_rows = 0;
+    int full_u = s->mode == TFTI_SYS_FULL_A;
     int rc = tfti_add_point_rows(p, f, s);
     if (!rc)
         rc = tfti_sys_flush(s);
     if (rc)
         return rc;
     tfti_sys_mark(s, saved, &saved_rows);
-    if ((rc = build(p, f, s, NULL)) || (rc = null_vector(p, s, full == 1, t, sv)))
+    if ((rc = build(p, f, s, NULL)) ||
+        (rc = null_vector(p, f, s, full_u, t, sv)))
         return rc;
     /* Section 4 re-weighting: each pass weights the line equations by
      * (l1^2 + l2^2)^(-1/2) of the line transferred by the last estimate. */
@@ -56,8 +69,33 @@ int tfti_linear_tensor(tft_problem *p, const tfti_frames *f, tfti_sys *s,
         memcpy(tprev, t, sizeof tprev);
         tfti_sys_reset(s, saved, saved_rows);
         if ((rc = build(p, f, s, tprev)) ||
-            (rc = null_vector(p, s, full == 1, t, sv)))
+            (rc = null_vector(p, f, s, full_u, t, sv)))
             return rc;
     }
     return TFT_OK;
+}
+
+/* The normal matrix is used while eps * cond(A)^2 stays below 1e-12, the
+ * accuracy the refinement then reaches (large, well spread inputs: cond
+ * about 15-20); otherwise the equations are folded by Householder QR
+ * (eps * cond(A)), which costs about 4x more per correspondence. */
+static int well_conditioned(const double sv[27])
+{
+    double kappa = sv[25] > 0.0 ? sv[0] / sv[25] : HUGE_VAL;
+    return 2.2e-16 * kappa * kappa <= 1e-12;
+}
+
+int tfti_linear_tensor(tft_problem *p, const tfti_frames *f, tfti_sys *s,
+                       int mode, double t[27], double sv[27])
+{
+    size_t rows = p->n_points * (size_t)p->eq_per_point + 2 * p->n_lines;
+    int rc = tfti_sys_init(p, s, mode, rows);
+    if (!rc)
+        rc = solve_in(p, f, s, t, sv);
+    if (mode != TFTI_SYS_GRAM || (!rc && well_conditioned(sv)) ||
+        (rc && rc != TFT_ERR_DEGENERATE)) /* DEGENERATE: G not factored */
+        return rc;
+    tfti_sys_free(p, s);
+    rc = tfti_sys_init(p, s, TFTI_SYS_QR, rows);
+    return rc ? rc : solve_in(p, f, s, t, sv);
 }

@@ -183,7 +183,9 @@ static void retract(const point_fit *fit, const double d[3], double Xn[4])
 }
 
 /* Levenberg-Marquardt on the 3 tangent coordinates of X: each trial point
- * is linearised at once, so an accepted step costs one evaluation. */
+ * is linearised at once, so an accepted step costs one evaluation. A step
+ * below 1e-9 (X has unit norm) is taken without evaluating it: Gauss-Newton
+ * converges quadratically there, so the cost it leaves is at rounding level. */
 static void refine_point(const tfti_views *vw, const double u[3][3],
                          int iters, double X[4])
 {
@@ -197,13 +199,20 @@ static void refine_point(const tfti_views *vw, const double u[3][3],
         if (!damped_step(cur.JtJ, cur.Jtr, mu, d))
             break;
         retract(&cur, d, trial.X);
+        if (fabs(d[0]) + fabs(d[1]) + fabs(d[2]) < 1e-9) {
+            cur.X[0] = trial.X[0]; /* converged: take the last small step */
+            cur.X[1] = trial.X[1];
+            cur.X[2] = trial.X[2];
+            cur.X[3] = trial.X[3];
+            break;
+        }
         int ok = linearise(vw, u, &trial);
         if (ok && trial.cost <= cur.cost) {
             double gain = cur.cost - trial.cost;
             cur = trial;
             mu = fmax(mu * 0.1, 1e-12);
             it++;
-            if (gain <= 1e-12 * cur.cost)
+            if (gain <= 1e-14 * cur.cost)
                 break; /* converged */
         } else if (ok && trial.cost - cur.cost <= 1e-12 * cur.cost) {
             break; /* no decrease left at rounding level */

@@ -107,3 +107,13 @@ int tfti_spd_solve(int n, double *A, double *b)
         return TFT_ERR_DEGENERATE;
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
+
+/* Upper Cholesky factor in place (dpotrf, column-major n x n; the strict
+ * lower triangle is left as it was). TFT_ERR_DEGENERATE if not PD. */
+int tfti_cholesky_upper(int n, double *A)
+{
+    lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'U', n, A, n);
+    if (info > 0)
+        return TFT_ERR_DEGENERATE;
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}

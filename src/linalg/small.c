@@ -117,3 +117,65 @@ void tfti_skew(const double v[3], double S[9])
     S[3] = v[2];  S[4] = 0.0;   S[5] = -v[0];
     S[6] = -v[1]; S[7] = v[0];  S[8] = 0.0;
 }
+
+/*
+ * Eigen-decomposition of a symmetric 4x4 matrix by cyclic Jacobi rotations
+ * (A row-major, destroyed): w ascending, V's columns the eigenvectors. Used
+ * for the per-line least-squares problems, where LAPACK's per-call
+ * overhead would cost ten times the arithmetic.
+ */
+void tfti_sym4_eigen(double A[16], double V[16], double w[4])
+{
+    for (int i = 0; i < 16; i++)
+        V[i] = i % 5 == 0 ? 1.0 : 0.0;
+    for (int sweep = 0; sweep < 12; sweep++) {
+        double off = 0.0, diag = 0.0;
+        for (int p = 0; p < 4; p++) {
+            diag += A[5 * p] * A[5 * p];
+            for (int q = p + 1; q < 4; q++)
+                off += A[4 * p + q] * A[4 * p + q];
+        }
+        if (off <= 1e-34 * diag || off == 0.0)
+            break;
+        for (int p = 0; p < 3; p++)
+            for (int q = p + 1; q < 4; q++) {
+                double apq = A[4 * p + q];
+                if (apq == 0.0)
+                    continue;
+                double th = (A[5 * q] - A[5 * p]) / (2.0 * apq);
+                double t = (th >= 0.0 ? 1.0 : -1.0) /
+                           (fabs(th) + sqrt(th * th + 1.0));
+                double c = 1.0 / sqrt(t * t + 1.0), s = t * c;
+                for (int k = 0; k < 4; k++) { /* A <- A J (columns p, q) */
+                    double akp = A[4 * k + p], akq = A[4 * k + q];
+                    A[4 * k + p] = c * akp - s * akq;
+                    A[4 * k + q] = s * akp + c * akq;
+                }
+                for (int k = 0; k < 4; k++) { /* A <- J^T A (rows p, q) */
+                    double apk = A[4 * p + k], aqk = A[4 * q + k];
+                    A[4 * p + k] = c * apk - s * aqk;
+                    A[4 * q + k] = s * apk + c * aqk;
+                }
+                for (int k = 0; k < 4; k++) {
+                    double vkp = V[4 * k + p], vkq = V[4 * k + q];
+                    V[4 * k + p] = c * vkp - s * vkq;
+                    V[4 * k + q] = s * vkp + c * vkq;
+                }
+            }
+    }
+    int order[4] = {0, 1, 2, 3};
+    for (int i = 1; i < 4; i++) /* insertion sort, ascending */
+        for (int j = i; j > 0 && A[5 * order[j]] < A[5 * order[j - 1]]; j--) {
+            int tmp = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = tmp;
+        }
+    double Vs[16];
+    for (int c = 0; c < 4; c++) {
+        w[c] = A[5 * order[c]];
+        for (int r = 0; r < 4; r++)
+            Vs[4 * r + c] = V[4 * r + order[c]];
+    }
+    for (int i = 0; i < 16; i++)
+        V[i] = Vs[i];
+}
