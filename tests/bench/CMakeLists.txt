@@ -6,3 +6,28 @@ target_compile_options(bench_linear PRIVATE ${TFT_WARN})
 set_target_properties(bench_linear PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(bench_linear PRIVATE trifocal_internal tftsynth m)
+
+# ---- bench_refine + Ceres comparison (bench_refine*.c, ceres/) ----------
+# bench_refine times tft_refine and a dense normal-equation baseline;
+# --export DIR writes the start for ceres/bench_ceres, which is built only
+# when Ceres Solver is found (Debian: libceres-dev).
+add_executable(bench_refine bench_refine.c)
+target_compile_options(bench_refine PRIVATE ${TFT_WARN})
+set_target_properties(bench_refine PROPERTIES C_STANDARD 99
+  C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(bench_refine PRIVATE trifocal_internal tftsynth m)
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  enable_language(CXX)
+  add_executable(bench_ceres ceres/bench_ceres.cc)
+  set_target_properties(bench_ceres PROPERTIES CXX_STANDARD 17
+    CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  # TFT_WARN holds C-only flags: the C++ program gets its own.
+  target_compile_options(bench_ceres PRIVATE -Wall -Wextra -Wshadow
+    $<$<BOOL:${TFT_WERROR}>:-Werror>)
+  target_link_libraries(bench_ceres PRIVATE Ceres::ceres)
+  message(STATUS "bench_ceres: Ceres ${Ceres_VERSION} found")
+else()
+  message(STATUS "bench_ceres: Ceres Solver not found, not built")
+endif()
+# ---- end bench_refine + Ceres ---------------------------------------------

@@ -5,23 +5,27 @@
  *                                    (points only, and 10% lines): times of
  *                                    tft_solve (streaming compression), the
  *                                    whole A with jobu='N' and the whole A
- *                                    with jobu='A', ratios, peak RSS
+ *                                    with jobu='A', ratios, peak RSS of
+ *                                    each (--quick: no 10^6 rows)
  *   bench_linear --memory N [--mode M] [--lines F]
  *                                    solve N correspondences once, print the
- *                                    peak RSS (getrusage ru_maxrss)
+ *                                    peak RSS (getrusage ru_maxrss) and, on
+ *                                    Linux, the peak during the solve alone
  *   bench_linear --dump N FILE [--lines F]
  *                                    write the scene of N correspondences in
  *                                    the DESIGN.md format (for bench_numpy.py)
  *   bench_linear --time-file FILE [--mode M]
- *                                    best time of one solve of FILE
+ *                                    best time of one solve of FILE, and its
+ *                                    residuals (to check against numpy)
  *
  * Scenes: tfs_scene_random with 0.5 px noise, seeded by their size, so every
  * mode sees the same scene for the same N and line fraction. F is the
- * fraction of the N correspondences that are lines (default 0.1 where
- * lines are asked for). Times are the best of several rounds; each round
+ * fraction of the N correspondences that are lines (default 0 here, 0.1 in
+ * the table's second half). Times are the best of several rounds; each round
  * repeats the solve often enough to last >= 0.2 s where feasible
- * (CLOCK_MONOTONIC). The program is single-threaded; run it with
- * OPENBLAS_NUM_THREADS=1 so LAPACK is too.
+ * (CLOCK_MONOTONIC). The table checks that the whole-A modes give the
+ * streaming mode's tensor and says so when they do not. The program is
+ * single-threaded; run it with OPENBLAS_NUM_THREADS=1 so LAPACK is too.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -29,6 +33,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -144,12 +150,22 @@ static tft_problem *make_problem(const tfs_scene *s)
     return p;
 }
 
-/* Best seconds per solve; < 0 when the solve fails. */
-static double time_solve(tft_problem *p, int mode)
+static double cpu_s(void)
 {
-    double t0 = now_s();
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Best seconds per solve (CLOCK_MONOTONIC); < 0 when the solve fails.
+ * *cpu (may be NULL) gets the best process CPU time per solve, which a
+ * busy machine inflates less than the wall time. */
+static double time_solve_cpu(tft_problem *p, int mode, double *cpu)
+{
+    double t0 = now_s(), c0 = cpu_s();
     int rc = tfti_solve_mode(p, mode);
-    double once = now_s() - t0, best = once;
+    double once = now_s() - t0, best = once, best_cpu = cpu_s() - c0;
     if (rc) {
         fprintf(stderr, "bench_linear: solve (mode %d): %s: %s\n", mode,
                 tft_strerror(rc), tft_errmsg(p));
@@ -161,13 +177,22 @@ static double time_solve(tft_problem *p, int mode)
     int rounds = once > 1.0 ? BIG_ROUNDS : ROUNDS;
     for (int r = 0; r < rounds; r++) {
         t0 = now_s();
+        c0 = cpu_s();
         for (long k = 0; k < reps; k++)
             tfti_solve_mode(p, mode);
         double per = (now_s() - t0) / (double)reps;
-        if (per < best)
-            best = per;
+        double per_cpu = (cpu_s() - c0) / (double)reps;
+        best = per < best ? per : best;
+        best_cpu = per_cpu < best_cpu ? per_cpu : best_cpu;
     }
+    if (cpu)
+        *cpu = best_cpu;
     return best;
+}
+
+static double time_solve(tft_problem *p, int mode)
+{
+    return time_solve_cpu(p, mode, NULL);
 }
 
 /* Rows of the whole A (9 per point, 2 per line). */
@@ -214,7 +239,43 @@ static void fmt_ratio(char *buf, size_t len, double num, double den)
         snprintf(buf, len, "%10s", "-");
 }
 
-/* One table row: the three modes on one scene. */
+/* Largest |a - b| or |a + b| (results are defined up to sign). */
+static double dev_sign(const double *a, const double *b, int n)
+{
+    double dm = 0.0, dp = 0.0;
+    for (int i = 0; i < n; i++) {
+        dm = fmax(dm, fabs(a[i] - b[i]));
+        dp = fmax(dp, fabs(a[i] + b[i]));
+    }
+    return fmin(dm, dp);
+}
+
+/* What one mode did on one scene. */
+typedef struct mode_run {
+    const char *skip;   /* reason, or NULL when it ran */
+    double secs;        /* best seconds per solve, < 0 on failure */
+    double peak_mib;    /* peak RSS while it ran (Linux), else process peak */
+    double T[27], pr, lr;
+} mode_run;
+
+static void run_mode(tft_problem *p, bench_case c, int mode, mode_run *r)
+{
+    r->skip = skip_reason(c, mode);
+    r->secs = -1.0;
+    r->peak_mib = -1.0;
+    if (r->skip)
+        return;
+    int hwm = reset_peak() == 0;
+    r->secs = time_solve(p, mode);
+    r->peak_mib = hwm ? status_mib("VmHWM:") : peak_rss_mib();
+    if (r->secs >= 0.0) {
+        tft_get_tensor(p, r->T);
+        tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &r->pr, &r->lr);
+    }
+}
+
+/* One table row: the three modes on one scene, and whether the whole-A
+ * modes reproduce the streaming result (they must: same algorithm). */
 static int bench_row(size_t n, double f)
 {
     bench_case c = split(n, f);
@@ -225,34 +286,60 @@ static int bench_row(size_t n, double f)
     tfs_scene_free(&s);
     if (!p)
         return -1;
-    double t[3] = {-1.0, -1.0, -1.0};
-    const char *skip[3] = {NULL, NULL, NULL};
-    static const int order[3] = {MODE_STREAM, MODE_FULL_N, MODE_FULL_U};
-    for (int k = 0; k < 3; k++) {
-        int mode = order[k];
-        skip[mode] = skip_reason(c, mode);
-        if (!skip[mode])
-            t[mode] = time_solve(p, mode);
-    }
-    double pr = 0.0, lr = 0.0;
-    tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &pr, &lr);
+    mode_run r[3];
+    run_mode(p, c, MODE_STREAM, &r[MODE_STREAM]);
+    run_mode(p, c, MODE_FULL_N, &r[MODE_FULL_N]);
+    run_mode(p, c, MODE_FULL_U, &r[MODE_FULL_U]);
     tft_problem_destroy(p);
 
-    char a[32], b[32], u[32], rb[32], ru[32];
-    fmt_time(a, sizeof a, t[MODE_STREAM]);
-    fmt_time(b, sizeof b, t[MODE_FULL_N]);
-    fmt_time(u, sizeof u, t[MODE_FULL_U]);
-    fmt_ratio(rb, sizeof rb, t[MODE_FULL_N], t[MODE_STREAM]);
-    fmt_ratio(ru, sizeof ru, t[MODE_FULL_U], t[MODE_STREAM]);
-    printf("%8zu %7zu %7zu  %s  %s  %s  %s  %s  %8.1f  %.3f/%.3f\n", n,
-           c.n_points, c.n_lines, a, b, skip[MODE_FULL_N] ? "  (skipped)" : rb,
-           skip[MODE_FULL_U] ? "     skipped" : u,
-           skip[MODE_FULL_U] ? "         -" : ru, peak_rss_mib(), pr, lr);
-    for (int mode = 0; mode < 3; mode++)
-        if (skip[mode])
-            printf("%26s mode %d %s\n", "", mode, skip[mode]);
+    char a[32], b[32], u[32], rb[32], ru[32], mb[16];
+    fmt_time(a, sizeof a, r[MODE_STREAM].secs);
+    fmt_time(b, sizeof b, r[MODE_FULL_N].secs);
+    fmt_time(u, sizeof u, r[MODE_FULL_U].secs);
+    fmt_ratio(rb, sizeof rb, r[MODE_FULL_N].secs, r[MODE_STREAM].secs);
+    fmt_ratio(ru, sizeof ru, r[MODE_FULL_U].secs, r[MODE_STREAM].secs);
+    snprintf(mb, sizeof mb, "%8.1f", r[MODE_FULL_N].peak_mib);
+    printf("%8zu %7zu %7zu  %s  %s  %s  %s  %s  %8.1f  %s  %.3f/%.3f\n", n,
+           c.n_points, c.n_lines, a, r[MODE_FULL_N].skip ? "     skipped" : b,
+           r[MODE_FULL_N].skip ? "         -" : rb,
+           r[MODE_FULL_U].skip ? "     skipped" : u,
+           r[MODE_FULL_U].skip ? "         -" : ru, r[MODE_STREAM].peak_mib,
+           r[MODE_FULL_N].skip ? "       -" : mb, r[MODE_STREAM].pr,
+           r[MODE_STREAM].lr);
+    for (int mode = 1; mode < 3; mode++) {
+        if (r[mode].skip) {
+            printf("%26s mode %d %s\n", "", mode, r[mode].skip);
+            continue;
+        }
+        if (r[mode].secs < 0.0 || r[MODE_STREAM].secs < 0.0)
+            continue;
+        double d = dev_sign(r[mode].T, r[MODE_STREAM].T, 27);
+        if (d > 1e-8)
+            printf("%26s mode %d DISAGREES with the stream: tensor off by "
+                   "%.2e, rms %.3f/%.3f px\n", "", mode, d, r[mode].pr,
+                   r[mode].lr);
+    }
     fflush(stdout);
     return 0;
+}
+
+/* Each row in its own process, so that no row sees the memory an earlier
+ * one left with the allocator; inline when fork is unavailable. */
+static int row_in_child(size_t n, double f)
+{
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid < 0)
+        return bench_row(n, f);
+    if (pid == 0) {
+        int rc = bench_row(n, f);
+        fflush(stdout);
+        _exit(rc ? 1 : 0);
+    }
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status))
+        return -1;
+    return WEXITSTATUS(status) ? -1 : 0;
 }
 
 static int run_table(int quick)
@@ -266,14 +353,20 @@ static int run_table(int quick)
            "dgesvd jobu='N')\n");
     printf("A,N    = whole A, dgesvd jobu='N';  A,U = whole A, dgesvd "
            "jobu='A' (what the paper warns against)\n\n");
-    printf("%8s %7s %7s  %12s  %12s  %10s  %12s  %10s  %8s  %s\n", "N",
-           "points", "lines", "stream", "A,N", "A,N/str", "A,U", "A,U/str",
-           "peakMiB", "rms px (pts/lines)");
+    printf("MiB: RSS high-water mark while that mode ran (Linux; each row "
+           "in a fresh process,\nthe input held by the problem included); "
+           "rms: residuals of the stream solve\n\n");
+    printf("%8s %7s %7s  %12s  %12s  %10s  %12s  %10s  %8s  %8s  %s\n",
+           "N", "points", "lines", "stream", "A,N", "A,N/str", "A,U",
+           "A,U/str", "MiB str", "MiB A,N", "rms px (pts/lines)");
     int rc = 0;
     for (int fi = 0; fi < 2; fi++)
         for (int i = 0; i < nsizes; i++)
-            rc |= bench_row(sizes[i], fracs[fi]);
-    printf("\npeak RSS of the whole run: %.1f MiB\n", peak_rss_mib());
+            rc |= row_in_child(sizes[i], fracs[fi]);
+    struct rusage ru;
+    if (getrusage(RUSAGE_CHILDREN, &ru) == 0)
+        printf("\nlargest peak RSS of a row: %.1f MiB\n",
+               (double)ru.ru_maxrss / 1024.0);
     return rc ? 1 : 0;
 }
 
@@ -375,7 +468,8 @@ static char *read_all(const char *path, size_t *len)
     return buf;
 }
 
-/* Prints "time_s=<best> points=<n> lines=<m> points_rms=... lines_rms=...". */
+/* Prints "time_s=<best> cpu_s=<best> points=<n> lines=<m> points_rms=...
+ * lines_rms=...". */
 static int run_time_file(const char *path, int mode)
 {
     size_t len = 0, line = 0, n = 0, m = 0;
@@ -394,15 +488,15 @@ static int run_time_file(const char *path, int mode)
         tft_problem_destroy(p);
         return 1;
     }
-    double t = time_solve(p, mode), pr = 0.0, lr = 0.0;
+    double cpu = 0.0, t = time_solve_cpu(p, mode, &cpu), pr = 0.0, lr = 0.0;
     tft_point_count(p, &n);
     tft_line_count(p, &m);
     tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &pr, &lr);
     tft_problem_destroy(p);
     if (t < 0.0)
         return 1;
-    printf("time_s=%.9g points=%zu lines=%zu points_rms=%.12g "
-           "lines_rms=%.12g\n", t, n, m, pr, lr);
+    printf("time_s=%.9g cpu_s=%.9g points=%zu lines=%zu points_rms=%.12g "
+           "lines_rms=%.12g\n", t, cpu, n, m, pr, lr);
     return 0;
 }
 

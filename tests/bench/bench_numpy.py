@@ -3,9 +3,9 @@
     python bench_numpy.py [--svd svd|qr|both] FILE...
 
 For every file prints one line
-    FILE svd=<method> time_s=<best> points=<n> lines=<m> points_rms=... lines_rms=...
-with the best time per solve over several rounds, each round repeating the
-solve until it lasts >= 0.2 s. OpenBLAS is limited to one thread (set before
+    FILE svd=<method> time_s=<best> cpu_s=<best> points=<n> lines=<m> points_rms=... lines_rms=...
+with the best wall time (and the best process CPU time) per solve over
+several rounds, each round repeating the solve until it lasts >= 0.2 s. OpenBLAS is limited to one thread (set before
 numpy is imported, then checked with threadpoolctl); the BLAS kernel in use
 is printed first. Parsing the file is not timed (neither is it in C).
 """
@@ -48,17 +48,19 @@ def blas_report():
 
 
 def best_time(fn):
-    t0 = time.perf_counter()
+    """(best wall seconds, best process CPU seconds) per call of fn."""
+    t0, c0 = time.perf_counter(), time.process_time()
     fn()
     once = time.perf_counter() - t0
+    best, best_cpu = once, time.process_time() - c0
     reps = max(1, int(np.ceil(MIN_ROUND_S / once))) if once > 0 else 1000
-    best = once
     for _ in range(ROUNDS if once < 1.0 else 3):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(reps):
             fn()
         best = min(best, (time.perf_counter() - t0) / reps)
-    return best
+        best_cpu = min(best_cpu, (time.process_time() - c0) / reps)
+    return best, best_cpu
 
 
 def main(argv):
@@ -80,11 +82,12 @@ def main(argv):
         pts, segs = npp.load(path)
         for m in methods:
             res = npp.solve(pts, segs, svd=m)
-            t = best_time(lambda: npp.solve(pts, segs, svd=m))
-            print("%s svd=%s time_s=%.9g points=%d lines=%d points_rms=%.12g "
-                  "lines_rms=%.12g" % (path, m, t, len(pts), len(segs),
-                                       res["residuals"]["points_rms"],
-                                       res["residuals"]["lines_rms"]))
+            t, c = best_time(lambda: npp.solve(pts, segs, svd=m))
+            print("%s svd=%s time_s=%.9g cpu_s=%.9g points=%d lines=%d "
+                  "points_rms=%.12g lines_rms=%.12g" % (
+                      path, m, t, c, len(pts), len(segs),
+                      res["residuals"]["points_rms"],
+                      res["residuals"]["lines_rms"]))
             sys.stdout.flush()
     return 0
 
