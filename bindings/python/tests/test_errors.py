@@ -1,0 +1,435 @@
+"""Every error path: wrong shapes and dtypes (Python errors before the
+library is called), each library status as its exception class carrying the
+library's message, misuse of closed handles, all-or-nothing input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import trifocal
+from trifocal import _capi as cap
+from trifocal import _errors
+from conftest import make_scene
+
+CLASSES = {
+    1: trifocal.InvalidArgument, 2: trifocal.NonFinite,
+    3: trifocal.ZeroLength, 4: trifocal.TooFew, 5: trifocal.Coincident,
+    6: trifocal.Collinear, 7: trifocal.Degenerate, 8: trifocal.NoConvergence,
+    9: trifocal.OutOfMemory, 10: trifocal.LapackError, 11: trifocal.Misuse,
+    12: trifocal.NotSolved, 13: trifocal.ParseError,
+}
+
+
+def check(excinfo, cls):
+    """The error is exactly cls, with its code and the library's message."""
+    e = excinfo.value
+    assert type(e) is cls
+    assert e.code == cls.code
+    assert e.message == str(e)
+    assert e.message.startswith(trifocal.strerror(e.code))
+
+
+# ---- the mapping itself ------------------------------------------------------
+
+@pytest.mark.parametrize("code", sorted(CLASSES))
+def test_every_status_code_has_its_class(code):
+    cls = CLASSES[code]
+    assert cls.code == code and issubclass(cls, trifocal.TrifocalError)
+    with pytest.raises(cls) as ei:
+        cap.raise_for_status(code)
+    check(ei, cls)
+    assert _errors.error_class(code) is cls
+
+
+def test_unknown_code_and_ok():
+    cap.raise_for_status(0)
+    with pytest.raises(trifocal.TrifocalError) as ei:
+        cap.raise_for_status(99)
+    assert type(ei.value) is trifocal.TrifocalError and ei.value.code == 99
+    assert ei.value.message == "unknown status code"
+
+
+def test_python_base_classes():
+    for cls in (trifocal.InvalidArgument, trifocal.NonFinite,
+                trifocal.ZeroLength, trifocal.ParseError, trifocal.Misuse):
+        assert issubclass(cls, ValueError)
+    assert issubclass(trifocal.OutOfMemory, MemoryError)
+    assert issubclass(trifocal.NotSolved, RuntimeError)
+    assert issubclass(trifocal.LibraryNotFound, ImportError)
+
+
+# ---- shapes and dtypes: Python errors, the library is not called ---------------
+
+BAD_POINTS = [np.zeros((10, 5)), np.zeros((10, 7)), np.zeros((2, 10, 6)),
+              np.zeros(6), np.zeros(12), 3.0, [[1, 2, 3]]]
+
+
+@pytest.mark.parametrize("bad", BAD_POINTS, ids=range(len(BAD_POINTS)))
+def test_solve_rejects_wrong_point_shapes(bad):
+    with pytest.raises(ValueError, match="points must be an n x 6 array"):
+        trifocal.solve(bad)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((20, 11)), np.zeros((20, 6)),
+                                 np.zeros(12), np.zeros((1, 3, 4))])
+def test_solve_rejects_wrong_line_shapes(bad):
+    pts, _, _ = make_scene(10, 0)
+    with pytest.raises(ValueError, match="lines must be an m x 12 array"):
+        trifocal.solve(pts, bad)
+
+
+@pytest.mark.parametrize("bad", [np.array([["a"] * 6] * 8),
+                                 np.array([[object()] * 6] * 8),
+                                 np.ones((8, 6), dtype=complex),
+                                 [[1, 2, 3, 4, 5, None]] * 8])
+def test_solve_rejects_non_numeric(bad):
+    with pytest.raises(TypeError, match="real numeric array"):
+        trifocal.solve(bad)
+
+
+def test_ragged_input_is_an_ordinary_error():
+    with pytest.raises((ValueError, TypeError)):
+        trifocal.solve([[1, 2, 3, 4, 5, 6], [1, 2]])
+
+
+def test_problem_and_free_functions_check_shapes():
+    with trifocal.Problem() as p:
+        for call, arg in [(p.add_point, np.zeros(5)),
+                          (p.add_point, np.zeros((2, 6))),
+                          (p.add_line, np.zeros(11)),
+                          (p.add_points, np.zeros((3, 2))),
+                          (p.add_lines, np.zeros((3, 6))),
+                          (p.set_cameras, np.zeros((3, 4))),
+                          (p.set_cameras, np.zeros((2, 3, 4)))]:
+            with pytest.raises(ValueError):
+                call(arg)
+        with pytest.raises(ValueError):
+            p.add_line_points(np.zeros((3, 3)), np.zeros((3, 2)),
+                              np.zeros((3, 2)))
+        p.add_points(make_scene(8, 0)[0])
+        p.solve()
+        with pytest.raises(ValueError, match="8 x 4"):
+            p.set_points_h(np.ones((7, 4)))
+        with pytest.raises(ValueError, match="0 x 8"):
+            p.set_lines_h(np.ones((1, 8)))
+        assert p.counts() == (8, 0)
+    T = np.zeros((3, 3, 3))
+    for call, args in [
+            (trifocal.tensor_from_cameras, (np.zeros((3, 4)),) * 2 +
+             (np.zeros((4, 3)),)),
+            (trifocal.transfer_point, (np.zeros((3, 3)), [1, 2], [1, 2])),
+            (trifocal.transfer_point, (T, [1, 2, 3], [1, 2])),
+            (trifocal.transfer_line, (T, [1, 2], [1, 2, 3])),
+            (trifocal.tensor_transform, (T, np.eye(3), np.eye(3),
+                                         np.eye(4))),
+            (trifocal.epipoles_from_tensor, (np.zeros(26),)),
+            (trifocal.fundamental_from_tensor, (np.zeros((27, 1)),))]:
+        with pytest.raises(ValueError):
+            call(*args)
+
+
+# ---- NaN / Inf: NonFinite from the library (a ValueError) -------------------------
+
+@pytest.mark.parametrize("value", [np.nan, np.inf, -np.inf])
+def test_non_finite_points(value):
+    pts, _, _ = make_scene(10, 0)
+    pts[3, 4] = value
+    with pytest.raises(ValueError) as ei:
+        trifocal.solve(pts)
+    check(ei, trifocal.NonFinite)
+    assert "point 3" in ei.value.message
+
+
+def test_non_finite_lines_and_all_or_nothing():
+    pts, segs, _ = make_scene(10, 10)
+    segs[7, 0] = np.nan
+    with pytest.raises(trifocal.NonFinite) as ei:
+        trifocal.solve(pts, segs)
+    check(ei, trifocal.NonFinite)
+    assert "line 7" in ei.value.message
+    with trifocal.Problem() as p:
+        p.add_points(pts)
+        with pytest.raises(trifocal.NonFinite):
+            p.add_lines(segs)
+        assert p.counts() == (10, 0)   # nothing of the bad batch was added
+        bad = pts.copy()
+        bad[9, 0] = np.inf
+        with pytest.raises(trifocal.NonFinite):
+            p.add_points(bad)
+        assert p.counts() == (10, 0)
+        with pytest.raises(trifocal.NonFinite):
+            p.add_point([1, 2, 3, 4, 5, np.nan])
+
+
+def test_non_finite_elsewhere():
+    with pytest.raises(trifocal.NonFinite) as ei:
+        trifocal.solve(make_scene(10, 0)[0], loss_scale=float("nan"))
+    check(ei, trifocal.NonFinite)
+    with trifocal.Problem() as p:
+        p.add_points(make_scene(10, 0)[0])
+        P = np.zeros((3, 3, 4))
+        P[:, :, :3] = np.eye(3)
+        P[1, 0, 3] = np.nan
+        with pytest.raises(trifocal.NonFinite):
+            p.set_cameras(P)
+        p.solve()
+        X = p.points_h()
+        X[0, 0] = np.inf
+        with pytest.raises(trifocal.NonFinite):
+            p.set_points_h(X)
+    T = np.ones(27)
+    T[5] = np.nan
+    with pytest.raises(trifocal.NonFinite) as ei:
+        trifocal.epipoles_from_tensor(T)
+    check(ei, trifocal.NonFinite)
+
+
+# ---- the other input and solve errors ---------------------------------------------
+
+def test_zero_length_segment():
+    pts, segs, _ = make_scene(10, 5)
+    segs[2, 8:10] = segs[2, 10:12]
+    with pytest.raises(trifocal.ZeroLength) as ei:
+        trifocal.solve(pts, segs)
+    check(ei, trifocal.ZeroLength)
+    assert "line 2" in ei.value.message
+    with trifocal.Problem() as p:
+        with pytest.raises(trifocal.ZeroLength):
+            p.add_line_points(np.ones((3, 2)), np.zeros((3, 2)) + [[0, 0], [1, 1], [2, 2]],
+                              np.eye(2))
+
+
+def test_too_few():
+    pts, segs, _ = make_scene(6, 0)
+    with pytest.raises(trifocal.TooFew) as ei:
+        trifocal.solve(pts)
+    check(ei, trifocal.TooFew)
+    with pytest.raises(trifocal.TooFew):
+        trifocal.solve(None)
+    with pytest.raises(trifocal.TooFew):
+        trifocal.solve(make_scene(5, 0)[0], make_scene(0, 1)[1])   # 22 < 26
+    with trifocal.Problem() as p:
+        with pytest.raises(trifocal.TooFew):
+            p.set_cameras(np.tile(np.eye(3, 4), (3, 1, 1)))
+
+
+def test_coincident_and_collinear():
+    pts, _, _ = make_scene(10, 0)
+    same = pts.copy()
+    same[:, 2:4] = [100.0, 200.0]
+    with pytest.raises(trifocal.Coincident) as ei:
+        trifocal.solve(same)
+    check(ei, trifocal.Coincident)
+    line = pts.copy()
+    line[:, 5] = 3 * line[:, 4] + 7
+    with pytest.raises(trifocal.Collinear) as ei:
+        trifocal.solve(line)
+    check(ei, trifocal.Collinear)
+
+
+def test_degenerate():
+    with trifocal.Problem() as p:
+        p.add_points(make_scene(10, 0)[0])
+        P = np.zeros((3, 3, 4))
+        P[:, :, :3] = np.eye(3)
+        P[0, 2, 2] = 0.0               # P1's left block singular
+        with pytest.raises(trifocal.Degenerate) as ei:
+            p.set_cameras(P)
+        check(ei, trifocal.Degenerate)
+    Z = np.zeros((3, 4))
+    with pytest.raises(trifocal.Degenerate) as ei:
+        trifocal.tensor_from_cameras(np.eye(3, 4), Z, Z)
+    check(ei, trifocal.Degenerate)
+    with pytest.raises(trifocal.Degenerate):
+        trifocal.transfer_line(np.zeros(27), [1, 0, 0], [0, 1, 0])
+    with pytest.raises(trifocal.Degenerate):
+        trifocal.tensor_transform(np.ones(27), np.zeros((3, 3)), np.eye(3),
+                                  np.eye(3))
+
+
+def test_invalid_argument_from_the_library():
+    pts = make_scene(10, 0)[0]
+    for kw in ({"equations_per_point": 5}, {"camera_method": 3},
+               {"line_reweight": -1}, {"max_iterations": 2.5},
+               {"function_tolerance": -1.0}, {"loss_scale": 0.0}):
+        with pytest.raises(trifocal.InvalidArgument) as ei:
+            trifocal.solve(pts, **kw)
+        check(ei, trifocal.InvalidArgument)
+        assert "out of range" in ei.value.message
+    with trifocal.Problem() as p:
+        with pytest.raises(trifocal.InvalidArgument) as ei:
+            p.set_option(999, 1.0)           # a raw key the library rejects
+        check(ei, trifocal.InvalidArgument)
+        assert "unknown option key" in ei.value.message
+        with pytest.raises(trifocal.InvalidArgument):
+            p.get_option(999)
+        p.set_option("max_iterations", 3)
+        with pytest.raises(trifocal.InvalidArgument):
+            p.set_option("max_iterations", -3)
+        assert p.get_option("max_iterations") == 3    # kept its value
+        with pytest.raises(trifocal.InvalidArgument) as ei:
+            p.add_line_points(np.zeros((1, 2)), np.eye(2), np.eye(2))
+        assert "need >= 2 points" in ei.value.message
+        with pytest.raises(trifocal.InvalidArgument):
+            p.residuals("final")
+
+
+def test_invalid_option_values_in_python():
+    pts = make_scene(10, 0)[0]
+    with pytest.raises(trifocal.InvalidArgument, match="camera_method"):
+        trifocal.solve(pts, camera_method="fastest")
+    with pytest.raises(trifocal.InvalidArgument, match="loss"):
+        trifocal.Problem(loss="l1")
+    with pytest.raises(TypeError, match="unknown option 'equations'"):
+        trifocal.solve(pts, equations=4)
+    with pytest.raises(TypeError):
+        trifocal.Problem(colour="blue")
+    with pytest.raises(TypeError):
+        trifocal.solve(pts, max_iterations="10")
+    with pytest.raises(TypeError):
+        trifocal.solve(pts, 12, True)   # refine is keyword-only
+
+
+def test_not_solved():
+    with trifocal.Problem() as p:
+        for call in (p.tensor, p.tensor_linear, p.singular_values, p.cameras,
+                     p.epipoles, p.fundamental, p.points, p.points_h, p.lines,
+                     p.lines_h, p.residuals, p.feature_residuals, p.refine,
+                     p.refine_info, p.result):
+            with pytest.raises(trifocal.NotSolved) as ei:
+                call()
+            assert type(ei.value) is trifocal.NotSolved
+            assert ei.value.message.startswith(trifocal.strerror(12))
+        p.add_points(make_scene(10, 0)[0])
+        with pytest.raises(trifocal.NotSolved):
+            p.set_points_h(np.ones((10, 4)))
+        p.solve()
+        with pytest.raises(trifocal.NotSolved):
+            p.residuals("refined")
+        with pytest.raises(trifocal.NotSolved):
+            p.refine_info()
+        p.refine()
+        p.residuals("refined")
+        p.add_point(make_scene(1, 0, seed=9)[0][0])   # input drops results
+        with pytest.raises(trifocal.NotSolved):
+            p.tensor()
+
+
+def test_parse_errors_carry_the_line():
+    good = "p 1 2 3 4 5 6\n"
+    with trifocal.Problem() as p:
+        with pytest.raises(trifocal.ParseError) as ei:
+            p.add_text(good + "# comment\np 1 2 3\n")
+        check(ei, trifocal.ParseError)
+        assert ei.value.line == 3
+        with pytest.raises(trifocal.ParseError) as ei:
+            p.add_text("x 1 2 3 4 5 6\n")
+        assert ei.value.line == 1
+        with pytest.raises(trifocal.ParseError) as ei:
+            p.add_text(good + "p 1 2 3 4 5 6 7\n")
+        assert ei.value.line == 2
+        with pytest.raises(trifocal.NonFinite) as ei:
+            p.add_text(good * 3 + "p 1 2 nan 4 5 6\n")
+        assert ei.value.line == 4
+        with pytest.raises(trifocal.ZeroLength) as ei:
+            p.add_text("l 0 0 0 0 1 1 2 2 3 3 4 4\n")
+        assert ei.value.line == 1
+        assert p.counts() == (0, 0)     # all or nothing
+        with pytest.raises(UnicodeDecodeError):
+            p.add_text(b"p \xff".decode("utf-8"))
+
+
+def test_out_of_memory(counting_allocator, scene30):
+    pts, segs, _ = scene30
+    with pytest.raises(trifocal.OutOfMemory) as ei:
+        trifocal.Problem(allocator=counting_allocator(fail_after=0))
+    check(ei, trifocal.OutOfMemory)
+    # fail at every later allocation in turn: always OutOfMemory, never a
+    # crash, every block that was handed out is given back exactly once
+    text = "".join("p " + " ".join(repr(float(v)) for v in r) + "\n" for r in pts[:8])
+    failures, k = set(), 1
+    while True:
+        alloc = counting_allocator(fail_after=k)
+        p = trifocal.Problem(allocator=alloc)
+        try:
+            p.add_points(pts)
+            p.add_lines(segs)
+            p.add_text(text)
+            p.solve()
+            p.refine()
+            p.set_cameras(p.cameras())
+        except trifocal.OutOfMemory as e:
+            assert e.message.startswith(trifocal.strerror(9))
+            failures.add(e.message)
+            done = False
+        else:
+            done = True
+        p.close()
+        assert alloc.bad_frees == [], (
+            "the library freed blocks it did not hold (double free) after "
+            "allocation %d failed: %s" % (k + 1, failures))
+        assert alloc.live == {}
+        if done:
+            break
+        k += 1
+    assert k > 10 and len(failures) > 5
+
+
+def test_raising_allocator_is_a_failing_one():
+    def boom(ptr, old, new):
+        raise RuntimeError("no")
+    with pytest.raises(trifocal.OutOfMemory):
+        trifocal.Problem(allocator=boom)
+
+
+# ---- closed handles: Misuse (a ValueError), never a freed pointer ---------------
+
+CALLS = [("clear", ()), ("add_point", (np.ones(6),)),
+         ("add_points", (np.ones((2, 6)),)), ("add_line", (np.arange(12.),)),
+         ("add_lines", (np.arange(12.).reshape(1, 12),)),
+         ("add_line_points", (np.eye(2), np.eye(2), np.eye(2))),
+         ("add_text", ("p 1 2 3 4 5 6\n",)), ("counts", ()),
+         ("set_option", ("loss", "huber")), ("set_options", ()),
+         ("get_option", ("loss",)), ("solve", ()), ("refine", ()),
+         ("refine_info", ()), ("set_cameras", (np.zeros((3, 3, 4)),)),
+         ("set_points_h", (np.zeros((0, 4)),)),
+         ("set_lines_h", (np.zeros((0, 8)),)), ("tensor", ()),
+         ("tensor_linear", ()), ("singular_values", ()), ("cameras", ()),
+         ("epipoles", ()), ("fundamental", ()), ("points", ()),
+         ("points_h", ()), ("lines", ()), ("lines_h", ()), ("residuals", ()),
+         ("feature_residuals", ()), ("result", ())]
+
+
+def test_calls_cover_the_public_methods():
+    public = {n for n in dir(trifocal.Problem) if not n.startswith("_")
+              and callable(getattr(trifocal.Problem, n))}
+    assert public - {c for c, _ in CALLS} == {"close", "add_file"}
+
+
+@pytest.mark.parametrize("name,args", CALLS, ids=[c for c, _ in CALLS])
+def test_closed_problem_raises_misuse(name, args, demo_scene):
+    p = trifocal.Problem()
+    p.add_points(demo_scene[0])
+    p.solve()
+    p.close()
+    assert p.closed
+    with pytest.raises(ValueError) as ei:
+        getattr(p, name)(*args)
+    check(ei, trifocal.Misuse)
+    assert "closed" in ei.value.message
+
+
+def test_closed_problem_properties_and_context():
+    p = trifocal.Problem()
+    p.close()
+    p.close()                      # idempotent
+    for prop in ("point_count", "line_count", "options"):
+        with pytest.raises(trifocal.Misuse):
+            getattr(p, prop)
+    with pytest.raises(trifocal.Misuse):
+        with p:
+            pass
+    assert repr(p) == "<trifocal.Problem closed>"
+    with pytest.raises(trifocal.Misuse):
+        p.add_file(__file__)

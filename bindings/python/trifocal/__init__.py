@@ -1,0 +1,57 @@
+"""libtrifocal for Python: the trifocal tensor from points and lines in three
+views (Hartley, "Lines and Points in Three Views and the Trifocal Tensor",
+IJCV 1997), through ctypes.
+
+>>> import trifocal
+>>> r = trifocal.solve(points, lines)           # n x 6, m x 12 arrays
+>>> r.tensor.shape, r.cameras.shape             # ((3, 3, 3), (3, 3, 4))
+>>> r.residuals["refined"]["points_rms"]        # pixels
+
+``solve`` is the one-call entry point; :class:`Problem` exposes the library
+handle step by step.  Errors are :class:`TrifocalError` subclasses, one per
+library status code, carrying ``.code`` and ``.message``.  The shared library
+is found through ``TRIFOCAL_LIBRARY``, a copy next to this package, or the
+system (see :mod:`trifocal._loader`).
+"""
+
+from . import _capi
+from ._errors import (Coincident, Collinear, Degenerate, InvalidArgument,
+                      LapackError, LibraryNotFound, Misuse, NoConvergence,
+                      NonFinite, NotSolved, OutOfMemory, ParseError, TooFew,
+                      TrifocalError, ZeroLength)
+from ._free import (epipoles_from_tensor, fundamental_from_tensor,
+                    tensor_from_cameras, tensor_transform, transfer_line,
+                    transfer_point)
+from ._problem import Allocator, Problem
+from ._result import (RMS, Epipoles, Fundamental, Refinement, Residuals,
+                      Result)
+from ._solve import solve
+
+__version__ = "0.1.0"
+
+#: path (or name) the shared library was loaded from
+library_path: str = _capi.library_path
+
+
+def library_version() -> str:
+    """Version of the loaded shared library, "M.m.p"."""
+    v: str = _capi.tft_version().decode("ascii")
+    return v
+
+
+def strerror(code: int) -> str:
+    """The library's English description of a status code."""
+    s: str = _capi.tft_strerror(code).decode("utf-8", "replace")
+    return s
+
+
+__all__ = [
+    "solve", "Problem", "Result", "Residuals", "RMS", "Refinement",
+    "Epipoles", "Fundamental", "Allocator",
+    "tensor_from_cameras", "transfer_point", "transfer_line",
+    "tensor_transform", "epipoles_from_tensor", "fundamental_from_tensor",
+    "TrifocalError", "InvalidArgument", "NonFinite", "ZeroLength", "TooFew",
+    "Coincident", "Collinear", "Degenerate", "NoConvergence", "OutOfMemory",
+    "LapackError", "Misuse", "NotSolved", "ParseError", "LibraryNotFound",
+    "library_path", "library_version", "strerror", "__version__",
+]

@@ -1,0 +1,395 @@
+"""Problem: the tft_problem handle, step by step."""
+
+from __future__ import annotations
+
+import os
+import threading
+import weakref
+from ctypes import byref, c_double, c_size_t, c_void_p
+from typing import Any, Callable, Dict, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _capi as cap
+from . import _options
+from ._arrays import CAMERAS_SHAPES, fixed, rows, rows_exact
+from ._errors import InvalidArgument, Misuse
+from ._result import (RMS, Epipoles, Fundamental, Refinement, Result,
+                      collect, is_refined, refine_info)
+
+#: allocator(ptr, old_size, new_size) -> address or None (lua_Alloc contract)
+Allocator = Callable[[Optional[int], int, int], Optional[int]]
+
+_CLOSED = cap.message(cap.TFT_ERR_MISUSE) + ": the trifocal.Problem is closed"
+
+_KINDS = {"linear": cap.TFT_RESIDUALS_LINEAR,
+          "refined": cap.TFT_RESIDUALS_REFINED}
+
+
+def _destroy(handle: int, keepalive: Any) -> None:
+    # keepalive: the allocator callback, which the library calls to free
+    cap.tft_problem_destroy(handle)
+
+
+def _wrap_allocator(fn: Allocator) -> Any:
+    def hook(ud: Optional[int], ptr: Optional[int], old: int, new: int) -> Optional[int]:
+        try:
+            return fn(ptr, old, new) or None
+        except BaseException:  # a raising allocator is a failing one
+            return None
+    return cap.tft_alloc_fn(hook)
+
+
+class Problem:
+    """A libtrifocal problem handle (``tft_problem``): add correspondences,
+    set options, solve, refine, read results.
+
+    The handle is freed by :meth:`close`, by leaving a ``with`` block, or by
+    the garbage collector.  Any method on a closed Problem raises
+    :class:`~trifocal.Misuse` (a ValueError); the freed handle is never
+    passed to the library.  Methods hold a per-object lock, so a Problem
+    shared between threads is used by one at a time.
+
+    Args:
+        allocator: optional ``f(ptr, old_size, new_size) -> address or None``
+            through which every allocation of the handle goes
+            (``tft_problem_create_with``; realloc-style: ``new_size == 0``
+            frees).  An allocator that raises counts as returning NULL.
+        **options: options by name, as for :meth:`set_option`.
+
+    Example::
+
+        with trifocal.Problem(equations_per_point=9) as p:
+            p.add_points(xy)          # n x 6
+            p.solve()
+            p.refine()
+            print(p.residuals("refined"))
+    """
+
+    def __init__(self, *, allocator: Optional[Allocator] = None,
+                 **options: Any) -> None:
+        self._handle: Optional[int] = None
+        pairs = _options.encode_all(options, "Problem(): ")
+        self._lock = threading.RLock()
+        if allocator is None:
+            keep = None
+            handle = cap.problem_create()
+        else:
+            keep = _wrap_allocator(allocator)
+            handle = cap.problem_create_with(keep)
+        self._finalizer = weakref.finalize(self, _destroy, handle, keep)
+        self._handle = handle
+        try:
+            _options.apply(handle, pairs)
+        except BaseException:
+            self.close()
+            raise
+
+    # ---- life cycle -----------------------------------------------------
+
+    def _live(self) -> int:
+        h = self._handle
+        if h is None:
+            raise Misuse(_CLOSED, cap.TFT_ERR_MISUSE)
+        return h
+
+    def close(self) -> None:
+        """Free the handle now (tft_problem_destroy). Idempotent."""
+        with self._lock:
+            if self._handle is not None:
+                self._handle = None
+                self._finalizer()
+
+    @property
+    def closed(self) -> bool:
+        """True once the handle has been freed."""
+        return self._handle is None
+
+    def __enter__(self) -> "Problem":
+        self._live()
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def __reduce_ex__(self, protocol: Any) -> Any:
+        raise TypeError("a trifocal.Problem owns a C handle and cannot be "
+                        "pickled or copied")
+
+    def __repr__(self) -> str:
+        if self._handle is None:
+            return "<trifocal.Problem closed>"
+        n, m = self.counts()
+        return "<trifocal.Problem points=%d lines=%d>" % (n, m)
+
+    def clear(self) -> None:
+        """Remove all correspondences and results; options are kept."""
+        with self._lock:
+            cap.tft_problem_clear(self._live())
+
+    # ---- input ------------------------------------------------------------
+
+    def add_point(self, xy: Any) -> None:
+        """Add one point correspondence (x1, y1, x2, y2, x3, y3), pixels."""
+        a = fixed(xy, ((6,), (1, 6), (3, 2)), "point")
+        with self._lock:
+            cap.tft_add_point(self._live(), a.ctypes.data)
+
+    def add_points(self, xy: Any) -> None:
+        """Add n point correspondences, an n x 6 array (x1 y1 x2 y2 x3 y3).
+        All or nothing: NaN/Inf raise NonFinite and add none. An empty array
+        adds nothing."""
+        a = rows(xy, 6, "points")
+        with self._lock:
+            h = self._live()
+            if a is not None:
+                cap.tft_add_points(h, a.ctypes.data, a.shape[0])
+
+    def add_line(self, seg: Any) -> None:
+        """Add one line correspondence: a segment (xa ya xb yb) per view."""
+        a = fixed(seg, ((12,), (1, 12), (3, 4), (3, 2, 2)), "segment")
+        with self._lock:
+            cap.tft_add_line(self._live(), a.ctypes.data)
+
+    def add_lines(self, seg: Any) -> None:
+        """Add m line correspondences, an m x 12 array (two endpoints per
+        view). Zero-length segments raise ZeroLength, NaN NonFinite."""
+        a = rows(seg, 12, "lines", "m")
+        with self._lock:
+            h = self._live()
+            if a is not None:
+                cap.tft_add_lines(h, a.ctypes.data, a.shape[0])
+
+    def add_line_points(self, view1: Any, view2: Any, view3: Any) -> None:
+        """Add one line given by k_v >= 2 points (a k_v x 2 array) on it in
+        each view (Appendix C)."""
+        views = [rows(v, 2, "view %d points" % (i + 1))
+                 for i, v in enumerate((view1, view2, view3))]
+        arrs = [np.empty((0, 2)) if v is None else v for v in views]
+        ptrs = (c_void_p * 3)(*[v.ctypes.data if v.shape[0] else None
+                                for v in arrs])
+        counts = (c_size_t * 3)(*[v.shape[0] for v in arrs])
+        with self._lock:
+            cap.tft_add_line_points(self._live(), ptrs, counts)
+
+    def add_text(self, text: Union[str, bytes]) -> None:
+        """Add correspondences in the DESIGN.md text format ("p" + 6
+        numbers, "l" + 12, '#' comments). All or nothing; a ParseError (or
+        a value error) carries the 1-based ``.line``."""
+        data = text.encode("utf-8") if isinstance(text, str) else bytes(text)
+        with self._lock:
+            cap.tft_add_text(self._live(), data, len(data))
+
+    def add_file(self, path: "Union[str, os.PathLike[str]]") -> None:
+        """Add the correspondences of a text file (see :meth:`add_text`)."""
+        with open(path, "rb") as f:
+            data = f.read()
+        self.add_text(data)
+
+    def counts(self) -> Tuple[int, int]:
+        """(points, lines) held (tft_point_count, tft_line_count)."""
+        with self._lock:
+            return cap.count(self._live())
+
+    @property
+    def point_count(self) -> int:
+        """Number of point correspondences held."""
+        return self.counts()[0]
+
+    @property
+    def line_count(self) -> int:
+        """Number of line correspondences held."""
+        return self.counts()[1]
+
+    # ---- options --------------------------------------------------------------
+
+    def set_option(self, name: Union[str, int], value: Any) -> None:
+        """Set one option by name (or raw TFT_OPT_* key). Names:
+        equations_per_point (9 or 4), camera_method ("recompute",
+        "closed_form", "direct"), line_reweight, triangulation_iterations,
+        max_iterations, function_tolerance, parameter_tolerance,
+        gradient_tolerance, initial_damping, loss ("none", "huber",
+        "cauchy"), loss_scale. Out-of-range values raise InvalidArgument
+        from the library (the option keeps its value)."""
+        key, v = _options.encode(name, value)
+        with self._lock:
+            cap.tft_set_option(self._live(), key, v)
+
+    def set_options(self, **options: Any) -> None:
+        """Set several options by keyword."""
+        pairs = _options.encode_all(options)
+        with self._lock:
+            _options.apply(self._live(), pairs)
+
+    def get_option(self, name: Union[str, int]) -> _options.OptionValue:
+        """An option's value (int, float, or the name of an enum value)."""
+        key, _ = _options.encode(name, 0)
+        v = c_double()
+        with self._lock:
+            cap.tft_get_option(self._live(), key, byref(v))
+        return _options.decode(name, v.value)
+
+    @property
+    def options(self) -> Dict[str, _options.OptionValue]:
+        """All options by name."""
+        return {name: self.get_option(name) for name in _options.OPTIONS}
+
+    # ---- solving ---------------------------------------------------------------
+
+    def solve(self) -> None:
+        """The linear pipeline (tft_solve). Raises TooFew, Coincident,
+        Collinear, Degenerate, ...; on failure the input is kept."""
+        with self._lock:
+            cap.tft_solve(self._live())
+
+    def refine(self) -> Refinement:
+        """Levenberg-Marquardt refinement of the current solution
+        (tft_refine); returns its summary. Reaching the iteration limit is
+        not an error: see ``["termination"]``."""
+        with self._lock:
+            h = self._live()
+            cap.tft_refine(h)
+            return refine_info(h)
+
+    def refine_info(self) -> Refinement:
+        """The summary of the last refinement (NotSolved without one)."""
+        with self._lock:
+            return refine_info(self._live())
+
+    def set_cameras(self, cameras: Any) -> None:
+        """Start from given cameras (3 x 3 x 4, or 3 x 12) instead of
+        solve(); they are re-expressed with P1 = [I | 0] and the structure
+        is triangulated from them."""
+        a = fixed(cameras, CAMERAS_SHAPES, "cameras")
+        with self._lock:
+            cap.tft_set_cameras(self._live(), a.ctypes.data)
+
+    def set_points_h(self, X: Any) -> None:
+        """Replace the 3D points: n x 4 homogeneous, in the frame of the
+        cameras given to set_cameras()."""
+        with self._lock:
+            h = self._live()
+            n, _ = cap.count(h)
+            a = rows_exact(X, n, 4, "points_h")
+            cap.tft_set_points_h(h, a.ctypes.data if n else
+                                 np.empty(1).ctypes.data)
+
+    def set_lines_h(self, L: Any) -> None:
+        """Replace the 3D lines: m x 8, two homogeneous points on each."""
+        with self._lock:
+            h = self._live()
+            _, m = cap.count(h)
+            a = rows_exact(L, m, 8, "lines_h")
+            cap.tft_set_lines_h(h, a.ctypes.data if m else
+                                np.empty(1).ctypes.data)
+
+    # ---- results ---------------------------------------------------------------
+
+    def _get(self, fn: Any, shape: Tuple[int, ...]) -> np.ndarray:
+        out = np.empty(shape)
+        with self._lock:
+            fn(self._live(), out.ctypes.data)
+        return out
+
+    def tensor(self) -> np.ndarray:
+        """(3, 3, 3) tensor, ``T[i, j, k] = T_i^{jk}``, pixel frame."""
+        return self._get(cap.tft_get_tensor, (3, 3, 3))
+
+    def tensor_linear(self) -> np.ndarray:
+        """(3, 3, 3) raw least-squares tensor, pixel frame."""
+        return self._get(cap.tft_get_tensor_linear, (3, 3, 3))
+
+    def singular_values(self) -> np.ndarray:
+        """(27,) singular values of the normalised equation matrix."""
+        return self._get(cap.tft_get_singular_values, (27,))
+
+    def cameras(self) -> np.ndarray:
+        """(3, 3, 4) cameras P1 = [I | 0], P2, P3."""
+        return self._get(cap.tft_get_cameras, (3, 3, 4))
+
+    def epipoles(self) -> Epipoles:
+        """{"e21": (3,), "e31": (3,)}."""
+        out = np.empty((2, 3))
+        a = out.ctypes.data
+        with self._lock:
+            cap.tft_get_epipoles(self._live(), a, a + 24)
+        return {"e21": out[0], "e31": out[1]}
+
+    def fundamental(self) -> Fundamental:
+        """{"F21": (3, 3), "F31": (3, 3)}."""
+        out = np.empty((2, 3, 3))
+        a = out.ctypes.data
+        with self._lock:
+            cap.tft_get_fundamental(self._live(), a, a + 72)
+        return {"F21": out[0], "F31": out[1]}
+
+    def points(self) -> Tuple[np.ndarray, np.ndarray]:
+        """((n, 3) Euclidean points, (n,) bool finite); a point at infinity
+        has its unit direction in its row."""
+        with self._lock:
+            h = self._live()
+            n, _ = cap.count(h)
+            xyz = np.empty((max(n, 1), 3))
+            fin = np.empty(max(n, 1), dtype=np.intc)
+            cap.tft_get_points(h, xyz.ctypes.data, fin.ctypes.data)
+        return xyz[:n], fin[:n] != 0
+
+    def points_h(self) -> np.ndarray:
+        """(n, 4) homogeneous points, unit norm, last coordinate >= 0."""
+        with self._lock:
+            h = self._live()
+            n, _ = cap.count(h)
+            out = np.empty((max(n, 1), 4))
+            cap.tft_get_points_h(h, out.ctypes.data)
+        return out[:n]
+
+    def lines(self) -> np.ndarray:
+        """(m, 6): two points (X1 Y1 Z1 X2 Y2 Z2) on each 3D line."""
+        with self._lock:
+            h = self._live()
+            _, m = cap.count(h)
+            out = np.empty((max(m, 1), 6))
+            cap.tft_get_lines(h, out.ctypes.data)
+        return out[:m]
+
+    def lines_h(self) -> np.ndarray:
+        """(m, 8): the same two points, homogeneous, unit norm."""
+        with self._lock:
+            h = self._live()
+            _, m = cap.count(h)
+            out = np.empty((max(m, 1), 8))
+            cap.tft_get_lines_h(h, out.ctypes.data)
+        return out[:m]
+
+    def residuals(self, kind: str = "linear") -> RMS:
+        """RMS residuals in pixels: kind "linear" (after solve) or
+        "refined" (after refine; NotSolved before)."""
+        k = _KINDS.get(kind) if isinstance(kind, str) else None
+        if k is None:
+            raise InvalidArgument(
+                "invalid argument: residual kind must be 'linear' or "
+                "'refined', got %r" % (kind,), cap.TFT_ERR_INVALID_ARGUMENT)
+        out = np.empty(2)
+        a = out.ctypes.data
+        with self._lock:
+            cap.tft_get_residuals(self._live(), k, a, a + 8)
+        return {"points_rms": float(out[0]), "lines_rms": float(out[1])}
+
+    def feature_residuals(self) -> Tuple[np.ndarray, np.ndarray]:
+        """((n,), (m,)) per-point and per-line RMS residuals (pixels) of the
+        current solution."""
+        with self._lock:
+            h = self._live()
+            n, m = cap.count(h)
+            out = np.empty(n + m + 1)
+            a = out.ctypes.data
+            cap.tft_get_feature_residuals(h, a, a + 8 * n)
+        return out[:n], out[n:n + m]
+
+    def result(self) -> Result:
+        """Every result of the current solution at once (as solve() returns
+        them); ``refinement`` is None unless it comes from refine()."""
+        with self._lock:
+            h = self._live()
+            n, m = cap.count(h)
+            return collect(h, n, m, is_refined(h))
