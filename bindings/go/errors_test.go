@@ -355,7 +355,7 @@ func TestBadOptions(t *testing.T) {
 	defaults := map[trifocal.Option]float64{
 		trifocal.OptEquationsPerPoint: 9, trifocal.OptCameraMethod: trifocal.CamerasRecompute,
 		trifocal.OptLineReweight: 0, trifocal.OptTriangulationIterations: 20,
-		trifocal.OptMaxIterations: 100, trifocal.OptLoss: trifocal.LossNone, trifocal.OptLossScale: 1,
+		trifocal.OptMaxIterations: 500, trifocal.OptLoss: trifocal.LossNone, trifocal.OptLossScale: 1,
 	}
 	for k, want := range defaults {
 		if v, err := p.GetOption(k); err != nil || v != want {

@@ -21,7 +21,7 @@ const (
 	// OptTriangulationIterations: Gauss-Newton iterations of each point's
 	// triangulation with the cameras fixed (default 20; 0 = linear only).
 	OptTriangulationIterations Option = 4
-	// OptMaxIterations: refinement iteration limit (default 100).
+	// OptMaxIterations: refinement iteration limit (default 500).
 	OptMaxIterations Option = 5
 	// OptFunctionTolerance: stop when the cost decreases by less than this
 	// fraction (default 1e-12).

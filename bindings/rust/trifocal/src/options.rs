@@ -57,7 +57,7 @@ pub enum Setting {
     LineReweight(u32),
     /// Gauss-Newton iterations of each point's triangulation (default 20).
     TriangulationIterations(u32),
-    /// Refinement iteration limit (default 100).
+    /// Refinement iteration limit (default 500).
     MaxIterations(u32),
     /// Stop when the cost decreases by less than this fraction (1e-12).
     FunctionTolerance(f64),
