@@ -89,6 +89,8 @@ int tfti_linear_tensor(tft_problem *p, const tfti_frames *f, tfti_sys *s,
                        int mode, double t[27], double sv[27])
 {
     size_t rows = p->n_points * (size_t)p->eq_per_point + 2 * p->n_lines;
+    if (mode == TFTI_SYS_GRAM && rows < 270)
+        mode = TFTI_SYS_QR; /* tiny inputs: usually ill-conditioned, QR cheap */
     int rc = tfti_sys_init(p, s, mode, rows);
     if (!rc)
         rc = solve_in(p, f, s, t, sv);
