@@ -26,5 +26,6 @@ Suite *refine_stats_suite(void);
 Suite *refine_jac_suite(void);
 Suite *refine_robust_suite(void);
 Suite *refine_alloc_suite(void);
+Suite *infinity_suite(void);
 
 #endif
