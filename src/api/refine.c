@@ -7,26 +7,6 @@
 #include "api/pipeline.h"
 #include "lm/lm.h"
 
-static int load_state(tft_problem *p, const tfti_frames *f, tfti_lm_state *s)
-{
-    memset(s->P[0], 0, sizeof s->P[0]);
-    s->P[0][0] = s->P[0][5] = s->P[0][10] = 1.0;
-    for (int v = 1; v < 3; v++)
-        tfti_camera_to_normalised(f, v, p->res.P + 12 * v, s->P[v]);
-    for (size_t i = 0; i < p->n_points; i++)
-        tfti_point_to_normalised(f, p->res.X + 4 * i, s->X + 4 * i);
-    for (size_t i = 0; i < p->n_lines; i++) {
-        double L[8];
-        tfti_point_to_normalised(f, p->res.L + 8 * i, L);
-        tfti_point_to_normalised(f, p->res.L + 8 * i + 4, L + 4);
-        if (!tfti_line_basis(L, s->L + 8 * i))
-            return tfti_fail_at(p, TFT_ERR_DEGENERATE,
-                                "3D line given by coincident points", "line",
-                                i);
-    }
-    return TFT_OK;
-}
-
 /* The refined state back to pixels: cameras, tensor, e, F, structure. */
 static void store_state(tft_problem *p, const tfti_frames *f,
                         tfti_lm_state *s)
@@ -59,12 +39,7 @@ int tft_refine(tft_problem *p)
         return rc;
     if ((rc = tfti_lm_state_alloc(p, &s)) != TFT_OK)
         return tfti_fail(p, rc, "refinement state");
-    lp.p = p;
-    lp.f = &f;
-    lp.opt = p->lm;
-    for (int v = 0; v < 3; v++)
-        lp.scale[v] = f.N[v][0];
-    rc = load_state(p, &f, &s);
+    rc = tfti_lm_setup(p, &f, &lp, &s);
     if (!rc && (rc = tfti_lm_run(&lp, &s, &sum)) != TFT_OK)
         rc = tfti_fail(p, rc, "Levenberg-Marquardt step");
     if (!rc) { /* a failed run leaves the previous solution and report */

@@ -91,6 +91,12 @@ void tfti_lm_state_copy(const tft_problem *p, const tfti_lm_state *src,
 int tfti_lm_normal_alloc(tft_problem *p, tfti_lm_normal *n);
 void tfti_lm_normal_free(tft_problem *p, tfti_lm_normal *n);
 
+/* lp for the solved handle p and the frames f (options from p, Schur
+ * step), and the allocated state s loaded from p's current solution.
+ * TFT_ERR_DEGENERATE (with a message) for a line given by one point. */
+int tfti_lm_setup(tft_problem *p, const tfti_frames *f, tfti_lm_problem *lp,
+                  tfti_lm_state *s);
+
 /* The LM loop. */
 int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
                 tfti_lm_summary *sum);

@@ -208,27 +208,9 @@ static int setup_lm(tft_problem *p, lm_setup *u)
     int rc = tfti_make_frames(p, &u->f);
     if (rc || (rc = tfti_lm_state_alloc(p, &u->s)) != TFT_OK)
         return rc ? rc : TFT_ERR_NOMEM;
-    u->lp.p = p;
-    u->lp.f = &u->f;
-    u->lp.opt = p->lm;
-    for (int v = 0; v < 3; v++)
-        u->lp.scale[v] = u->f.N[v][0];
-    memset(u->s.P[0], 0, sizeof u->s.P[0]);
-    u->s.P[0][0] = u->s.P[0][5] = u->s.P[0][10] = 1.0;
-    for (int v = 1; v < 3; v++)
-        tfti_camera_to_normalised(&u->f, v, p->res.P + 12 * v, u->s.P[v]);
-    for (size_t i = 0; i < p->n_points; i++)
-        tfti_point_to_normalised(&u->f, p->res.X + 4 * i, u->s.X + 4 * i);
-    for (size_t i = 0; i < p->n_lines; i++) {
-        double L[8];
-        tfti_point_to_normalised(&u->f, p->res.L + 8 * i, L);
-        tfti_point_to_normalised(&u->f, p->res.L + 8 * i + 4, L + 4);
-        if (!tfti_line_basis(L, u->s.L + 8 * i)) {
-            tfti_lm_state_free(p, &u->s);
-            return TFT_ERR_DEGENERATE;
-        }
-    }
-    return TFT_OK;
+    if ((rc = tfti_lm_setup(p, &u->f, &u->lp, &u->s)) != TFT_OK)
+        tfti_lm_state_free(p, &u->s);
+    return rc;
 }
 
 /* ---- dense baseline ---- */

@@ -8,41 +8,16 @@
 #include "api/pipeline.h"
 #include "tlm.h"
 
-static void load_state(tft_problem *p, const tfti_frames *f,
-                       tfti_lm_state *s)
-{
-    size_t i;
-    int v;
-    memset(s->P[0], 0, sizeof s->P[0]);
-    s->P[0][0] = s->P[0][5] = s->P[0][10] = 1.0;
-    for (v = 1; v < 3; v++)
-        tfti_camera_to_normalised(f, v, p->res.P + 12 * v, s->P[v]);
-    for (i = 0; i < p->n_points; i++)
-        tfti_point_to_normalised(f, p->res.X + 4 * i, s->X + 4 * i);
-    for (i = 0; i < p->n_lines; i++) {
-        double L[8];
-        tfti_point_to_normalised(f, p->res.L + 8 * i, L);
-        tfti_point_to_normalised(f, p->res.L + 8 * i + 4, L + 4);
-        ck_assert(tfti_line_basis(L, s->L + 8 * i));
-    }
-}
-
 void tlm_init(tlm_setup *t, tft_problem *p, int loss, double loss_scale)
 {
-    int v;
     memset(t, 0, sizeof *t);
     ck_assert_int_eq(tfti_make_frames(p, &t->f), TFT_OK);
-    t->lp.p = p;
-    t->lp.f = &t->f;
-    t->lp.opt = p->lm;
-    t->lp.opt.loss = loss;
-    t->lp.opt.loss_scale = loss_scale;
-    for (v = 0; v < 3; v++)
-        t->lp.scale[v] = t->f.N[v][0];
     ck_assert_int_eq(tfti_lm_state_alloc(p, &t->s), TFT_OK);
     ck_assert_int_eq(tfti_lm_state_alloc(p, &t->trial), TFT_OK);
     ck_assert_int_eq(tfti_lm_normal_alloc(p, &t->nrm), TFT_OK);
-    load_state(p, &t->f, &t->s);
+    ck_assert_int_eq(tfti_lm_setup(p, &t->f, &t->lp, &t->s), TFT_OK);
+    t->lp.opt.loss = loss;
+    t->lp.opt.loss_scale = loss_scale;
     ck_assert_int_eq(tfti_lm_gauge_basis(t->s.P[1], t->s.P[2], t->nrm.Bc),
                      TFT_OK);
     tfti_lm_evaluate(&t->lp, &t->s, &t->nrm);
