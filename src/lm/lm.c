@@ -71,7 +71,8 @@ static int try_step(const tfti_lm_problem *lp, tfti_lm_state *s, lm_work *w,
                     double lambda, double *cost, double *rel, double *dnorm,
                     tfti_lm_summary *sum)
 {
-    int rc = tfti_lm_solve_step(lp, &w->nrm, lambda, w->step);
+    int rc = lp->solve_step ? lp->solve_step(lp, &w->nrm, lambda, w->step)
+                            : tfti_lm_solve_step(lp, &w->nrm, lambda, w->step);
     if (rc == TFT_ERR_DEGENERATE)
         return 0;
     if (rc)

@@ -21,20 +21,30 @@ typedef struct tfti_lm_state {
 /* Normal equations after eliminating nothing yet, in the 18 gauge-free
  * camera coordinates c (dP = Bc c): U, gc; per feature W (18 x k),
  * V (k x k, k = 3 for points, 4 for lines), g (k). */
-typedef struct tfti_lm_normal {
+typedef struct tfti_lm_normal tfti_lm_normal;
+struct tfti_lm_normal {
     double Bc[24 * 18];
     double U[18 * 18], gc[18];
     double *W, *V, *g;  /* packed: points first (k = 3), then lines (4) */
     double *Vi;         /* damped inverses of V (solve workspace) */
-} tfti_lm_normal;
+};
 
 /* Everything constant during one refinement. */
-typedef struct tfti_lm_problem {
+typedef struct tfti_lm_problem tfti_lm_problem;
+/* The damped step; NULL in tfti_lm_problem means tfti_lm_solve_step (the
+ * Schur complement). The benchmark plugs in a dense solve here. */
+typedef int (*tfti_lm_step_fn)(const tfti_lm_problem *lp,
+                               const tfti_lm_normal *nrm, double lambda,
+                               double *step);
+
+struct tfti_lm_problem {
     tft_problem *p;
     const tfti_frames *f;
     double scale[3]; /* normalised units per pixel, per view */
     tfti_lm_options opt;
-} tfti_lm_problem;
+    tfti_lm_step_fn solve_step;
+    void *step_ctx;  /* for solve_step */
+};
 
 /* Offsets of feature i's blocks in the packed arrays. */
 size_t tfti_lm_w_offset(const tft_problem *p, size_t feature);

@@ -256,90 +256,27 @@ static int dense_step(const tft_problem *p, const tfti_lm_normal *nrm,
     return tfti_spd_solve((int)N, H, step);
 }
 
-static double max_gradient(const tft_problem *p, const tfti_lm_normal *n)
+/* tfti_lm_run's step: the dense solve, H (N x N) from step_ctx. */
+static int dense_hook(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
+                      double lambda, double *step)
 {
-    double g = 0.0;
-    size_t ng = 3 * p->n_points + 4 * p->n_lines;
-    for (int i = 0; i < 18; i++)
-        g = fmax(g, fabs(n->gc[i]));
-    for (size_t i = 0; i < ng; i++)
-        g = fmax(g, fabs(n->g[i]));
-    return g;
+    return dense_step(lp->p, nrm, lambda, lp->step_ctx, step);
 }
 
-/* The loop of lm.c with the dense solve in place of the Schur one. */
+/* The library's LM loop with the dense solve in place of the Schur one. */
 static int dense_lm(lm_setup *u, tfti_lm_summary *sum)
 {
-    tft_problem *p = u->lp.p;
-    const tfti_lm_options *o = &u->lp.opt;
-    size_t N = unknowns(p);
-    tfti_lm_normal nrm;
-    tfti_lm_state trial;
-    double *H = malloc(N * N * sizeof *H), *step = malloc(N * sizeof *step);
-    double lambda = o->damping, cost;
-    double pn = sqrt(3.0 + (double)p->n_points + 2.0 * (double)p->n_lines);
-    int rc = H && step ? TFT_OK : TFT_ERR_NOMEM;
-    memset(sum, 0, sizeof *sum);
-    sum->termination = TFT_TERM_NO_CONVERGENCE;
-    if (!rc)
-        rc = tfti_lm_normal_alloc(p, &nrm);
-    if (!rc && (rc = tfti_lm_state_alloc(p, &trial)) != TFT_OK)
-        tfti_lm_normal_free(p, &nrm);
-    if (rc) {
-        free(H);
-        free(step);
-        return rc;
-    }
-    rc = tfti_lm_gauge_basis(u->s.P[1], u->s.P[2], nrm.Bc);
-    cost = tfti_lm_evaluate(&u->lp, &u->s, &nrm);
-    sum->initial_cost = cost;
-    while (!rc && sum->iterations < o->max_iterations) {
-        if (max_gradient(p, &nrm) <= o->gtol || cost <= 1e-28) {
-            sum->termination = TFT_TERM_CONVERGENCE;
-            break;
-        }
-        sum->iterations++;
-        rc = dense_step(p, &nrm, lambda, H, step);
-        int ok = 0;
-        double rel = 0.0, dn = 0.0;
-        if (rc == TFT_ERR_DEGENERATE) {
-            rc = TFT_OK;
-        } else if (!rc) {
-            tfti_lm_apply(&u->lp, &u->s, &nrm, step, &trial);
-            double tc = tfti_lm_evaluate(&u->lp, &trial, NULL);
-            dn = tfti_norm(step, N);
-            ok = tc < cost;
-            rel = ok ? (cost - tc) / cost : (tc - cost) / cost;
-            if (ok) {
-                tfti_lm_state_copy(p, &trial, &u->s);
-                cost = tc;
-            }
-        }
-        if (rc)
-            break;
-        if (!ok) {
-            sum->unsuccessful++;
-            if (rel <= 1e-14 || (lambda *= 10.0) > 1e16) {
-                sum->termination = rel <= 1e-14 ? TFT_TERM_CONVERGENCE
-                                                : TFT_TERM_FAILURE;
-                break;
-            }
-            continue;
-        }
-        sum->successful++;
-        lambda = fmax(lambda / 10.0, 1e-15);
-        rc = tfti_lm_gauge_basis(u->s.P[1], u->s.P[2], nrm.Bc);
-        cost = tfti_lm_evaluate(&u->lp, &u->s, &nrm);
-        if (rel <= o->ftol || dn <= o->ptol * (pn + o->ptol)) {
-            sum->termination = TFT_TERM_CONVERGENCE;
-            break;
-        }
-    }
-    sum->final_cost = cost;
-    tfti_lm_state_free(p, &trial);
-    tfti_lm_normal_free(p, &nrm);
+    size_t N = unknowns(u->lp.p);
+    double *H = malloc(N * N * sizeof *H);
+    int rc;
+    if (!H)
+        return TFT_ERR_NOMEM;
+    u->lp.solve_step = dense_hook;
+    u->lp.step_ctx = H;
+    rc = tfti_lm_run(&u->lp, &u->s, sum);
+    u->lp.solve_step = NULL;
+    u->lp.step_ctx = NULL;
     free(H);
-    free(step);
     return rc;
 }
 
