@@ -71,7 +71,13 @@ typedef enum tft_status {
     TFT_ERR_LAPACK = 10,          /* LAPACK reported a failure */
     TFT_ERR_MISUSE = 11,          /* not a live handle (destroyed or garbage) */
     TFT_ERR_NOT_SOLVED = 12,      /* a result was asked before tft_solve() */
-    TFT_ERR_PARSE = 13            /* malformed correspondence text */
+    TFT_ERR_PARSE = 13,           /* malformed correspondence text */
+    TFT_ERR_PLANAR = 14,          /* all points on one plane, no line off it */
+    TFT_ERR_CONCURRENT = 15,      /* all lines through one 3D point */
+    TFT_ERR_COINCIDENT_CENTRES = 16, /* two camera centres coincide */
+    TFT_ERR_BAD_THRESHOLD = 17,   /* robust threshold <= 0, NaN or Inf */
+    TFT_ERR_BAD_CONFIDENCE = 18,  /* robust confidence outside (0, 1) */
+    TFT_ERR_NO_GOOD_SAMPLE = 19   /* every robust sample was degenerate */
 } tft_status;
 
 /* English description of a status code (static storage, never NULL). */
@@ -181,8 +187,36 @@ typedef enum tft_option {
     /* TFT_LOSS_NONE (default), TFT_LOSS_HUBER or TFT_LOSS_CAUCHY. */
     TFT_OPT_LOSS = 10,
     /* Scale of the robust loss in pixels (default 1). */
-    TFT_OPT_LOSS_SCALE = 11
+    TFT_OPT_LOSS_SCALE = 11,
+    /* Robust estimation (tft_solve_robust): most samples drawn (default
+     * 100000; the adaptive rule usually stops far earlier). */
+    TFT_OPT_RANSAC_MAX_SAMPLES = 12,
+    /* TFT_SAMPLER_LINEAR (minimal linear samples mixing points and lines),
+     * TFT_SAMPLER_SIX_POINT (6-point solver, points only) or
+     * TFT_SAMPLER_AUTO (default). */
+    TFT_OPT_RANSAC_SAMPLER = 13,
+    /* Local-optimisation rounds on the inliers of each new best model
+     * (default 4; 0 = off). */
+    TFT_OPT_RANSAC_LOCAL_ROUNDS = 14,
+    /* Epipoles: TFT_EPIPOLES_PAPER (Proposition 2) or
+     * TFT_EPIPOLES_ALGEBRAIC (Hartley & Zisserman Algorithm 16.2: minimise
+     * the algebraic error of the recomputed tensor over e21, e31). */
+    TFT_OPT_EPIPOLES = 15,
+    /* Iterations of a re-weighting of each point equation towards a
+     * geometric distance (0 = off). */
+    TFT_OPT_POINT_REWEIGHT = 16
 } tft_option;
+
+typedef enum tft_sampler {
+    TFT_SAMPLER_LINEAR = 0,
+    TFT_SAMPLER_SIX_POINT = 1,
+    TFT_SAMPLER_AUTO = 2
+} tft_sampler;
+
+typedef enum tft_epipole_method {
+    TFT_EPIPOLES_PAPER = 0,
+    TFT_EPIPOLES_ALGEBRAIC = 1
+} tft_epipole_method;
 
 typedef enum tft_loss {
     TFT_LOSS_NONE = 0,
@@ -328,6 +362,85 @@ TFT_API int tft_get_residuals(const tft_problem *p, int kind,
  * the two pointers may be NULL, not both). */
 TFT_API int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
                                       double *line_rms);
+
+/* ---- degeneracy diagnostics ---------------------------------------------
+ * Measured by every tft_solve() that got past input validation, whether it
+ * succeeded or failed with a degeneracy code, and kept until the next one.
+ */
+typedef enum tft_diagnostic {
+    /* s26 / s1 of the normalised equations (0: null space of dimension
+     * >= 2, the tensor is not determined). */
+    TFT_DIAG_NULL_GAP = 1,
+    /* s27 / s26: the two smallest singular values. */
+    TFT_DIAG_SV_RATIO = 2,
+    /* RMS transfer error (pixels) of the best homography between views
+     * 1-2, 1-3 and 2-3 fitted to every point and line (0: the views are
+     * related by a homography: planar scene or coincident centres). */
+    TFT_DIAG_HOMOGRAPHY_12 = 3,
+    TFT_DIAG_HOMOGRAPHY_13 = 4,
+    TFT_DIAG_HOMOGRAPHY_23 = 5,
+    /* Largest over the views of the RMS distance (pixels) of the lines to
+     * their best common point (0: concurrent lines). */
+    TFT_DIAG_LINE_CONCURRENCY = 6,
+    /* Smallest over the views of the RMS distance (pixels) of every point
+     * and line endpoint to their best common line (0: collinear image). */
+    TFT_DIAG_IMAGE_COLLINEARITY = 7
+} tft_diagnostic;
+
+/* One diagnostic of the last tft_solve(). TFT_ERR_NOT_SOLVED before one,
+ * TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value. */
+TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
+
+/* ---- robust estimation ----------------------------------------------------
+ * RANSAC over minimal samples (7 points, 13 lines or any mix with
+ * 2 * lines + 4 * points >= 26, or 6 points with the 6-point solver), scored
+ * by MSAC on a geometric error per correspondence in pixels, adaptive
+ * stopping at the given confidence, local optimisation on the inliers, then
+ * the linear pipeline and tft_refine() on the final inliers. threshold_px
+ * is the inlier bound on a correspondence's RMS reprojection error.
+ * Deterministic for a given seed. Afterwards the getters report the
+ * solution of the inliers (structure and residuals of every correspondence
+ * are computed with its cameras; tft_get_residuals covers the inliers).
+ * Codes: TFT_OK, BAD_THRESHOLD, BAD_CONFIDENCE, TOO_FEW, NO_GOOD_SAMPLE and
+ * those of tft_solve and tft_refine.
+ */
+TFT_API int tft_solve_robust(tft_problem *p, double threshold_px,
+                             double confidence, unsigned long long seed);
+
+/* Inlier mask of the last tft_solve_robust(): n + m bytes, points first,
+ * then lines, 1 = inlier. TFT_ERR_NOT_SOLVED if there was none. */
+TFT_API int tft_get_inliers(const tft_problem *p, unsigned char *mask);
+
+typedef enum tft_robust_info {
+    TFT_RINFO_SAMPLES = 1,            /* samples drawn */
+    TFT_RINFO_DEGENERATE_SAMPLES = 2, /* samples that gave no model */
+    TFT_RINFO_MODELS = 3,             /* models scored */
+    TFT_RINFO_INLIER_POINTS = 4,
+    TFT_RINFO_INLIER_LINES = 5,
+    TFT_RINFO_SCORE = 6,              /* MSAC score of the best model */
+    TFT_RINFO_REQUIRED_SAMPLES = 7    /* adaptive bound at the end */
+} tft_robust_info;
+
+/* One figure of the last tft_solve_robust(). */
+TFT_API int tft_get_robust_info(const tft_problem *p, int key, double *value);
+
+/* ---- caller-owned memory --------------------------------------------------
+ * For systems without a heap: tft_workspace_size() gives the bytes a handle
+ * needs for n points and m lines (flags: TFT_WORK_REFINE and/or
+ * TFT_WORK_ROBUST for tft_refine / tft_solve_robust on top of tft_solve);
+ * tft_problem_create_in() builds a handle inside buf, and every later
+ * allocation is served from buf: no call reaches malloc. The buffer must
+ * stay valid until tft_problem_destroy().
+ */
+typedef enum tft_work_flags {
+    TFT_WORK_SOLVE = 0,
+    TFT_WORK_REFINE = 1,
+    TFT_WORK_ROBUST = 2
+} tft_work_flags;
+
+TFT_API int tft_workspace_size(size_t n_points, size_t n_lines,
+                               unsigned flags, size_t *bytes);
+TFT_API int tft_problem_create_in(void *buf, size_t size, tft_problem **out);
 
 /* ---- free functions on raw arrays (no handle; TFT_ERR_INVALID_ARGUMENT for
  * NULL, TFT_ERR_NONFINITE for NaN/Inf inputs) -------------------------------- */

@@ -17,6 +17,12 @@ static const char *const texts[] = {
     "misuse: not a live tft_problem handle",
     "no results yet: call tft_solve() first",
     "malformed correspondence text",
+    "degenerate: all points lie on one plane and no line leaves it",
+    "degenerate: all lines pass through one 3D point",
+    "degenerate: two camera centres coincide",
+    "robust threshold must be a finite number > 0 (pixels)",
+    "robust confidence must lie strictly between 0 and 1",
+    "every robust sample was degenerate: no model could be estimated",
 };
 
 const char *tft_strerror(int code)
