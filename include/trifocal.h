@@ -64,7 +64,7 @@ typedef enum tft_status {
     TFT_ERR_ZERO_LENGTH = 3,      /* a segment whose endpoints coincide */
     TFT_ERR_TOO_FEW = 4,          /* 2 * lines + 4 * points < 26 */
     TFT_ERR_COINCIDENT = 5,       /* all points of one image are identical */
-    TFT_ERR_COLLINEAR = 6,        /* all points of one image lie on a line */
+    TFT_ERR_COLLINEAR = 6,        /* one image's points and lines on a line */
     TFT_ERR_DEGENERATE = 7,       /* tensor or cameras not determined */
     TFT_ERR_NO_CONVERGENCE = 8,   /* an iteration did not converge */
     TFT_ERR_NOMEM = 9,            /* the allocator returned NULL */
@@ -77,7 +77,8 @@ typedef enum tft_status {
     TFT_ERR_COINCIDENT_CENTRES = 16, /* two camera centres coincide */
     TFT_ERR_BAD_THRESHOLD = 17,   /* robust threshold <= 0, NaN or Inf */
     TFT_ERR_BAD_CONFIDENCE = 18,  /* robust confidence outside (0, 1) */
-    TFT_ERR_NO_GOOD_SAMPLE = 19   /* every robust sample was degenerate */
+    TFT_ERR_NO_GOOD_SAMPLE = 19   /* every robust sample was degenerate,
+                                     or too few inliers for the final solve */
 } tft_status;
 
 /* English description of a status code (static storage, never NULL). */
@@ -164,7 +165,9 @@ TFT_API int tft_line_count(const tft_problem *p, size_t *m);
 /* ---- options -------------------------------------------------------------- */
 
 typedef enum tft_option {
-    /* 9 (default, eq. 8/9) or 4 (eq. 11) equations per point. */
+    /* 4 (default, eq. 11) or 9 (eq. 8/9, the paper's choice) equations
+     * per point; the default is the more accurate (README, "Choice of the
+     * linear method"). */
     TFT_OPT_EQUATIONS_PER_POINT = 1,
     /* TFT_CAMERAS_RECOMPUTE (default), _CLOSED_FORM or _DIRECT. */
     TFT_OPT_CAMERA_METHOD = 2,
@@ -198,12 +201,17 @@ typedef enum tft_option {
     /* Local-optimisation rounds on the inliers of each new best model
      * (default 4; 0 = off). */
     TFT_OPT_RANSAC_LOCAL_ROUNDS = 14,
-    /* Epipoles: TFT_EPIPOLES_PAPER (Proposition 2) or
-     * TFT_EPIPOLES_ALGEBRAIC (Hartley & Zisserman Algorithm 16.2: minimise
-     * the algebraic error of the recomputed tensor over e21, e31). */
+    /* Epipoles: TFT_EPIPOLES_ALGEBRAIC (default; Hartley & Zisserman
+     * Algorithm 16.2: the epipoles minimising the algebraic error |A t|
+     * of the tensor recomputed from them, Section 5.2, starting from
+     * Proposition 2's; the error never increases) or TFT_EPIPOLES_PAPER
+     * (Proposition 2 only). */
     TFT_OPT_EPIPOLES = 15,
-    /* Iterations of a re-weighting of each point equation towards a
-     * geometric distance (0 = off). */
+    /* Iterations of a re-weighting of the point equations towards a
+     * geometric distance (0 = off, the default): each point's equations
+     * are whitened by their first-order sensitivity to its image
+     * coordinates (Sampson) at the previous estimate, like the Section 4
+     * re-weighting of lines. 0 to 100. */
     TFT_OPT_POINT_REWEIGHT = 16
 } tft_option;
 
@@ -244,8 +252,11 @@ TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
  * jobu='N'), epipoles (Proposition 2), fundamental matrices (eq. 15),
  * cameras (Section 5.2 by default), denormalisation to pixels with
  * P1 = [I | 0], triangulation of points and lines, residuals.
- * Codes: TFT_OK, TOO_FEW, COINCIDENT, COLLINEAR, DEGENERATE, NOMEM, LAPACK,
- * MISUSE. On failure earlier results are gone and the input is kept.
+ * Codes: TFT_OK, TOO_FEW, COINCIDENT, NOMEM, LAPACK, MISUSE, and, when
+ * the tensor is not determined (see the degeneracy diagnostics), the code
+ * of the cause: COLLINEAR, CONCURRENT, PLANAR, COINCIDENT_CENTRES, or
+ * DEGENERATE (too few independent equations). On failure earlier results
+ * are gone and the input is kept.
  */
 TFT_API int tft_solve(tft_problem *p);
 
@@ -293,7 +304,7 @@ TFT_API int tft_get_refine_info(const tft_problem *p, int key, double *value);
  * frame). The structure is triangulated from them; tft_set_points_h and
  * tft_set_lines_h may then replace it (homogeneous, in the caller's frame
  * of the cameras given here). Codes: TFT_OK, INVALID_ARGUMENT, NONFINITE,
- * DEGENERATE, TOO_FEW (no correspondences), COINCIDENT, COLLINEAR, NOMEM.
+ * DEGENERATE, TOO_FEW (no correspondences), COINCIDENT, NOMEM.
  */
 TFT_API int tft_set_cameras(tft_problem *p, const double P[36]);
 /* n x 4 homogeneous points (TFT_ERR_NOT_SOLVED without a solution). */
@@ -364,26 +375,38 @@ TFT_API int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
                                       double *line_rms);
 
 /* ---- degeneracy diagnostics ---------------------------------------------
- * Measured by every tft_solve() that got past input validation, whether it
- * succeeded or failed with a degeneracy code, and kept until the next one.
+ * Measured by every tft_solve() that got past input validation (counts,
+ * coincident images), whether it succeeded or failed with a degeneracy
+ * code, and kept until the next one or a change of the input.
+ * tft_solve() fails when s26 <= 1e-9 s1 (exact data), with the code of
+ * the cause these indicators show. Noise hides that test, so a solve also
+ * fails when s27 / s26 > 0.25 or s26 / s1 < 1e-6 and the indicator of a
+ * cause lies within 3 times the noise level implied by the linear
+ * tensor's own residuals (at most 3 % of the image's spread): a homography
+ * or a pencil then explains the data as well as the tensor does. A
+ * collinear image fails whatever the singular values.
  */
 typedef enum tft_diagnostic {
     /* s26 / s1 of the normalised equations (0: null space of dimension
      * >= 2, the tensor is not determined). */
     TFT_DIAG_NULL_GAP = 1,
-    /* s27 / s26: the two smallest singular values. */
+    /* s27 / s26: the two smallest singular values (near 0: one clear null
+     * vector; near 1 with noise: two directions fit alike). */
     TFT_DIAG_SV_RATIO = 2,
-    /* RMS transfer error (pixels) of the best homography between views
-     * 1-2, 1-3 and 2-3 fitted to every point and line (0: the views are
-     * related by a homography: planar scene or coincident centres). */
+    /* RMS symmetric transfer error (pixels, both directions) of the best
+     * homography (DLT) between views 1-2, 1-3 and 2-3 fitted to every
+     * point and line (0: the views are related by a homography: planar
+     * scene or coincident centres; 1e6 if the best fit is singular). */
     TFT_DIAG_HOMOGRAPHY_12 = 3,
     TFT_DIAG_HOMOGRAPHY_13 = 4,
     TFT_DIAG_HOMOGRAPHY_23 = 5,
-    /* Largest over the views of the RMS distance (pixels) of the lines to
-     * their best common point (0: concurrent lines). */
+    /* Largest over the views of the RMS distance (pixels) of the segment
+     * endpoints to the best line through the lines' best common point
+     * (0: concurrent lines, or no lines). */
     TFT_DIAG_LINE_CONCURRENCY = 6,
     /* Smallest over the views of the RMS distance (pixels) of every point
-     * and line endpoint to their best common line (0: collinear image). */
+     * and line endpoint to their total least-squares line (0: collinear
+     * image). */
     TFT_DIAG_IMAGE_COLLINEARITY = 7
 } tft_diagnostic;
 
@@ -426,11 +449,18 @@ TFT_API int tft_get_robust_info(const tft_problem *p, int key, double *value);
 
 /* ---- caller-owned memory --------------------------------------------------
  * For systems without a heap: tft_workspace_size() gives the bytes a handle
- * needs for n points and m lines (flags: TFT_WORK_REFINE and/or
- * TFT_WORK_ROBUST for tft_refine / tft_solve_robust on top of tft_solve);
- * tft_problem_create_in() builds a handle inside buf, and every later
- * allocation is served from buf: no call reaches malloc. The buffer must
- * stay valid until tft_problem_destroy().
+ * needs for n points and m lines (flags: TFT_WORK_REFINE for tft_refine on
+ * top of tft_solve, TFT_WORK_ROBUST for tft_solve_robust, which implies
+ * refine). tft_problem_create_in() builds the handle at buf (16-byte
+ * aligned), and every later allocation is served from buf: no call reaches
+ * malloc. The bound covers input given by tft_add_point(s), tft_add_line(s)
+ * and tft_add_line_points before the first solve (or after
+ * tft_problem_clear), not tft_add_text, whose temporary copies need more.
+ * The buffer must stay valid until tft_problem_destroy(), which hands it
+ * back. tft_workspace_size: TFT_ERR_INVALID_ARGUMENT for NULL bytes,
+ * unknown flags or a size that overflows. tft_problem_create_in:
+ * TFT_ERR_INVALID_ARGUMENT for NULL or misaligned buf or NULL out,
+ * TFT_ERR_NOMEM when size cannot hold the handle.
  */
 typedef enum tft_work_flags {
     TFT_WORK_SOLVE = 0,

@@ -1,10 +1,11 @@
-# The core: every .c under api/, geom/, linalg/, lm/, mem/ (one purpose per file).
+# The core: every .c under api/, geom/, linalg/, lm/, mem/, robust/ (one purpose per file).
 file(GLOB TFT_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/api/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/geom/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/linalg/*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/mem/*.c)
+     ${CMAKE_CURRENT_SOURCE_DIR}/mem/*.c
+     ${CMAKE_CURRENT_SOURCE_DIR}/robust/*.c)
 
 add_library(trifocal_obj OBJECT ${TFT_CORE_SOURCES})
 target_include_directories(trifocal_obj PUBLIC

@@ -38,6 +38,19 @@ typedef struct tfti_lm_summary {
     double initial_cost, final_cost;
 } tfti_lm_summary;
 
+/* Robust estimation settings and report (robust/). */
+typedef struct tfti_robust_options {
+    long max_samples;
+    int sampler;      /* TFT_SAMPLER_* */
+    int local_rounds; /* local optimisation rounds per new best model */
+} tfti_robust_options;
+
+typedef struct tfti_robust_summary {
+    long samples, degenerate, models, required;
+    size_t inlier_points, inlier_lines;
+    double score;
+} tfti_robust_summary;
+
 /* Results of the linear pipeline, pixel frame. */
 typedef struct tfti_result {
     double T[27];      /* valid tensor of the cameras */
@@ -54,7 +67,26 @@ typedef struct tfti_result {
     tfti_lm_summary summary;
     double *point_res; /* n per-point RMS */
     double *line_res;  /* m per-line RMS */
+    unsigned char *inliers; /* n + m, set by tft_solve_robust, else NULL */
+    tfti_robust_summary robust;
 } tfti_result;
+
+/* Variants of the point re-weighting (geom/point_weights.c): one weight
+ * per point (keeps the Kronecker form of the normal matrix), one per
+ * equation, or the point's equations whitened by (J J^T)^(-1/2). */
+enum { TFTI_PW_POINT = 0, TFTI_PW_ROW = 1, TFTI_PW_SAMPSON = 2 };
+
+/* Degeneracy indicators of the last tft_solve (geom/degeneracy*.c), kept
+ * outside res so that a solve failing with a degeneracy code reports them
+ * too; valid is cleared when the input changes. value[] is indexed by
+ * tft_diagnostic; noise is the image noise (pixels) that the linear
+ * tensor's residuals imply, spread[v] the mean distance of view v's
+ * features from their centroid (pixels): the scales of the tolerances. */
+typedef struct tfti_diag {
+    int valid;
+    double value[8];
+    double noise, spread[3];
+} tfti_diag;
 
 struct tft_problem {
     unsigned magic;
@@ -69,10 +101,17 @@ struct tft_problem {
     int line_reweight;  /* iterations, 0 = off */
     int tri_iters;      /* per-point refinement iterations */
     tfti_lm_options lm;
+    tfti_robust_options ransac;
+    int epipole_method;    /* tft_epipole_method */
+    int point_reweight;    /* iterations, 0 = off */
+    int point_weight_kind; /* TFTI_PW_*, the variant of point_reweight */
     double frame_inv[16]; /* caller frame -> P1 = [I|0] frame (set_cameras) */
     int solved;
     tfti_result res;
     char msg[TFTI_MSG_SIZE];
+    tfti_diag diag; /* geom/degeneracy.c, api/diagnostics.c */
+    int minimal;    /* a robust sample (robust/): rank test only, no
+                     * indicators, no messages */
 };
 
 /* ---- handle helpers (api/) ---- */
@@ -93,6 +132,14 @@ void *tfti_grow(tft_problem *p, void *ptr, size_t old_size, size_t new_size);
 void tfti_free(tft_problem *p, void *ptr, size_t size);
 /* n * size without overflow, or 0 when it would overflow. */
 size_t tfti_mul(size_t n, size_t size);
+
+/* Options 12-14 (robust/options.c): TFT_OK, TFT_ERR_INVALID_ARGUMENT, or
+ * -1 when key is not a robust option. */
+int tfti_set_robust_option(tft_problem *p, int key, double value);
+int tfti_get_robust_option(const tft_problem *p, int key, double *value);
+
+/* Bytes tft_solve_robust() needs beyond tft_solve() (robust/workspace.c). */
+size_t tfti_robust_workspace(size_t n_points, size_t n_lines);
 
 /* ---- small dense helpers (linalg/small.c) ---- */
 void tfti_cross(const double a[3], const double b[3], double c[3]);
@@ -119,6 +166,9 @@ void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
  * (jobu = 'N'). */
 int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
                 double *Vt);
+/* Doubles of work tfti_svd_vt allocates for m x n (LAPACK's lwork query),
+ * 0 if the query fails (mem/workspace.c sizes the arena with it). */
+size_t tfti_svd_vt_lwork(int m, int n);
 /* Benchmark baseline: the same with jobu = 'A' (U is m x m). */
 int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
                     double *Vt);
@@ -139,7 +189,8 @@ int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 
 /* ---- geometry (geom/) ---- */
 /* Isotropic normalisation of view v (Section 6 step 1): N maps pixels to
- * normalised coordinates. TFT_ERR_COINCIDENT / TFT_ERR_COLLINEAR. */
+ * normalised coordinates. TFT_ERR_COINCIDENT (collinear images are
+ * judged after the solve, geom/degeneracy.c). */
 int tfti_normalization(const tft_problem *p, int v, double N[9]);
 /* Equation rows (27 wide, row-major) in normalised coordinates. */
 void tfti_point_rows9(const double u1[3], const double u2[3],

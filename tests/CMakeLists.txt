@@ -18,3 +18,7 @@ target_link_libraries(tft_tests PRIVATE trifocal_internal tftsynth
 
 add_test(NAME unit COMMAND tft_tests)
 set_tests_properties(unit PROPERTIES TIMEOUT 600)
+
+# No allocator call from a handle in a caller-owned buffer (own executable).
+add_subdirectory(noheap)
+add_subdirectory(threads)

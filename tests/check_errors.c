@@ -360,9 +360,11 @@ START_TEST(test_options)
     tft_problem *p;
     double v;
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
-    ck_assert(option(p, TFT_OPT_EQUATIONS_PER_POINT) == 9.0);
+    ck_assert(option(p, TFT_OPT_EQUATIONS_PER_POINT) == 4.0);
     ck_assert(option(p, TFT_OPT_CAMERA_METHOD) == TFT_CAMERAS_RECOMPUTE);
     ck_assert(option(p, TFT_OPT_LINE_REWEIGHT) == 0.0);
+    ck_assert(option(p, TFT_OPT_EPIPOLES) == TFT_EPIPOLES_ALGEBRAIC);
+    ck_assert(option(p, TFT_OPT_POINT_REWEIGHT) == 0.0);
     ck_assert(option(p, TFT_OPT_TRIANGULATION_ITERATIONS) == 20.0);
     try_option(p, TFT_OPT_EQUATIONS_PER_POINT, 4, TFT_OK);
     try_option(p, TFT_OPT_EQUATIONS_PER_POINT, 5, E);

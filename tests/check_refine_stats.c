@@ -15,8 +15,9 @@
 #include "suites.h"
 #include "trefine.h"
 #include "tscene.h"
+#include "tlight.h"
 
-#define TRIALS 50    /* per sigma */
+#define FULL_TRIALS 50 /* per sigma (fewer in light mode, tlight.h) */
 #define ML_TOL 0.03
 #define N_SIGMA 5
 
@@ -73,31 +74,31 @@ START_TEST(test_ml_expectation)
 {
     const setting *st = &settings[_i];
     double pooled = 0, all = 0;
-    int k, t;
+    int k, t, trials = tl_trials(FULL_TRIALS);
     for (k = 0; k < N_SIGMA; k++) {
         double sum = 0, lsum = 0, lin;
-        for (t = 0; t < TRIALS; t++) {
+        for (t = 0; t < trials; t++) {
             unsigned long seed = 5000u + 1000u * (unsigned long)k + t;
             sum += trial(st, sigmas[k], seed, &lin);
             lsum += lin;
         }
         printf("refine_stats: %s, sigma %4.1f px, %d trials: refined / "
                "ML expectation %.4f (linear %.4f)\n", st->name, sigmas[k],
-               TRIALS, sum / TRIALS, lsum / TRIALS);
+               trials, sum / trials, lsum / trials);
         if (k < st->asserted)
             pooled += sum;
         all += sum;
     }
     printf("refine_stats: %s: pooled over all %d sigmas %.4f", st->name,
-           N_SIGMA, all / (N_SIGMA * TRIALS));
+           N_SIGMA, all / (N_SIGMA * trials));
     if (st->asserted)
         printf("; asserted (sigma <= %g) %.4f", sigmas[st->asserted - 1],
-               pooled / (st->asserted * TRIALS));
+               pooled / (st->asserted * trials));
     printf("\n");
     fflush(stdout);
     if (st->asserted)
-        ck_assert_double_lt(fabs(pooled / (st->asserted * TRIALS) - 1),
-                            ML_TOL);
+        ck_assert_double_lt(fabs(pooled / (st->asserted * trials) - 1),
+                            tl_tolerance(ML_TOL, FULL_TRIALS));
 }
 END_TEST
 

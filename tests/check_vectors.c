@@ -1,6 +1,7 @@
 /*
  * check_vectors.c - conformance vectors in $TFT_VECTORS_DIR: each NAME.txt
- * solved with default options must reproduce NAME.expected.json (an
+ * solved by the paper's method (set explicitly: the library's defaults
+ * differ, see the README) must reproduce NAME.expected.json (an
  * independent implementation of the paper's algorithm): tensors,
  * epipoles and fundamental matrices up to scale and sign to 1e-9, linear
  * residuals to 1e-6 relative; on exact vectors the tensor is the one of
@@ -94,6 +95,20 @@ static void check_results(const char *name, const tft_problem *p,
     }
 }
 
+/* The paper's method (the vectors' "paper mode"): 9 equations per point,
+ * no re-weighting, Proposition 2's epipoles, recomputed cameras. */
+static void paper_options(tft_problem *p)
+{
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9),
+                     TFT_OK);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_LINE_REWEIGHT, 0), TFT_OK);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_POINT_REWEIGHT, 0), TFT_OK);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER),
+                     TFT_OK);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_CAMERA_METHOD,
+                                    TFT_CAMERAS_RECOMPUTE), TFT_OK);
+}
+
 /* Read NAME.txt and NAME.expected.json, solve, compare. */
 static void check_vector(const char *dir, const char *name)
 {
@@ -109,6 +124,7 @@ static void check_vector(const char *dir, const char *name)
     json = tf_read_file(path, &jlen);
     ck_assert_msg(json != NULL, "cannot read %s", path);
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
+    paper_options(p);
     rc = tft_add_text(p, text, len, &line);
     ck_assert_msg(rc == TFT_OK, "%s.txt line %zu: %s", name, line,
                   tft_errmsg(p));

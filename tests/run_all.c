@@ -14,7 +14,11 @@ int main(void)
         invariance_suite, errors_suite, alloc_suite, parse_suite,
         vectors_suite, line_points_suite, refine_suite, refine_api_suite,
         refine_start_suite, refine_stats_suite, refine_jac_suite,
-        refine_robust_suite, refine_alloc_suite, infinity_suite};
+        refine_robust_suite, refine_alloc_suite, infinity_suite,
+        robust_suite, workspace_suite,
+        six_point_suite,
+        degeneracy_suite,
+        algebraic_suite};
     size_t i, n = sizeof suites / sizeof suites[0];
     SRunner *sr;
     int failed;

@@ -91,7 +91,9 @@ func TestOptionsChangeTheSolution(t *testing.T) {
 		key trifocal.Option
 		v   float64
 	}{
-		{trifocal.OptEquationsPerPoint, 4},
+		{trifocal.OptEquationsPerPoint, 9},             // the default is 4
+		{trifocal.OptEpipoles, trifocal.EpipolesPaper}, // the default is algebraic
+		{trifocal.OptPointReweight, 2},
 		{trifocal.OptCameraMethod, trifocal.CamerasClosedForm},
 		{trifocal.OptCameraMethod, trifocal.CamerasDirect},
 		{trifocal.OptLineReweight, 2},

@@ -10,8 +10,8 @@ type guard struct{}
 func (p *Problem) arm() {
 	runtime.SetFinalizer(p, func(p *Problem) {
 		if p.h != nil {
-			destroyHandle(p.h)
-			p.h = nil
+			releaseHandle(p.h, p.buf)
+			p.h, p.buf = nil, nil
 		}
 	})
 }

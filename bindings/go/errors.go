@@ -28,6 +28,14 @@ const (
 	StatusMisuse          Status = 11 // not a live handle
 	StatusNotSolved       Status = 12 // a result was asked before Solve
 	StatusParse           Status = 13 // malformed correspondence text
+	// The named degeneracies: StatusDegenerate before the library told them
+	// apart (errors.Is(err, ErrDegenerate) matches them).
+	StatusPlanar            Status = 14 // all points on one plane, no line off it
+	StatusConcurrent        Status = 15 // all lines through one 3D point
+	StatusCoincidentCentres Status = 16 // two camera centres coincide
+	StatusBadThreshold      Status = 17 // robust threshold <= 0, NaN or Inf
+	StatusBadConfidence     Status = 18 // robust confidence outside (0, 1)
+	StatusNoGoodSample      Status = 19 // every robust sample was degenerate (matches ErrDegenerate too)
 )
 
 var statusNames = [...]string{
@@ -35,7 +43,20 @@ var statusNames = [...]string{
 	"TFT_ERR_ZERO_LENGTH", "TFT_ERR_TOO_FEW", "TFT_ERR_COINCIDENT",
 	"TFT_ERR_COLLINEAR", "TFT_ERR_DEGENERATE", "TFT_ERR_NO_CONVERGENCE",
 	"TFT_ERR_NOMEM", "TFT_ERR_LAPACK", "TFT_ERR_MISUSE",
-	"TFT_ERR_NOT_SOLVED", "TFT_ERR_PARSE",
+	"TFT_ERR_NOT_SOLVED", "TFT_ERR_PARSE", "TFT_ERR_PLANAR",
+	"TFT_ERR_CONCURRENT", "TFT_ERR_COINCIDENT_CENTRES", "TFT_ERR_BAD_THRESHOLD",
+	"TFT_ERR_BAD_CONFIDENCE", "TFT_ERR_NO_GOOD_SAMPLE",
+}
+
+// degenerate reports whether the code says the tensor or the cameras are not
+// determined: StatusDegenerate or one of its named causes.
+func (s Status) degenerate() bool {
+	switch s {
+	case StatusDegenerate, StatusPlanar, StatusConcurrent, StatusCoincidentCentres,
+		StatusNoGoodSample:
+		return true
+	}
+	return false
 }
 
 // String gives the C name of the code, e.g. "TFT_ERR_TOO_FEW".
@@ -57,7 +78,10 @@ func (s Status) Text() string {
 // AddText, else 0.
 //
 // Compare with the sentinels through errors.Is: errors.Is(err, ErrTooFew) is
-// true for every error whose Code is StatusTooFew. errors.As gives the fields.
+// true for every error whose Code is StatusTooFew. ErrDegenerate also
+// matches the named degeneracies (ErrPlanar, ErrConcurrent,
+// ErrCoincidentCentres) and ErrNoGoodSample, which the library reported as
+// StatusDegenerate before it named the cause. errors.As gives the fields.
 type Error struct {
 	Code    Status
 	Message string
@@ -83,8 +107,9 @@ func (e *Error) Error() string {
 }
 
 // Is reports whether target is an *Error of the same code (so every sentinel
-// matches the errors of its code). ErrClosed is matched only by the errors of
-// calls on a closed Problem, which also match ErrMisuse.
+// matches the errors of its code), or ErrDegenerate's code and e a named
+// degeneracy. ErrClosed is matched only by the errors of calls on a closed
+// Problem, which also match ErrMisuse.
 func (e *Error) Is(target error) bool {
 	t, ok := target.(*Error)
 	if !ok || t == nil {
@@ -93,7 +118,7 @@ func (e *Error) Is(target error) bool {
 	if t.closed {
 		return e.closed
 	}
-	return t.Code == e.Code
+	return t.Code == e.Code || (t.Code == StatusDegenerate && e.Code.degenerate())
 }
 
 func sentinel(s Status) *Error {
@@ -102,19 +127,25 @@ func sentinel(s Status) *Error {
 
 // Sentinel errors, one per status code, for errors.Is.
 var (
-	ErrInvalidArgument = sentinel(StatusInvalidArgument)
-	ErrNonFinite       = sentinel(StatusNonFinite)
-	ErrZeroLength      = sentinel(StatusZeroLength)
-	ErrTooFew          = sentinel(StatusTooFew)
-	ErrCoincident      = sentinel(StatusCoincident)
-	ErrCollinear       = sentinel(StatusCollinear)
-	ErrDegenerate      = sentinel(StatusDegenerate)
-	ErrNoConvergence   = sentinel(StatusNoConvergence)
-	ErrNoMem           = sentinel(StatusNoMem)
-	ErrLapack          = sentinel(StatusLapack)
-	ErrMisuse          = sentinel(StatusMisuse)
-	ErrNotSolved       = sentinel(StatusNotSolved)
-	ErrParse           = sentinel(StatusParse)
+	ErrInvalidArgument   = sentinel(StatusInvalidArgument)
+	ErrNonFinite         = sentinel(StatusNonFinite)
+	ErrZeroLength        = sentinel(StatusZeroLength)
+	ErrTooFew            = sentinel(StatusTooFew)
+	ErrCoincident        = sentinel(StatusCoincident)
+	ErrCollinear         = sentinel(StatusCollinear)
+	ErrDegenerate        = sentinel(StatusDegenerate)
+	ErrNoConvergence     = sentinel(StatusNoConvergence)
+	ErrNoMem             = sentinel(StatusNoMem)
+	ErrLapack            = sentinel(StatusLapack)
+	ErrMisuse            = sentinel(StatusMisuse)
+	ErrNotSolved         = sentinel(StatusNotSolved)
+	ErrParse             = sentinel(StatusParse)
+	ErrPlanar            = sentinel(StatusPlanar)
+	ErrConcurrent        = sentinel(StatusConcurrent)
+	ErrCoincidentCentres = sentinel(StatusCoincidentCentres)
+	ErrBadThreshold      = sentinel(StatusBadThreshold)
+	ErrBadConfidence     = sentinel(StatusBadConfidence)
+	ErrNoGoodSample      = sentinel(StatusNoGoodSample)
 
 	// ErrClosed is returned by every method of a Problem after Close. Its
 	// Code is StatusMisuse (errors.Is(err, ErrMisuse) holds too); the

@@ -48,6 +48,13 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		trifocal.ErrTooFew, trifocal.ErrCoincident, trifocal.ErrCollinear,
 		trifocal.ErrDegenerate, trifocal.ErrNoConvergence, trifocal.ErrNoMem,
 		trifocal.ErrLapack, trifocal.ErrMisuse, trifocal.ErrNotSolved, trifocal.ErrParse,
+		trifocal.ErrPlanar, trifocal.ErrConcurrent, trifocal.ErrCoincidentCentres,
+		trifocal.ErrBadThreshold, trifocal.ErrBadConfidence, trifocal.ErrNoGoodSample,
+	}
+	// the named degeneracies also match ErrDegenerate (and nothing else)
+	family := map[*trifocal.Error]bool{
+		trifocal.ErrPlanar: true, trifocal.ErrConcurrent: true,
+		trifocal.ErrCoincidentCentres: true, trifocal.ErrNoGoodSample: true,
 	}
 	for i, a := range all {
 		if int(a.Code) != i+1 {
@@ -56,10 +63,22 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		if a.Message != a.Code.Text() || a.Message == "" || a.Code.String() == "" {
 			t.Errorf("sentinel %v: message %q", a.Code, a.Message)
 		}
+		if strings.HasPrefix(a.Code.String(), "Status(") {
+			t.Errorf("code %d has no name", a.Code)
+		}
 		for j, b := range all {
-			if (i == j) != errors.Is(a, b) {
+			want := i == j || (b == trifocal.ErrDegenerate && family[a])
+			if want != errors.Is(a, b) {
 				t.Errorf("errors.Is(%v, %v) = %v", a.Code, b.Code, errors.Is(a, b))
 			}
+		}
+	}
+	// every code the library has a text for has its sentinel
+	unknown := trifocal.Status(-1).Text()
+	for c := 1; trifocal.Status(c).Text() != unknown; c++ {
+		if c > len(all) {
+			t.Errorf("library code %d (%s) has no sentinel", c, trifocal.Status(c).Text())
+			break
 		}
 	}
 	if errors.Is(trifocal.ErrMisuse, trifocal.ErrClosed) {
@@ -299,6 +318,14 @@ func TestNotSolved(t *testing.T) {
 	wantErr(t, "Refine", err, ns)
 	_, err = p.RefineInfo()
 	wantErr(t, "RefineInfo", err, ns)
+	_, err = p.RobustInfo()
+	wantErr(t, "RobustInfo", err, ns)
+	_, _, err = p.Inliers()
+	wantErr(t, "Inliers", err, ns)
+	_, err = p.Diagnostics()
+	wantErr(t, "Diagnostics", err, ns)
+	_, err = p.Diagnostic(trifocal.DiagSVRatio)
+	wantErr(t, "Diagnostic", err, ns)
 	wantErr(t, "SetPointsH", p.SetPointsH(make([][4]float64, 8)), ns)
 	wantErr(t, "SetLinesH", p.SetLinesH(nil), ns)
 
@@ -338,6 +365,11 @@ func TestBadOptions(t *testing.T) {
 		{trifocal.OptMaxIterations, 2e6},
 		{trifocal.OptLineReweight, 101},
 		{trifocal.OptTriangulationIterations, 1001},
+		{trifocal.OptRansacMaxSamples, 0},
+		{trifocal.OptRansacSampler, 3},
+		{trifocal.OptRansacLocalRounds, 101},
+		{trifocal.OptEpipoles, 2},
+		{trifocal.OptPointReweight, 101},
 		{trifocal.Option(999), 1},
 		{trifocal.Option(0), 1},
 	} {
@@ -353,9 +385,12 @@ func TestBadOptions(t *testing.T) {
 	_, err := p.GetOption(trifocal.Option(999))
 	wantErr(t, "GetOption(999)", err, trifocal.ErrInvalidArgument)
 	defaults := map[trifocal.Option]float64{
-		trifocal.OptEquationsPerPoint: 9, trifocal.OptCameraMethod: trifocal.CamerasRecompute,
+		trifocal.OptEquationsPerPoint: 4, trifocal.OptCameraMethod: trifocal.CamerasRecompute,
 		trifocal.OptLineReweight: 0, trifocal.OptTriangulationIterations: 20,
 		trifocal.OptMaxIterations: 500, trifocal.OptLoss: trifocal.LossNone, trifocal.OptLossScale: 1,
+		trifocal.OptRansacMaxSamples: 100000, trifocal.OptRansacSampler: trifocal.SamplerAuto,
+		trifocal.OptRansacLocalRounds: 4, trifocal.OptEpipoles: trifocal.EpipolesAlgebraic,
+		trifocal.OptPointReweight: 0,
 	}
 	for k, want := range defaults {
 		if v, err := p.GetOption(k); err != nil || v != want {
@@ -377,6 +412,11 @@ func TestBadOptions(t *testing.T) {
 		{trifocal.OptInitialDamping, 1e-3},
 		{trifocal.OptLoss, trifocal.LossHuber},
 		{trifocal.OptLossScale, 2},
+		{trifocal.OptRansacMaxSamples, 500},
+		{trifocal.OptRansacSampler, trifocal.SamplerSixPoint},
+		{trifocal.OptRansacLocalRounds, 0},
+		{trifocal.OptEpipoles, trifocal.EpipolesPaper},
+		{trifocal.OptPointReweight, 3},
 	} {
 		must(t, p.SetOption(c.key, c.v))
 		if v, err := p.GetOption(c.key); err != nil || v != c.v {
@@ -492,6 +532,11 @@ func TestUseAfterClose(t *testing.T) {
 		"Residuals":        func() error { _, e := p.Residuals(trifocal.ResidualsLinear); return e },
 		"FeatureResiduals": func() error { _, _, e := p.FeatureResiduals(); return e },
 		"Solution":         func() error { _, e := p.Solution(); return e },
+		"SolveRobust":      func() error { _, e := p.SolveRobust(2, 0.99, 1); return e },
+		"RobustInfo":       func() error { _, e := p.RobustInfo(); return e },
+		"Inliers":          func() error { _, _, e := p.Inliers(); return e },
+		"Diagnostic":       func() error { _, e := p.Diagnostic(trifocal.DiagNullGap); return e },
+		"Diagnostics":      func() error { _, e := p.Diagnostics(); return e },
 	}
 	for name, f := range calls {
 		err := f()

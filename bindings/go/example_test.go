@@ -38,7 +38,7 @@ func Example() {
 	fmt.Printf("linear:  points %.2f px, lines %.2f px\n", lin.PointsRMS, lin.LinesRMS)
 	fmt.Printf("refined: points %.2f px, lines %.2f px\n", ref.PointsRMS, ref.LinesRMS)
 	// Output:
-	// linear:  points 0.55 px, lines 0.32 px
+	// linear:  points 0.44 px, lines 0.27 px
 	// refined: points 0.44 px, lines 0.23 px
 }
 

@@ -10,7 +10,8 @@ import "fmt"
 type Option int
 
 const (
-	// OptEquationsPerPoint: 9 (default, eq. 8/9) or 4 (eq. 11).
+	// OptEquationsPerPoint: 9 (eq. 8/9) or 4 (eq. 11); GetOption tells the
+	// library's default.
 	OptEquationsPerPoint Option = 1
 	// OptCameraMethod: CamerasRecompute (default), CamerasClosedForm or
 	// CamerasDirect.
@@ -38,6 +39,21 @@ const (
 	OptLoss Option = 10
 	// OptLossScale: scale of the robust loss in pixels (default 1).
 	OptLossScale Option = 11
+	// OptRansacMaxSamples: most samples a robust solve draws (default
+	// 100000; the adaptive rule usually stops far earlier).
+	OptRansacMaxSamples Option = 12
+	// OptRansacSampler: SamplerLinear, SamplerSixPoint or SamplerAuto
+	// (default).
+	OptRansacSampler Option = 13
+	// OptRansacLocalRounds: local-optimisation rounds on the inliers of each
+	// new best model (default 4; 0 = off).
+	OptRansacLocalRounds Option = 14
+	// OptEpipoles: EpipolesPaper (Proposition 2) or EpipolesAlgebraic
+	// (Hartley & Zisserman Algorithm 16.2).
+	OptEpipoles Option = 15
+	// OptPointReweight: iterations of a re-weighting of each point equation
+	// towards a geometric distance (0 = off).
+	OptPointReweight Option = 16
 )
 
 var optionNames = map[Option]string{
@@ -52,6 +68,11 @@ var optionNames = map[Option]string{
 	OptInitialDamping:          "InitialDamping",
 	OptLoss:                    "Loss",
 	OptLossScale:               "LossScale",
+	OptRansacMaxSamples:        "RansacMaxSamples",
+	OptRansacSampler:           "RansacSampler",
+	OptRansacLocalRounds:       "RansacLocalRounds",
+	OptEpipoles:                "Epipoles",
+	OptPointReweight:           "PointReweight",
 }
 
 func (o Option) String() string {
@@ -66,6 +87,19 @@ const (
 	CamerasRecompute  = 0 // Section 5.2 recomputation, also yields T_hat = H y
 	CamerasClosedForm = 1 // Appendix B, eq. 16
 	CamerasDirect     = 2 // Section 5.1, least squares t = H y
+)
+
+// Values of OptRansacSampler (tft_sampler).
+const (
+	SamplerLinear   = 0 // minimal linear samples mixing points and lines
+	SamplerSixPoint = 1 // the 6-point solver, points only
+	SamplerAuto     = 2 // the library's choice from the data
+)
+
+// Values of OptEpipoles (tft_epipole_method).
+const (
+	EpipolesPaper     = 0 // Proposition 2
+	EpipolesAlgebraic = 1 // Hartley & Zisserman Algorithm 16.2
 )
 
 // Values of OptLoss (tft_loss).
@@ -91,6 +125,52 @@ func (k ResidualKind) String() string {
 		return "refined"
 	}
 	return fmt.Sprintf("ResidualKind(%d)", int(k))
+}
+
+// Diagnostic is a degeneracy indicator of the last Solve (tft_diagnostic),
+// for Problem.Diagnostic.
+type Diagnostic int
+
+const (
+	DiagNullGap           Diagnostic = 1 // s26 / s1 (0: tensor not determined)
+	DiagSVRatio           Diagnostic = 2 // s27 / s26
+	DiagHomography12      Diagnostic = 3 // RMS px of the best homography, views 1-2
+	DiagHomography13      Diagnostic = 4 // ... views 1-3
+	DiagHomography23      Diagnostic = 5 // ... views 2-3
+	DiagLineConcurrency   Diagnostic = 6 // RMS px of the lines to their best common point
+	DiagImageCollinearity Diagnostic = 7 // RMS px of an image to its best common line
+)
+
+// Diagnostics are every degeneracy indicator of the last Solve.
+type Diagnostics struct {
+	NullGap           float64 // s26 / s1 of the normalised equations
+	SVRatio           float64 // s27 / s26
+	Homography12      float64 // 0: views 1 and 2 related by a homography
+	Homography13      float64
+	Homography23      float64
+	LineConcurrency   float64 // 0: concurrent lines
+	ImageCollinearity float64 // 0: a collinear image
+}
+
+// Work says what a caller-owned buffer must serve (tft_work_flags), for
+// WorkspaceSize and NewProblemInBuffer; combine with |.
+type Work uint
+
+const (
+	WorkSolve  Work = 0 // Solve
+	WorkRefine Work = 1 // Refine on top of Solve
+	WorkRobust Work = 2 // SolveRobust on top of Solve
+)
+
+// RobustInfo is the report of the last robust solve (tft_get_robust_info).
+type RobustInfo struct {
+	Samples           int // samples drawn
+	DegenerateSamples int // samples that gave no model
+	Models            int // models scored
+	InlierPoints      int
+	InlierLines       int
+	Score             float64 // MSAC score of the best model
+	RequiredSamples   int     // adaptive bound at the end
 }
 
 // Termination says why the refinement stopped (tft_termination).
@@ -155,6 +235,9 @@ type Solution struct {
 	PointResiduals []float64    // per-point RMS of this solution, pixels
 	LineResiduals  []float64    // per-line RMS of this solution, pixels
 	RefineInfo     *RefineInfo  // nil if Refine did not run
+	PointInliers   []bool       // after SolveRobust: true = inlier (else nil)
+	LineInliers    []bool       // after SolveRobust (else nil)
+	Robust         *RobustInfo  // nil unless the solution comes from SolveRobust
 }
 
 // Residuals of this solution: the refined ones if it is refined.

@@ -2,7 +2,16 @@ package trifocal
 
 /*
 #include <stddef.h>
+#include <stdlib.h>
 #include <trifocal.h>
+
+// A buffer for tft_problem_create_in, aligned beyond the library's 16 bytes
+// (C memory: the library keeps it, which Go memory must not be).
+static void *tftgo_buffer(size_t size)
+{
+    void *p = NULL;
+    return posix_memalign(&p, 64, size ? size : 1) == 0 ? p : NULL;
+}
 
 // tft_add_line_points takes an array of three pointers; building it on the
 // C side keeps Go pointers out of memory that C reads (cgo pointer rules).
@@ -36,6 +45,15 @@ func destroyHandle(h *C.tft_problem) {
 	liveHandles.Add(-1)
 }
 
+// releaseHandle destroys the handle, then frees the buffer it lived in (nil
+// for a handle on the heap).
+func releaseHandle(h *C.tft_problem, buf unsafe.Pointer) {
+	destroyHandle(h)
+	if buf != nil {
+		C.free(buf)
+	}
+}
+
 // Problem owns a libtrifocal handle (tft_problem *): add correspondences
 // (points, line segments or text), optionally set options, Solve, optionally
 // Refine, then read the results.
@@ -53,6 +71,7 @@ func destroyHandle(h *C.tft_problem) {
 type Problem struct {
 	mu    sync.Mutex
 	h     *C.tft_problem // nil once closed
+	buf   unsafe.Pointer // C memory of a NewProblemInBuffer handle, else nil
 	guard guard
 }
 
@@ -71,6 +90,43 @@ func NewProblem() (*Problem, error) {
 	return p, nil
 }
 
+// WorkspaceSize is the number of bytes a buffer needs to serve a problem of
+// nPoints points and nLines lines (given before the first Solve) for the
+// work asked (tft_workspace_size): WorkSolve, WorkRefine and/or WorkRobust.
+func WorkspaceSize(nPoints, nLines int, work Work) (int, error) {
+	if nPoints < 0 || nLines < 0 {
+		return 0, invalid("WorkspaceSize", "negative count (%d points, %d lines)", nPoints, nLines)
+	}
+	var b C.size_t
+	rc := C.tft_workspace_size(C.size_t(nPoints), C.size_t(nLines), C.uint(work), &b)
+	return int(b), statusError(rc, "WorkspaceSize")
+}
+
+// NewProblemInBuffer creates a problem that lives in one buffer of
+// WorkspaceSize(nPoints, nLines, work) bytes (tft_problem_create_in),
+// allocated here and freed by Close (or the garbage collector): no later
+// call allocates. Input beyond nPoints points and nLines lines, or work not
+// asked for, may fail with ErrNoMem.
+func NewProblemInBuffer(nPoints, nLines int, work Work) (*Problem, error) {
+	size, err := WorkspaceSize(nPoints, nLines, work)
+	if err != nil {
+		return nil, err
+	}
+	buf := C.tftgo_buffer(C.size_t(size))
+	if buf == nil {
+		return nil, &Error{Code: StatusNoMem, Message: StatusNoMem.Text(), Op: "NewProblemInBuffer"}
+	}
+	var h *C.tft_problem
+	if err := statusError(C.tft_problem_create_in(buf, C.size_t(size), &h), "NewProblemInBuffer"); err != nil {
+		C.free(buf)
+		return nil, err
+	}
+	liveHandles.Add(1)
+	p := &Problem{h: h, buf: buf}
+	p.arm()
+	return p, nil
+}
+
 // Close frees the handle. It is idempotent and always returns nil (the
 // signature satisfies io.Closer).
 func (p *Problem) Close() error {
@@ -81,8 +137,8 @@ func (p *Problem) Close() error {
 	defer p.mu.Unlock()
 	if p.h != nil {
 		p.disarm()
-		destroyHandle(p.h)
-		p.h = nil
+		releaseHandle(p.h, p.buf)
+		p.h, p.buf = nil, nil
 	}
 	return nil
 }
@@ -416,6 +472,117 @@ func refineInfo(h *C.tft_problem) (RefineInfo, error) {
 	}, nil
 }
 
+// SolveRobust runs the robust estimation (tft_solve_robust): RANSAC over
+// minimal samples scored by MSAC, with threshold the inlier bound in pixels
+// on a correspondence's RMS reprojection error, adaptive stopping at the
+// given confidence, then the linear pipeline and the refinement (skipped with
+// OptMaxIterations 0) on the inliers. Deterministic for a given seed. It
+// returns the figures of the sampling; the getters then report the solution
+// of the inliers (Inliers tells which). Errors: ErrBadThreshold,
+// ErrBadConfidence, ErrTooFew, ErrNoGoodSample and those of Solve and Refine.
+func (p *Problem) SolveRobust(threshold, confidence float64, seed uint64) (RobustInfo, error) {
+	var info RobustInfo
+	err := p.do("SolveRobust", func(h *C.tft_problem) error {
+		rc := C.tft_solve_robust(h, C.double(threshold), C.double(confidence), C.ulonglong(seed))
+		if err := fail(h, rc, "SolveRobust"); err != nil {
+			return err
+		}
+		var err error
+		info, err = robustInfo(h)
+		return err
+	})
+	return info, err
+}
+
+// RobustInfo is the report of the last robust solve (ErrNotSolved without
+// one).
+func (p *Problem) RobustInfo() (RobustInfo, error) {
+	var info RobustInfo
+	err := p.do("RobustInfo", func(h *C.tft_problem) error {
+		var err error
+		info, err = robustInfo(h)
+		return err
+	})
+	return info, err
+}
+
+func robustInfo(h *C.tft_problem) (RobustInfo, error) {
+	var v [7]C.double
+	for k := range v {
+		if rc := C.tft_get_robust_info(h, C.int(k+1), &v[k]); rc != C.TFT_OK {
+			return RobustInfo{}, statusError(rc, "RobustInfo")
+		}
+	}
+	return RobustInfo{
+		Samples:           int(v[C.TFT_RINFO_SAMPLES-1]),
+		DegenerateSamples: int(v[C.TFT_RINFO_DEGENERATE_SAMPLES-1]),
+		Models:            int(v[C.TFT_RINFO_MODELS-1]),
+		InlierPoints:      int(v[C.TFT_RINFO_INLIER_POINTS-1]),
+		InlierLines:       int(v[C.TFT_RINFO_INLIER_LINES-1]),
+		Score:             float64(v[C.TFT_RINFO_SCORE-1]),
+		RequiredSamples:   int(v[C.TFT_RINFO_REQUIRED_SAMPLES-1]),
+	}, nil
+}
+
+func inliers(h *C.tft_problem) ([]bool, []bool, error) {
+	n, m := counts(h)
+	mask := make([]C.uchar, atLeast1(n+m))
+	if err := statusError(C.tft_get_inliers(h, &mask[0]), "Inliers"); err != nil {
+		return nil, nil, err
+	}
+	pts, lns := make([]bool, n), make([]bool, m)
+	for i := range pts {
+		pts[i] = mask[i] != 0
+	}
+	for j := range lns {
+		lns[j] = mask[n+j] != 0
+	}
+	return pts, lns, nil
+}
+
+// Inliers are the inlier flags of the last robust solve, one per point and
+// one per line correspondence (ErrNotSolved without one).
+func (p *Problem) Inliers() (points, lines []bool, err error) {
+	err = p.do("Inliers", func(h *C.tft_problem) (err error) {
+		points, lines, err = inliers(h)
+		return err
+	})
+	return points, lines, err
+}
+
+// Diagnostic is one degeneracy indicator of the last Solve, also of one that
+// failed with a degeneracy error (ErrNotSolved before one; an unknown key
+// gives ErrInvalidArgument).
+func (p *Problem) Diagnostic(key Diagnostic) (float64, error) {
+	var v C.double
+	err := p.do("Diagnostic", func(h *C.tft_problem) error {
+		return statusError(C.tft_get_diagnostic(h, C.int(key), &v), "Diagnostic")
+	})
+	return float64(v), err
+}
+
+// Diagnostics are every degeneracy indicator of the last Solve.
+func (p *Problem) Diagnostics() (Diagnostics, error) {
+	var v [7]C.double
+	err := p.do("Diagnostics", func(h *C.tft_problem) error {
+		for k := range v {
+			if rc := C.tft_get_diagnostic(h, C.int(k+1), &v[k]); rc != C.TFT_OK {
+				return statusError(rc, "Diagnostics")
+			}
+		}
+		return nil
+	})
+	return Diagnostics{
+		NullGap:           float64(v[DiagNullGap-1]),
+		SVRatio:           float64(v[DiagSVRatio-1]),
+		Homography12:      float64(v[DiagHomography12-1]),
+		Homography13:      float64(v[DiagHomography13-1]),
+		Homography23:      float64(v[DiagHomography23-1]),
+		LineConcurrency:   float64(v[DiagLineConcurrency-1]),
+		ImageCollinearity: float64(v[DiagImageCollinearity-1]),
+	}, err
+}
+
 // SetCameras starts from caller-supplied cameras (P1, P2, P3, 3x4 row-major
 // each) instead of Solve; P1 needs an invertible left 3x3 block. The cameras
 // are re-expressed so that P1 = [I | 0] and the structure is triangulated.
@@ -703,6 +870,16 @@ func (p *Problem) Solution() (*Solution, error) {
 				return err
 			}
 			s.RefineInfo, s.Refined = &info, &r
+		case err.(*Error).Code != StatusNotSolved:
+			return err
+		}
+		rob, err := robustInfo(h)
+		switch {
+		case err == nil:
+			if s.PointInliers, s.LineInliers, err = inliers(h); err != nil {
+				return err
+			}
+			s.Robust = &rob
 		case err.(*Error).Code != StatusNotSolved:
 			return err
 		}

@@ -10,3 +10,6 @@ target_link_libraries(paper_graphs PRIVATE trifocal tftsynth m)
 add_test(NAME paper_graphs_quick
          COMMAND paper_graphs --trials 5 --check
                  --out ${CMAKE_CURRENT_BINARY_DIR})
+
+# weighting: equations and weights of the linear estimate (the default).
+add_subdirectory(weighting)

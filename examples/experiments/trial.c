@@ -69,11 +69,27 @@ static int add_input(tft_problem *p, const tfs_scene *s)
     return rc;
 }
 
+/* The paper's linear method (the library's defaults differ): 9
+ * equations per point, Proposition 2's epipoles, no re-weighting. */
+static int paper_method(tft_problem *p)
+{
+    int rc = tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9);
+    if (rc == TFT_OK)
+        rc = tft_set_option(p, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER);
+    if (rc == TFT_OK)
+        rc = tft_set_option(p, TFT_OPT_POINT_REWEIGHT, 0);
+    if (rc == TFT_OK)
+        rc = tft_set_option(p, TFT_OPT_LINE_REWEIGHT, 0);
+    return rc;
+}
+
 /* Solve, then refine; statuses and residuals into t. */
 static void solve_refine(const tfs_scene *s, const pg_run *r, pg_trial *t)
 {
     tft_problem *p = NULL;
     int rc = tft_problem_create(&p);
+    if (rc == TFT_OK)
+        rc = paper_method(p);
     if (rc == TFT_OK && r->max_iterations > 0)
         rc = tft_set_option(p, TFT_OPT_MAX_ITERATIONS, r->max_iterations);
     if (rc == TFT_OK)

@@ -16,3 +16,11 @@ target_link_libraries(vgg_triples PRIVATE trifocal m)
 if(EXISTS "${TFT_DATA_DIR}")
   add_test(NAME vgg_triples COMMAND vgg_triples ${TFT_DATA_DIR})
 endif()
+
+# robust_house: tft_solve_robust on Model House 000-001-002.
+add_executable(robust_house robust_house.c table.c dataset.c triple.c)
+target_compile_options(robust_house PRIVATE ${TFT_WARN})
+target_link_libraries(robust_house PRIVATE trifocal m)
+if(EXISTS "${TFT_DATA_DIR}")
+  add_test(NAME robust_house COMMAND robust_house ${TFT_DATA_DIR})
+endif()

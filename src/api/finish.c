@@ -92,6 +92,27 @@ void tfti_views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw)
     }
 }
 
+/* Unit norm up to rounding: fails for an array that vanished (underflow)
+ * or holds NaN/Inf. */
+static int unit(const double *x, size_t n)
+{
+    return tfti_all_finite(x, n) && fabs(tfti_norm(x, n) - 1.0) < 1e-9;
+}
+
+/* The header's promises on the results. Finite cameras can still break
+ * them (e.g. P2 = [~0 | e] makes F21 underflow to 0: found by
+ * tests/fuzz), and such cameras are degenerate. */
+static int results_valid(const tft_problem *p, const double *t)
+{
+    const tfti_result *r = &p->res;
+    return unit(r->T, 27) && (!t || unit(r->T_lin, 27)) &&
+           unit(r->F21, 9) && unit(r->F31, 9) && unit(r->P + 12, 12) &&
+           unit(r->P + 24, 12) && tfti_all_finite(r->e21, 3) &&
+           tfti_all_finite(r->e31, 3) &&
+           tfti_all_finite(r->X, 4 * p->n_points) &&
+           tfti_all_finite(r->L, 8 * p->n_lines);
+}
+
 int tfti_finish(tft_problem *p, const tfti_frames *f, const double *t,
                 double Pn[3][12])
 {
@@ -103,6 +124,12 @@ int tfti_finish(tft_problem *p, const tfti_frames *f, const double *t,
         return rc;
     }
     tfti_pixel_results(p, f, t, Pn);
+    if (!results_valid(p, t)) {
+        tfti_results_free(p);
+        return tfti_fail(p, TFT_ERR_DEGENERATE,
+                         "vanishing or non-finite tensor, fundamental "
+                         "matrix or cameras");
+    }
     tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
                    p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
     p->res.lin_points_rms = p->res.points_rms;

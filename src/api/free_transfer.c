@@ -1,4 +1,5 @@
 /* free_transfer.c - point (eq. 7) and line (eq. 4) transfer. */
+#include <float.h>
 #include <math.h>
 #include "internal.h"
 
@@ -22,20 +23,33 @@ int tft_transfer_point(const double T[27], const double x1[2],
     return TFT_OK;
 }
 
+/* x (homogeneous: its scale is free) scaled to unit norm, so that
+ * products of huge or tiny entries neither overflow nor underflow. A
+ * subnormal norm has lost digits: x is scaled up (exactly) first. */
+static int unit_copy(const double *x, size_t n, double *out)
+{
+    double nrm = tfti_norm(x, n), up = nrm < DBL_MIN ? 0x1p600 : 1.0;
+    if (!(nrm > 0.0))
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        out[i] = x[i] * up; /* exact */
+    nrm = tfti_norm(out, n);
+    for (size_t i = 0; i < n; i++)
+        out[i] /= nrm;
+    return 1;
+}
+
 int tft_transfer_line(const double T[27], const double l2[3],
                       const double l3[3], double l1[3])
 {
-    double out[3];
+    double out[3], Tu[27], a[3], b[3];
     if (!T || !l2 || !l3 || !l1)
         return TFT_ERR_INVALID_ARGUMENT;
     if (!tfti_all_finite(T, 27) || !tfti_all_finite(l2, 3) ||
         !tfti_all_finite(l3, 3))
         return TFT_ERR_NONFINITE;
-    tfti_transfer_line_raw(T, l2, l3, out);
-    double n = tfti_norm(out, 3);
-    if (!(n > 0.0))
+    if (!unit_copy(T, 27, Tu) || !unit_copy(l2, 3, a) || !unit_copy(l3, 3, b))
         return TFT_ERR_DEGENERATE;
-    for (int i = 0; i < 3; i++)
-        l1[i] = out[i] / n;
-    return TFT_OK;
+    tfti_transfer_line_raw(Tu, a, b, out);
+    return unit_copy(out, 3, l1) ? TFT_OK : TFT_ERR_DEGENERATE;
 }

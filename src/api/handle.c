@@ -3,11 +3,18 @@
 #include <string.h>
 #include "internal.h"
 
+/* The linear method is chosen by measurement (README, "Choice of the
+ * linear method"; examples/experiments/weighting): 4 equations per point
+ * and the algebraic minimisation over the epipoles beat the paper's 9
+ * equations and Proposition 2 on every scene class; no re-weighting. */
 static void set_defaults(tft_problem *p)
 {
-    p->eq_per_point = 9;
+    p->eq_per_point = 4;
     p->camera_method = TFT_CAMERAS_RECOMPUTE;
     p->line_reweight = 0;
+    p->epipole_method = TFT_EPIPOLES_ALGEBRAIC;
+    p->point_reweight = 0;
+    p->point_weight_kind = TFTI_PW_SAMPSON;
     p->tri_iters = 20;
     p->lm.max_iterations = 500;
     p->lm.ftol = 1e-12;
@@ -16,6 +23,9 @@ static void set_defaults(tft_problem *p)
     p->lm.damping = 1e-4;
     p->lm.loss = TFT_LOSS_NONE;
     p->lm.loss_scale = 1.0;
+    p->ransac.max_samples = 100000;
+    p->ransac.sampler = TFT_SAMPLER_AUTO;
+    p->ransac.local_rounds = 4;
     for (int i = 0; i < 16; i++)
         p->frame_inv[i] = i % 5 == 0 ? 1.0 : 0.0;
 }
@@ -51,6 +61,7 @@ void tfti_results_free(tft_problem *p)
     tfti_free(p, r->point_res, tfti_mul(p->n_points, sizeof(double)));
     tfti_free(p, r->L, tfti_mul(p->n_lines, 8 * sizeof(double)));
     tfti_free(p, r->line_res, tfti_mul(p->n_lines, sizeof(double)));
+    tfti_free(p, r->inliers, p->n_points + p->n_lines);
     memset(r, 0, sizeof *r);
     p->solved = 0;
 }
@@ -82,6 +93,7 @@ int tft_problem_clear(tft_problem *p)
         return rc;
     tfti_results_free(p);
     input_free(p);
+    p->diag.valid = 0;
     p->msg[0] = '\0';
     return TFT_OK;
 }

@@ -43,11 +43,13 @@ static int reserve_lines(tft_problem *p, size_t extra)
     return TFT_OK;
 }
 
-/* Input changes invalidate results (their arrays are sized by counts). */
+/* Input changes invalidate results (their arrays are sized by counts)
+ * and the degeneracy diagnostics (kept apart from results). */
 static void invalidate(tft_problem *p)
 {
     if (p->solved || p->res.X || p->res.L)
         tfti_results_free(p);
+    p->diag.valid = 0;
 }
 
 int tft_add_points(tft_problem *p, const double *xy, size_t n)
@@ -143,8 +145,12 @@ int tft_add_line_points(tft_problem *p, const double *const pts[3],
         if (!tfti_all_finite(pts[v], 2 * n[v]))
             return tfti_fail_at(p, TFT_ERR_NONFINITE, "coordinate", "view",
                                 (size_t)v + 1);
-        if (tfti_line_view_from_points(pts[v], n[v], l.q[v], &l.xi0[v],
-                                       l.ends[v]) != TFT_OK)
+        rc = tfti_line_view_from_points(pts[v], n[v], l.q[v], &l.xi0[v],
+                                        l.ends[v]);
+        if (rc == TFT_ERR_NONFINITE)
+            return tfti_fail_at(p, rc, "coordinates overflow", "view",
+                                (size_t)v + 1);
+        if (rc != TFT_OK)
             return tfti_fail_at(p, TFT_ERR_ZERO_LENGTH, "points coincide",
                                 "view", (size_t)v + 1);
         l.count[v] = (double)n[v];

@@ -46,6 +46,8 @@ static int set_lm_option(tft_problem *p, int key, double value)
     if (key == TFT_OPT_MAX_ITERATIONS || key == TFT_OPT_LOSS)
         return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT,
                          "option value out of range");
+    if ((v = tfti_set_robust_option(p, key, value)) >= 0)
+        return v ? tfti_fail(p, v, "option value out of range") : TFT_OK;
     return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "unknown option key");
 }
 
@@ -77,6 +79,16 @@ int tft_set_option(tft_problem *p, int key, double value)
             break;
         p->tri_iters = v;
         return TFT_OK;
+    case TFT_OPT_EPIPOLES:
+        if (!as_int(value, TFT_EPIPOLES_PAPER, TFT_EPIPOLES_ALGEBRAIC, &v))
+            break;
+        p->epipole_method = v;
+        return TFT_OK;
+    case TFT_OPT_POINT_REWEIGHT:
+        if (!as_int(value, 0, 100, &v))
+            break;
+        p->point_reweight = v;
+        return TFT_OK;
     default:
         return set_lm_option(p, key, value);
     }
@@ -95,12 +107,15 @@ int tft_get_option(const tft_problem *p, int key, double *value)
     case TFT_OPT_CAMERA_METHOD: *value = p->camera_method; break;
     case TFT_OPT_LINE_REWEIGHT: *value = p->line_reweight; break;
     case TFT_OPT_TRIANGULATION_ITERATIONS: *value = p->tri_iters; break;
+    case TFT_OPT_EPIPOLES: *value = p->epipole_method; break;
+    case TFT_OPT_POINT_REWEIGHT: *value = p->point_reweight; break;
     case TFT_OPT_MAX_ITERATIONS: *value = p->lm.max_iterations; break;
     case TFT_OPT_LOSS: *value = p->lm.loss; break;
     default: {
         const double *real = lm_real((tft_problem *)p, key);
         if (!real)
-            return TFT_ERR_INVALID_ARGUMENT;
+            return tfti_get_robust_option(p, key, value) == TFT_OK
+                       ? TFT_OK : TFT_ERR_INVALID_ARGUMENT;
         *value = *real;
     }
     }

@@ -64,6 +64,15 @@ static int parse_values(cursor *c, double *vals, int count)
     return tfti_all_finite(vals, (size_t)count) ? TFT_OK : TFT_ERR_NONFINITE;
 }
 
+/* The rule of tft_add_lines (input.c), so that every segment it would
+ * reject is reported here with its line number. */
+static int short_segment(const double s[4])
+{
+    double d = hypot(s[2] - s[0], s[3] - s[1]);
+    double mag = fabs(s[0]) + fabs(s[1]) + fabs(s[2]) + fabs(s[3]);
+    return !(d > 1e-13 * mag);
+}
+
 typedef struct records {
     double *pts, *segs;
     size_t np, nl, cap_p, cap_l;
@@ -90,8 +99,7 @@ static int scan(tft_problem *p, const char *text, size_t len, records *r,
             rc = parse_values(&c, vals, isp ? 6 : 12);
         if (rc == TFT_OK && !isp)
             for (int v = 0; v < 3; v++)
-                if (hypot(vals[4 * v + 2] - vals[4 * v],
-                          vals[4 * v + 3] - vals[4 * v + 1]) == 0.0)
+                if (short_segment(vals + 4 * v))
                     rc = TFT_ERR_ZERO_LENGTH;
         if (rc != TFT_OK) {
             if (err_line)

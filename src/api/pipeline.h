@@ -4,10 +4,14 @@
 
 #include "geom/reconstruct.h"
 
-/* Normalisations of the three views (TFT_ERR_COINCIDENT/COLLINEAR). */
+/* Normalisations of the three views (TFT_ERR_COINCIDENT). */
 int tfti_make_frames(tft_problem *p, tfti_frames *f);
 /* Cameras of the normalised frames -> views for reconstruction. */
 void tfti_views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw);
+/* Sections 4-5 in the normalised frames: linear tensor t, singular values
+ * (p->res.sv), epipoles and cameras Pn[1], Pn[2] (solve.c). */
+int tfti_estimate(tft_problem *p, const tfti_frames *f, int full,
+                  double t[27], double Pn[3][12]);
 int tfti_alloc_results(tft_problem *p);
 /* Triangulate every point and line with the cameras fixed. */
 int tfti_reconstruct(tft_problem *p, const tfti_frames *f,

@@ -69,14 +69,24 @@ int tft_set_cameras(tft_problem *p, const double P[36])
     return tfti_finish(p, &f, NULL, Pn);
 }
 
-/* X (caller's frame) -> H^-1 X, unit norm, last coordinate >= 0. */
-static void point_in(const double Hinv[16], const double X[4], double out[4])
+/* X (caller's frame, nonzero) -> H^-1 X, unit norm, last coordinate >= 0;
+ * 0 if that vanishes or overflows. X is scaled to unit norm first (its
+ * scale is free) and the result divided by its norm, so huge or subnormal
+ * entries stay finite (found by tests/fuzz). */
+static int point_in(const double Hinv[16], const double X[4], double out[4])
 {
+    double u[4], nx = tfti_norm(X, 4);
     for (int r = 0; r < 4; r++)
-        out[r] = Hinv[4 * r] * X[0] + Hinv[4 * r + 1] * X[1] +
-                 Hinv[4 * r + 2] * X[2] + Hinv[4 * r + 3] * X[3];
+        u[r] = X[r] / nx;
+    for (int r = 0; r < 4; r++)
+        out[r] = Hinv[4 * r] * u[0] + Hinv[4 * r + 1] * u[1] +
+                 Hinv[4 * r + 2] * u[2] + Hinv[4 * r + 3] * u[3];
     double n = tfti_norm(out, 4);
-    tfti_scale(out, 4, (out[3] < 0.0 ? -1.0 : 1.0) / n);
+    if (!(n > 0.0) || !isfinite(n))
+        return 0;
+    for (int r = 0; r < 4; r++)
+        out[r] /= out[3] < 0.0 ? -n : n;
+    return 1;
 }
 
 static int set_structure(tft_problem *p, const double *in, size_t count,
@@ -91,10 +101,14 @@ static int set_structure(tft_problem *p, const double *in, size_t count,
         return tfti_fail(p, TFT_ERR_NOT_SOLVED, "set cameras or solve first");
     if (!tfti_all_finite(in, count * per))
         return tfti_fail(p, TFT_ERR_NONFINITE, what);
-    for (size_t i = 0; i < count * per / 4; i++)
-        if (!(tfti_norm(in + 4 * i, 4) > 0.0))
-            return tfti_fail_at(p, TFT_ERR_INVALID_ARGUMENT, "zero vector",
-                                what, i / (per / 4));
+    for (size_t i = 0; i < count * per / 4; i++) { /* all, then write */
+        double tmp[4];
+        if (!(tfti_norm(in + 4 * i, 4) > 0.0) ||
+            !point_in(p->frame_inv, in + 4 * i, tmp))
+            return tfti_fail_at(p, TFT_ERR_INVALID_ARGUMENT,
+                                "zero or overflowing vector", what,
+                                i / (per / 4));
+    }
     for (size_t i = 0; i < count * per / 4; i++)
         point_in(p->frame_inv, in + 4 * i, dst + 4 * i);
     tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,

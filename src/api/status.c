@@ -9,7 +9,7 @@ static const char *const texts[] = {
     "zero-length segment (its endpoints coincide)",
     "too few correspondences: need 2*lines + 4*points >= 26",
     "all points of an image coincide",
-    "all points of an image are collinear",
+    "all points and lines of an image lie on one line",
     "degenerate configuration: tensor or cameras not determined",
     "an iteration did not converge",
     "out of memory",
@@ -22,7 +22,7 @@ static const char *const texts[] = {
     "degenerate: two camera centres coincide",
     "robust threshold must be a finite number > 0 (pixels)",
     "robust confidence must lie strictly between 0 and 1",
-    "every robust sample was degenerate: no model could be estimated",
+    "no robust model: every sample was degenerate or too few inliers remained",
 };
 
 const char *tft_strerror(int code)

@@ -25,6 +25,9 @@ typedef struct cli_opts {
     int equations;     /* 4 or 9 */
     int cameras;       /* tft_camera_method */
     int line_reweight; /* iterations */
+    int epipoles;      /* tft_epipole_method */
+    int point_reweight; /* iterations */
+    int paper;          /* 1 after --paper: the paper's exact method */
     int refine;         /* 0 after --no-refine */
     int max_iterations; /* refinement iteration limit */
     int loss;           /* tft_loss */
@@ -54,7 +57,34 @@ typedef struct cli_result {
     int has_refined;
     double refined_points_rms, refined_lines_rms;
     cli_refinement refinement;
+    /* Set after a robust solve (tft solve --ransac): the inlier mask
+     * (n + m, points first) and TFT_RINFO_* figures 1 .. 7. */
+    unsigned char *inliers;
+    double robust[7];
+    double threshold, confidence;
+    unsigned long long seed;
 } cli_result;
+
+/* robust_opts.c: tft solve --ransac [--threshold PX] [--confidence C]
+ * [--seed N] [--sampler linear|six-point|auto]. */
+typedef struct cli_robust {
+    int on;
+    double threshold, confidence;
+    unsigned long long seed;
+    int sampler; /* tft_sampler, -1 = the library default */
+} cli_robust;
+
+void cli_robust_init(cli_robust *o);
+/* Same returns as cli_opts_parse. */
+int cli_robust_parse(cli_robust *o, int argc, char **argv, int *i,
+                     const char *usage);
+/* tft_solve_robust (which refines the inliers unless refine is 0) and
+ * the results with the inlier mask; reports failures like
+ * cli_solve_and_get. */
+int cli_robust_solve_and_get(tft_problem *p, const char *name,
+                             const cli_robust *o, int refine, cli_result *r);
+/* json_robust.c: "inliers" and "robust" members (nothing if not robust). */
+void cli_json_robust(FILE *f, const cli_result *r);
 
 /* main.c */
 extern const char cli_solve_usage[];
@@ -76,6 +106,17 @@ void cli_opts_init(cli_opts *o);
 int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
                    const char *usage);
 int cli_opts_apply(const cli_opts *o, tft_problem *p);
+
+/* linear_opts.c: --epipoles, --point-reweight, --paper (then the
+ * refinement options); same returns as cli_opts_parse. cli_paper_apply
+ * sets the paper's method if --paper was given; cli_linear_opts_apply
+ * the two options if given. */
+int cli_linear_opts_parse(cli_opts *o, int argc, char **argv, int *i,
+                          const char *usage);
+int cli_paper_apply(const cli_opts *o, tft_problem *p);
+int cli_linear_opts_apply(const cli_opts *o, tft_problem *p);
+/* "paper", "algebraic" (the --epipoles values). */
+const char *cli_epipoles_name(int method);
 
 /* refine_opts.c: --max-iterations, --loss, --loss-scale; same returns as
  * cli_opts_parse. */

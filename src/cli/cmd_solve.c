@@ -10,7 +10,8 @@
 
 /* Options and the single FILE operand. Returns -1 to go on, or the exit
  * code (0 after --help). */
-static int parse_args(int argc, char **argv, cli_opts *o, const char **file)
+static int parse_args(int argc, char **argv, cli_opts *o, cli_robust *ro,
+                      const char **file)
 {
     int i, only_files = 0;
     for (i = 1; i < argc; i++) {
@@ -25,7 +26,9 @@ static int parse_args(int argc, char **argv, cli_opts *o, const char **file)
             continue;
         }
         if (!only_files && a[0] == '-' && a[1] != '\0') {
-            r = cli_opts_parse(o, argc, argv, &i, cli_solve_usage);
+            r = cli_robust_parse(ro, argc, argv, &i, cli_solve_usage);
+            if (r == 0)
+                r = cli_opts_parse(o, argc, argv, &i, cli_solve_usage);
             if (r == 0)
                 return cli_usage_error(cli_solve_usage, "unknown option "
                                        "'%s'", a);
@@ -78,17 +81,22 @@ static int write_outputs(const tft_problem *p, const cli_result *r,
 int cli_solve(int argc, char **argv)
 {
     cli_opts o;
+    cli_robust ro;
     cli_result r;
     const char *file = NULL;
     tft_problem *p;
     int code;
     cli_opts_init(&o);
-    if ((code = parse_args(argc, argv, &o, &file)) >= 0)
+    cli_robust_init(&ro);
+    if ((code = parse_args(argc, argv, &o, &ro, &file)) >= 0)
         return code;
     if (!(p = cli_problem_new(&o, &code)))
         return code;
     code = load(p, file);
-    if (code == CLI_OK)
+    if (code == CLI_OK && ro.on)
+        code = cli_robust_solve_and_get(p, cli_display_name(file), &ro,
+                                        o.refine, &r);
+    else if (code == CLI_OK)
         code = cli_solve_and_get(p, cli_display_name(file), o.refine,
                                  &r);
     if (code == CLI_OK) {

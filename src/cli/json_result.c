@@ -18,13 +18,17 @@ static void write_option(FILE *f, const tft_problem *p, const char *key,
 /* Echo the options as the library holds them, defaults included. */
 static void write_options(FILE *f, const tft_problem *p, const cli_opts *o)
 {
-    double cam = 0, loss = 0;
+    double cam = 0, loss = 0, epi = 0;
     tft_get_option(p, TFT_OPT_CAMERA_METHOD, &cam);
     tft_get_option(p, TFT_OPT_LOSS, &loss);
     fputs("  \"options\": {\"cameras\": ", f);
     json_string(f, cli_camera_name((int)cam));
     write_option(f, p, "equations", TFT_OPT_EQUATIONS_PER_POINT);
     write_option(f, p, "line_reweight", TFT_OPT_LINE_REWEIGHT);
+    write_option(f, p, "point_reweight", TFT_OPT_POINT_REWEIGHT);
+    tft_get_option(p, TFT_OPT_EPIPOLES, &epi);
+    fputs(", \"epipoles\": ", f);
+    json_string(f, cli_epipoles_name((int)epi));
     write_option(f, p, "triangulation_iterations",
                  TFT_OPT_TRIANGULATION_ITERATIONS);
     fprintf(f, ", \"refine\": %s", o->refine ? "true" : "false");
@@ -154,6 +158,7 @@ void cli_json_result(FILE *f, const tft_problem *p, const cli_result *r,
     write_rows(f, "points", r->points, r->n, 3);
     write_infinite(f, r);
     write_rows(f, "lines", r->lines, r->m, 6);
+    cli_json_robust(f, r);
     write_residuals(f, r);
     write_refinement(f, r);
     fputs("}\n", f);

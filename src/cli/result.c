@@ -96,6 +96,8 @@ void cli_result_free(cli_result *r)
     free(r->points);
     free(r->finite);
     free(r->lines);
+    free(r->inliers);
+    r->inliers = NULL;
     r->points = NULL;
     r->finite = NULL;
     r->lines = NULL;

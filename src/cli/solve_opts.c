@@ -11,6 +11,9 @@ void cli_opts_init(cli_opts *o)
     o->equations = -1;
     o->cameras = -1;
     o->line_reweight = -1;
+    o->epipoles = -1;
+    o->point_reweight = -1;
+    o->paper = 0;
     o->refine = 1;
     o->max_iterations = -1;
     o->loss = -1;
@@ -102,19 +105,22 @@ int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
         cli_usage_error(usage, "option %s needs a value", argv[*i]);
         return -1;
     }
-    return cli_refine_opts_parse(o, argc, argv, i, usage);
+    return cli_linear_opts_parse(o, argc, argv, i, usage);
 }
 
-/* Set only what the user asked for, so the echo shows library defaults. */
+/* Set only what the user asked for, so the echo shows library defaults;
+ * --paper first, so that options given with it override it. */
 int cli_opts_apply(const cli_opts *o, tft_problem *p)
 {
-    int st = TFT_OK;
-    if (o->equations > 0)
+    int st = cli_paper_apply(o, p);
+    if (st == TFT_OK && o->equations > 0)
         st = tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, o->equations);
     if (st == TFT_OK && o->cameras >= 0)
         st = tft_set_option(p, TFT_OPT_CAMERA_METHOD, o->cameras);
     if (st == TFT_OK && o->line_reweight >= 0)
         st = tft_set_option(p, TFT_OPT_LINE_REWEIGHT, o->line_reweight);
+    if (st == TFT_OK)
+        st = cli_linear_opts_apply(o, p);
     if (st == TFT_OK)
         st = cli_refine_opts_apply(o, p);
     return st;

@@ -19,6 +19,10 @@ int cli_exit_for(int status)
     case TFT_ERR_COINCIDENT:
     case TFT_ERR_COLLINEAR:
     case TFT_ERR_DEGENERATE:
+    case TFT_ERR_PLANAR:
+    case TFT_ERR_CONCURRENT:
+    case TFT_ERR_COINCIDENT_CENTRES:
+    case TFT_ERR_NO_GOOD_SAMPLE:
         return CLI_DEGENERATE;
     default:
         return CLI_FAIL;

@@ -23,29 +23,67 @@ void tfti_norm_line(const tft_problem *p, const tfti_frames *f, size_t i,
     tfti_scale(l, 3, 1.0 / tfti_norm(l, 3));
 }
 
-int tfti_add_point_rows(const tft_problem *p, const tfti_frames *f,
-                        tfti_sys *s)
+/* The point's normalised coordinates. Per-point weighting scales u1: the
+ * rows are linear in u1, so all of them, and the Kronecker form of their
+ * normal matrix (gram.c), scale by the weight. Returns 1 when the rows are
+ * weighted one by one instead (tfti_point_rows_weighted). */
+static int point_coords(const tft_problem *p, const tfti_frames *f,
+                        const tfti_sys *s, size_t i, double u[3][3])
 {
-    double rows[9 * 27];
+    for (int v = 0; v < 3; v++)
+        tfti_norm_point(p, f, i, v, u[v]);
+    if (!s->pw)
+        return 0;
+    if (p->point_weight_kind != TFTI_PW_POINT)
+        return 1;
+    tfti_scale(u[0], 3, tfti_point_weight(p->eq_per_point, u, s->pw));
+    return 0;
+}
+
+static int add_point(const tft_problem *p, const double u[3][3],
+                     tfti_sys *s, double rows[9 * 27])
+{
+    if (p->eq_per_point == 4 && s->mode == TFTI_SYS_GRAM) {
+        tfti_gram_point4(u[0], u[1], u[2], s->M); /* Kronecker form */
+        s->rows += 4;
+        return TFT_OK;
+    }
+    if (p->eq_per_point == 4) {
+        tfti_point_rows4(u[0], u[1], u[2], rows);
+        return tfti_sys_add(s, rows, 4);
+    }
+    if (s->full) { /* the literal 9 rows of eq. (9) */
+        tfti_point_rows9(u[0], u[1], u[2], rows);
+        return tfti_sys_add(s, rows, 9);
+    }
+    if (s->mode == TFTI_SYS_QR) { /* 4 rows, same normal matrix */
+        tfti_point_rows9_compact(u[0], u[1], u[2], rows);
+        return tfti_sys_add(s, rows, 4);
+    }
+    tfti_gram_point9(u[0], u[1], u[2], s->M); /* their normal matrix */
+    s->rows += 9;
+    return TFT_OK;
+}
+
+int tfti_add_point_rows(const tft_problem *p, const tfti_frames *f,
+                        const double *t, tfti_sys *s)
+{
+    double rows[9 * 27], u[3][3];
+    s->pw = NULL;
+    if (t) { /* remembered for the exact products of tfti_normal_apply */
+        for (int k = 0; k < 27; k++)
+            s->pwbuf[k] = t[k];
+        s->pw = s->pwbuf;
+    }
     for (size_t i = 0; i < p->n_points; i++) {
-        double u1[3], u2[3], u3[3];
         int rc;
-        tfti_norm_point(p, f, i, 0, u1);
-        tfti_norm_point(p, f, i, 1, u2);
-        tfti_norm_point(p, f, i, 2, u3);
-        if (p->eq_per_point == 4) {
-            tfti_point_rows4(u1, u2, u3, rows);
-            rc = tfti_sys_add(s, rows, 4);
-        } else if (s->full) { /* the literal 9 rows of eq. (9) */
-            tfti_point_rows9(u1, u2, u3, rows);
-            rc = tfti_sys_add(s, rows, 9);
-        } else if (s->mode == TFTI_SYS_QR) { /* 4 rows, same normal matrix */
-            tfti_point_rows9_compact(u1, u2, u3, rows);
-            rc = tfti_sys_add(s, rows, 4);
-        } else { /* their normal matrix, formed directly */
-            tfti_gram_point9(u1, u2, u3, s->M);
-            s->rows += 9;
-            rc = TFT_OK;
+        if (point_coords(p, f, s, i, u)) {
+            int n = tfti_point_rows_weighted(p->eq_per_point,
+                                             p->point_weight_kind, u, s->pw,
+                                             rows);
+            rc = tfti_sys_add(s, rows, n);
+        } else {
+            rc = add_point(p, u, s, rows);
         }
         if (rc)
             return rc;
@@ -98,19 +136,19 @@ int tfti_add_line_rows(const tft_problem *p, const tfti_frames *f,
 double tfti_normal_apply(const tft_problem *p, const tfti_frames *f,
                          const tfti_sys *s, const double t[27], double g[27])
 {
-    double rows[4 * 27], e = 0.0;
+    double rows[9 * 27], u[3][3], e = 0.0;
     for (int k = 0; k < 27; k++)
         g[k] = 0.0;
     for (size_t i = 0; i < p->n_points; i++) {
-        double u1[3], u2[3], u3[3];
-        tfti_norm_point(p, f, i, 0, u1);
-        tfti_norm_point(p, f, i, 1, u2);
-        tfti_norm_point(p, f, i, 2, u3);
-        if (p->eq_per_point == 4) {
-            tfti_point_rows4(u1, u2, u3, rows);
-            e += tfti_normal_rows(rows, 4, t, g);
+        if (point_coords(p, f, s, i, u)) {
+            int n = tfti_point_rows_weighted(p->eq_per_point,
+                                             p->point_weight_kind, u, s->pw,
+                                             rows);
+            e += tfti_normal_rows(rows, n, t, g);
+        } else if (p->eq_per_point == 4) {
+            e += tfti_normal_point4(u[0], u[1], u[2], t, g);
         } else {
-            e += tfti_normal_point9(u1, u2, u3, t, g);
+            e += tfti_normal_point9(u[0], u[1], u[2], t, g);
         }
     }
     for (size_t i = 0; i < p->n_lines; i++) {

@@ -35,7 +35,9 @@ static double smallest_root(const double E[9])
     double a = E[0], c = E[2], d = E[4], e = E[5], f = E[8];
     double B = (a + d) * f - e * e - c * c, det = tfti_det3(E);
     double disc = sqrt(fmax(B * B - 4.0 * f * det, 0.0));
-    return B + disc > 0.0 ? 2.0 * det / (B + disc) : 0.0;
+    /* xi0 is a sum of squares; rounding makes it slightly negative for
+     * exactly collinear points, and a negative xi0 gives NaN residuals. */
+    return B + disc > 0.0 ? fmax(2.0 * det / (B + disc), 0.0) : 0.0;
 }
 
 /* Extreme points of the set along the fitted line direction. */
@@ -61,6 +63,8 @@ int tfti_line_view_from_points(const double *xy, size_t n, double q[2][3],
     scatter sc;
     double A[9], s[3], U[9];
     build_scatter(xy, n, &sc);
+    if (!tfti_all_finite(sc.E, 9)) /* squares of huge coordinates */
+        return TFT_ERR_NONFINITE;
     if (!(sc.E[0] + sc.E[4] > 0.0))
         return TFT_ERR_ZERO_LENGTH;
     *xi0 = smallest_root(sc.E);

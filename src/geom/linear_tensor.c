@@ -47,32 +47,41 @@ static int build(tft_problem *p, const tfti_frames *f, tfti_sys *s,
     return rc ? rc : tfti_sys_flush(s);
 }
 
+/* Section 4 re-weighting, for lines (the paper's) and points (towards a
+ * geometric distance, point_weights.c): pass k > 0 weights the line rows
+ * for k <= line_reweight, and rebuilds the point rows weighted for
+ * k <= point_reweight, by the estimate of pass k - 1; a weighting whose
+ * passes are over keeps its last weights. */
 static int solve_in(tft_problem *p, const tfti_frames *f, tfti_sys *s,
                     double t[27], double sv[27])
 {
-    double saved[27 * 27];
-    size_t saved_rows = 0;
-    int full_u = s->mode == TFTI_SYS_FULL_A;
-    int rc = tfti_add_point_rows(p, f, s);
-    if (!rc)
-        rc = tfti_sys_flush(s);
-    if (rc)
-        return rc;
-    tfti_sys_mark(s, saved, &saved_rows);
-    if ((rc = build(p, f, s, NULL)) ||
-        (rc = null_vector(p, f, s, full_u, t, sv)))
-        return rc;
-    /* Section 4 re-weighting: each pass weights the line equations by
-     * (l1^2 + l2^2)^(-1/2) of the line transferred by the last estimate. */
-    for (int it = 0; it < p->line_reweight && p->n_lines > 0; it++) {
-        double tprev[27];
-        memcpy(tprev, t, sizeof tprev);
-        tfti_sys_reset(s, saved, saved_rows);
-        if ((rc = build(p, f, s, tprev)) ||
-            (rc = null_vector(p, f, s, full_u, t, sv)))
-            return rc;
+    double empty[27 * 27], saved[27 * 27], tp[27], tl[27];
+    size_t empty_rows = 0, saved_rows = 0;
+    int full_u = s->mode == TFTI_SYS_FULL_A, rc = TFT_OK;
+    int np = p->n_points > 0 ? p->point_reweight : 0;
+    int nl = p->n_lines > 0 ? p->line_reweight : 0;
+    tfti_sys_mark(s, empty, &empty_rows);
+    for (int k = 0; !rc && k <= (np > nl ? np : nl); k++) {
+        if (k > 0 && k <= nl)
+            memcpy(tl, t, sizeof tl);
+        if (k <= np) {
+            if (k > 0) {
+                memcpy(tp, t, sizeof tp);
+                tfti_sys_reset(s, empty, empty_rows);
+            }
+            rc = tfti_add_point_rows(p, f, k > 0 ? tp : NULL, s);
+            if (!rc)
+                rc = tfti_sys_flush(s);
+            tfti_sys_mark(s, saved, &saved_rows);
+        } else {
+            tfti_sys_reset(s, saved, saved_rows);
+        }
+        if (!rc)
+            rc = build(p, f, s, k > 0 && nl > 0 ? tl : NULL);
+        if (!rc)
+            rc = null_vector(p, f, s, full_u, t, sv);
     }
-    return TFT_OK;
+    return rc;
 }
 
 /* The normal matrix is used while eps * cond(A)^2 stays below 1e-12, the

@@ -35,6 +35,8 @@ typedef struct tfti_sys {
     double shift;       /* keeps R defined when G is singular (exact data) */
     const double *tw;   /* tensor weighting the line rows, or NULL */
     double twbuf[27];
+    const double *pw;   /* tensor weighting the point rows, or NULL */
+    double pwbuf[27];
 } tfti_sys;
 
 int tfti_sys_init(tft_problem *p, tfti_sys *s, int mode, size_t total_rows);
@@ -57,25 +59,44 @@ void tfti_norm_point(const tft_problem *p, const tfti_frames *f, size_t i,
 void tfti_norm_line(const tft_problem *p, const tfti_frames *f, size_t i,
                     int v, double q[2][3], double l[3]);
 
+/* Point rows; t (normalised tensor) non-NULL re-weights them as
+ * p->point_weight_kind says (point_weights.c), else weight 1. */
 int tfti_add_point_rows(const tft_problem *p, const tfti_frames *f,
-                        tfti_sys *s);
+                        const double *t, tfti_sys *s);
+
+/* point_weights.c, u = (u1, u2, u3) normalised with u[v][2] = 1, t the
+ * tensor the weights are evaluated at. The weight of TFTI_PW_POINT
+ * (2 / |J|_F, J the 4 x 6 derivatives of the point's 4 independent
+ * equations); the rows of TFTI_PW_ROW (eq rows) or TFTI_PW_SAMPSON (4
+ * rows), returning their number. */
+double tfti_point_weight(int eq, const double u[3][3], const double t[27]);
+int tfti_point_rows_weighted(int eq, int kind, const double u[3][3],
+                             const double t[27], double rows[9 * 27]);
+/* Orthonormal U[0], U[1] orthogonal to the non-zero u. */
+void tfti_perp_basis(const double u[3], double U[2][3]);
 /* Line rows; t (normalised tensor) non-NULL gives the Section 4 weights
  * (l1^2 + l2^2)^(-1/2) of the transferred line, else weight 1. */
 int tfti_add_line_rows(const tft_problem *p, const tfti_frames *f,
                        const double *t, tfti_sys *s);
 
-/* gram.c: G += the point's 9-row normal matrix / rows^T rows (lower
- * triangle); g += A_i^T A_i t, returning |A_i t|^2. */
+/* gram.c: G += the normal matrix of the point's 9 (eq. 9) or 4 (eq. 11)
+ * rows / rows^T rows (lower triangle); g += A_i^T A_i t, returning
+ * |A_i t|^2. */
 void tfti_gram_point9(const double u1[3], const double u2[3],
+                      const double u3[3], double *G);
+void tfti_gram_point4(const double u1[3], const double u2[3],
                       const double u3[3], double *G);
 void tfti_gram_rows(const double *rows, int n, double *G);
 double tfti_normal_point9(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27],
                           double g[27]);
+double tfti_normal_point4(const double u1[3], const double u2[3],
+                          const double u3[3], const double t[27],
+                          double g[27]);
 double tfti_normal_rows(const double *rows, int n, const double t[27],
                         double g[27]);
 /* g = A^T A t over all correspondences, exactly as the equations are
- * built (line weights s->tw); returns |A t|^2. */
+ * built (point weights s->pw, line weights s->tw); returns |A t|^2. */
 double tfti_normal_apply(const tft_problem *p, const tfti_frames *f,
                          const tfti_sys *s, const double t[27], double g[27]);
 /* refine_null.c: corrects an eigenvector of the factored G with exact

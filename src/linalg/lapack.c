@@ -7,13 +7,25 @@
 #include <lapacke.h>
 #include "internal.h"
 
-#define SMALL_WORK 2048
+/* Stack work of the small calls (7 KiB, inside the stack-frame bound of
+ * .ci/footprint.sh): at least the optimal lwork of every size the core
+ * uses (OpenBLAS: 810 for dgesvd 24 x 6, the largest; dgels 27 x 15: 495). */
+#define SMALL_WORK 896
+
+/* dgesvd's dbdsqr can loop for ever on a NaN or Inf (found by
+ * tests/fuzz), so the SVDs refuse such input. */
+static int finite_matrix(int m, int n, const double *A)
+{
+    return m >= 0 && n >= 0 && tfti_all_finite(A, (size_t)m * (size_t)n);
+}
 
 /* jobu = 'N' (U is never formed, Section 4 / Table 1), jobvt = 'A'. */
 int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
                 double *Vt)
 {
     double q = 0.0, dummy = 0.0;
+    if (!finite_matrix(m, n, A))
+        return TFT_ERR_LAPACK;
     lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', m, n,
                                           A, m, s, &dummy, 1, Vt, n, &q, -1);
     if (info != 0)
@@ -28,13 +40,14 @@ int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 
-/* Small SVD on stack workspace; U and/or Vt may be NULL (not formed).
- * SMALL_WORK exceeds the minimum lwork of every size the core uses. */
+/* Small SVD on stack workspace; U and/or Vt may be NULL (not formed). */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt)
 {
     double work[SMALL_WORK], dummy = 0.0;
     char ju = U ? 'A' : 'N', jv = Vt ? 'A' : 'N';
+    if (!finite_matrix(m, n, A))
+        return TFT_ERR_LAPACK;
     lapack_int info = LAPACKE_dgesvd_work(
         LAPACK_COL_MAJOR, ju, jv, m, n, A, m, s, U ? U : &dummy, m,
         Vt ? Vt : &dummy, n, work, SMALL_WORK);
@@ -116,4 +129,14 @@ int tfti_cholesky_upper(int n, double *A)
     if (info > 0)
         return TFT_ERR_DEGENERATE;
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
+/* The lwork query of tfti_svd_vt alone (A, s, Vt are not referenced). */
+size_t tfti_svd_vt_lwork(int m, int n)
+{
+    double q = 0.0, dummy = 0.0;
+    lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', m, n,
+                                          &dummy, m, &dummy, &dummy, 1,
+                                          &dummy, n, &q, -1);
+    return info == 0 ? (size_t)q : 0;
 }

@@ -1,4 +1,5 @@
 /* small.c - 3-vectors and 3x3 matrices (row-major) used all over geom/. */
+#include <float.h>
 #include <math.h>
 #include "internal.h"
 
@@ -47,6 +48,11 @@ int tfti_unit_sign(double *x, size_t n)
     size_t imax = 0;
     if (!(nrm > 0.0) || !isfinite(nrm))
         return 0;
+    if (nrm < DBL_MIN) { /* a subnormal norm has lost digits, and 1 / nrm */
+        for (size_t i = 0; i < n; i++) /* may overflow: scale up first */
+            x[i] *= 0x1p600;           /* (exact) */
+        nrm = tfti_norm(x, n);
+    }
     for (size_t i = 1; i < n; i++)
         if (fabs(x[i]) > fabs(x[imax]))
             imax = i;

@@ -102,6 +102,8 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
     sum->termination = TFT_TERM_NO_CONVERGENCE;
     if (!rc)
         rc = relinearise(lp, s, &w, &cost, sum);
+    if (!rc && !isfinite(cost)) /* e.g. a point (nearly) at infinity in a */
+        rc = TFT_ERR_DEGENERATE; /* view: no decrease can be measured */
     sum->initial_cost = cost;
     while (!rc && sum->iterations < o->max_iterations) {
         if (max_gradient(lp->p, &w.nrm) <= o->gtol || cost <= 1e-28) {

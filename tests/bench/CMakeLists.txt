@@ -7,6 +7,13 @@ set_target_properties(bench_linear PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_link_libraries(bench_linear PRIVATE trifocal_internal tftsynth m)
 
+# bench_six_point: the six-point minimal solver vs the linear 7-point solve.
+add_executable(bench_six_point bench_six_point.c)
+target_compile_options(bench_six_point PRIVATE ${TFT_WARN})
+set_target_properties(bench_six_point PROPERTIES C_STANDARD 99
+  C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(bench_six_point PRIVATE trifocal_internal tftsynth m)
+
 # ---- bench_refine + Ceres comparison (bench_refine*.c, ceres/) ----------
 # bench_refine times tft_refine and a dense normal-equation baseline;
 # --export DIR writes the start for ceres/bench_ceres, which is built only
@@ -31,3 +38,9 @@ else()
   message(STATUS "bench_ceres: Ceres Solver not found, not built")
 endif()
 # ---- end bench_refine + Ceres ---------------------------------------------
+
+# bench_robust: 7-point linear vs 6-point samples in tft_solve_robust.
+add_executable(bench_robust bench_robust.c ../support/toutlier.c)
+target_compile_options(bench_robust PRIVATE ${TFT_WARN})
+target_include_directories(bench_robust PRIVATE ../support)
+target_link_libraries(bench_robust PRIVATE trifocal tftsynth m)

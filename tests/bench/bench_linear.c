@@ -134,10 +134,22 @@ static int make_scene(bench_case c, tfs_scene *s)
     return 0;
 }
 
+/* The paper's method, which numpy_pipeline.py implements too (the
+ * library's defaults differ: README, "Choice of the linear method"). */
+static int paper_method(tft_problem *p)
+{
+    int rc = tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9);
+    if (!rc)
+        rc = tft_set_option(p, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER);
+    return rc;
+}
+
 static tft_problem *make_problem(const tfs_scene *s)
 {
     tft_problem *p = NULL;
     int rc = tft_problem_create(&p);
+    if (!rc)
+        rc = paper_method(p);
     if (!rc && s->n_points)
         rc = tft_add_points(p, s->pts, s->n_points);
     if (!rc && s->n_lines)
@@ -475,9 +487,10 @@ static int run_time_file(const char *path, int mode)
     size_t len = 0, line = 0, n = 0, m = 0;
     char *text = read_all(path, &len);
     tft_problem *p = NULL;
-    if (!text || tft_problem_create(&p) != TFT_OK) {
+    if (!text || tft_problem_create(&p) != TFT_OK || paper_method(p)) {
         fprintf(stderr, "bench_linear: %s: cannot read\n", path);
         free(text);
+        tft_problem_destroy(p);
         return 1;
     }
     int rc = tft_add_text(p, text, len, &line);

@@ -96,6 +96,10 @@ def check_refinement(d, n, m, err):
     if not s["final_cost"] <= s["initial_cost"]:
         err.append("final cost %g above initial %g" % (s["final_cost"],
                                                       s["initial_cost"]))
+    if "robust" in d:  # the residual summaries cover the inliers
+        n, m = d["robust"]["inlier_points"], d["robust"]["inlier_lines"]
+        if len(d.get("inliers", [])) != len(d["points"]) + len(d["lines"]):
+            err.append("inliers has the wrong length")
     lin, ref = rms_cost(d, "linear", n, m), rms_cost(d, "refined", n, m)
     if not ref <= lin * (1 + 1e-12) + 1e-20:
         err.append("refined residuals (%g px^2) above linear (%g)" %

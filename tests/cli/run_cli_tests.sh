@@ -104,7 +104,8 @@ pyexpr "solve: lines_rms null without lines" \
     'd["residuals"]["linear"]["lines_rms"] is None and d["lines"] == []'
 pyexpr "solve: refined by default, options echoed" \
     'd["refinement"]["termination"] == "convergence" and
-d["options"]["equations"] == 9 and d["options"]["refine"] is True and
+d["options"]["equations"] == 4 and d["options"]["epipoles"] == "algebraic" and
+d["options"]["point_reweight"] == 0 and d["options"]["refine"] is True and
 d["options"]["loss"] == "none" and d["options"]["max_iterations"] >= 1'
 runin "$T/exact12.txt" solve -; json "solve - (stdin)" 12 0 exact
 
@@ -127,6 +128,20 @@ for m in recompute closed-form direct; do
 done
 run solve --line-reweight 2 "$T/mixed.txt"; json "--line-reweight 2" 8 6
 pyexpr "--line-reweight echoed" 'd["options"]["line_reweight"] == 2'
+run solve --epipoles paper --point-reweight 2 "$T/mixed.txt"
+json "--epipoles paper --point-reweight 2" 8 6 exact
+pyexpr "--epipoles, --point-reweight echoed" \
+    'd["options"]["epipoles"] == "paper" and d["options"]["point_reweight"] == 2'
+run solve --paper "$T/mixed.txt"; json "--paper" 8 6 exact
+pyexpr "--paper: the paper's method echoed" \
+    'd["options"]["equations"] == 9 and d["options"]["epipoles"] == "paper" and
+d["options"]["point_reweight"] == 0 and d["options"]["line_reweight"] == 0'
+run solve --paper --equations 4 "$T/mixed.txt"; json "--paper --equations 4" 8 6 exact
+pyexpr "--paper: explicit options override it" 'd["options"]["equations"] == 4'
+run solve --epipoles foo "$T/mixed.txt"
+expect "--epipoles foo: usage" 64 "--epipoles takes paper or algebraic"
+run solve --point-reweight -1 "$T/mixed.txt"
+expect "--point-reweight -1: usage" 64 "--point-reweight takes"
 run solve --no-refine "$T/mixed.txt"; json "--no-refine" 8 6 exact norefine
 pyexpr "--no-refine: refinement null" \
     'd["options"]["refine"] is False and d["refinement"] is None'
@@ -276,6 +291,32 @@ else
 fi
 # The dump is exact (%.17g), so solving it reproduces the demo bit for bit.
 dump seed9 --seed 9
+# ---- robust estimation (--ransac) ------------------------------------------
+dump robust --seed 4 --points 40 --lines 12 --noise 0.5
+# wrong matches: view-3 x of every 4th point moved by 60 px
+awk 'BEGIN{k=0} /^p /{k++; if (k % 4 == 0) $6 = $6 + 60} {print}' \
+    "$T/robust.txt" >"$T/robust_bad.txt"
+run solve --ransac --threshold 2 --seed 3 "$T/robust_bad.txt"
+json "solve --ransac: 40 points, 12 lines" 40 12
+pyexpr "solve --ransac: inliers flag exactly the moved points" \
+    'len(d["inliers"]) == 52 and all(d["inliers"][i] == (0 if (i + 1) % 4 == 0
+else 1) for i in range(40)) and all(d["inliers"][40:]) and
+d["robust"]["inlier_points"] == 30 and d["robust"]["seed"] == 3'
+cp "$T/out" "$T/ransac1.json"
+run solve --ransac --threshold 2 --seed 3 "$T/robust_bad.txt"
+pyexpr "solve --ransac: same seed, same JSON" \
+    'd == json.load(open("'"$T/ransac1.json"'"))'
+run solve --ransac --sampler six-point "$T/robust_bad.txt"
+pyexpr "solve --ransac --sampler six-point" 'sum(d["inliers"]) == 42'
+run solve "$T/robust.txt"
+pyexpr "solve without --ransac has no inliers member" '"inliers" not in d'
+run solve --ransac --threshold 0 "$T/robust.txt"
+expect "solve --threshold 0" 64 "--threshold takes"
+run solve --ransac --confidence 1 "$T/robust.txt"
+expect "solve --confidence 1" 64 "--confidence takes"
+run solve --ransac --sampler nine "$T/robust.txt"
+expect "solve --sampler nine" 64 "--sampler takes"
+
 run demo --seed 9 --json; cp "$T/out" "$T/demo9.json"
 run solve "$T/seed9.txt"
 pyexpr "solve of a dump equals the demo" \
@@ -287,8 +328,8 @@ if [ -n "$VEC" ] && [ -d "$VEC" ]; then
         e=${f%.txt}.expected.json
         [ -f "$e" ] || continue
         name=$(basename "$f" .txt)
-        # The vectors hold the linear algorithm's results.
-        run solve --no-refine "$f"
+        # The vectors hold the paper's linear algorithm's results.
+        run solve --paper --no-refine "$f"
         if [ "$rc" -ne 0 ]; then
             bad "vector $name: exit $rc"
         elif python3 "$HERE/compare_vector.py" "$T/out" "$e" >"$T/err"; then
@@ -297,7 +338,7 @@ if [ -n "$VEC" ] && [ -d "$VEC" ]; then
             bad "vector $name"
         fi
         cp "$T/out" "$T/vec-linear.json"
-        run solve "$f"
+        run solve --paper "$f"
         pyexpr "vector $name refined: linear parts unchanged" \
             'd["tensor_linear"] == json.load(open("'"$T/vec-linear.json"'"))[
 "tensor_linear"] and d["refinement"]["final_cost"] <=

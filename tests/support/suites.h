@@ -27,5 +27,10 @@ Suite *refine_jac_suite(void);
 Suite *refine_robust_suite(void);
 Suite *refine_alloc_suite(void);
 Suite *infinity_suite(void);
+Suite *robust_suite(void);
+Suite *workspace_suite(void);
+Suite *six_point_suite(void);
+Suite *degeneracy_suite(void);
+Suite *algebraic_suite(void);
 
 #endif

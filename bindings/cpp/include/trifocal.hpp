@@ -6,9 +6,10 @@
  *                         std::array, C arrays, std::span, braced lists or
  *                         any contiguous range whose data() is a T*
  *   trifocal::solve()     one call: correspondences in, a Result struct out
+ *   trifocal::solve_robust()  the same through RANSAC (tft_solve_robust)
  *   free functions        tensor_from_cameras, transfer_point, transfer_line,
  *                         tensor_transform, epipoles_from_tensor,
- *                         fundamental_from_tensor
+ *                         fundamental_from_tensor, workspace_size
  *
  * Error model (exceptions, never a crash):
  *   - a wrong-sized array (checked here, before the C library is called)
@@ -20,7 +21,12 @@
  *     nonfinite_error (NaN / Inf input), zero_length_error, too_few_error,
  *     coincident_error, collinear_error, degenerate_error,
  *     no_convergence_error, out_of_memory_error, lapack_error, misuse_error,
- *     not_solved_error, parse_error;
+ *     not_solved_error, parse_error, planar_error, concurrent_error,
+ *     coincident_centres_error, bad_threshold_error, bad_confidence_error,
+ *     no_good_sample_error. planar_error, concurrent_error,
+ *     coincident_centres_error and no_good_sample_error derive from
+ *     degenerate_error (which such scenes gave before the library named
+ *     the cause), so a handler of degenerate_error catches them too;
  *   - using a Problem that was moved from or close()d throws
  *     std::logic_error;
  *   - Result::T(i, j, k) / tensor_at with an index outside 0..2 throws
@@ -192,7 +198,13 @@ enum class status : int {
     lapack = TFT_ERR_LAPACK,
     misuse = TFT_ERR_MISUSE,
     not_solved = TFT_ERR_NOT_SOLVED,
-    parse = TFT_ERR_PARSE
+    parse = TFT_ERR_PARSE,
+    planar = TFT_ERR_PLANAR,
+    concurrent = TFT_ERR_CONCURRENT,
+    coincident_centres = TFT_ERR_COINCIDENT_CENTRES,
+    bad_threshold = TFT_ERR_BAD_THRESHOLD,
+    bad_confidence = TFT_ERR_BAD_CONFIDENCE,
+    no_good_sample = TFT_ERR_NO_GOOD_SAMPLE
 };
 
 enum class option : int {
@@ -206,7 +218,25 @@ enum class option : int {
     gradient_tolerance = TFT_OPT_GRADIENT_TOLERANCE,
     initial_damping = TFT_OPT_INITIAL_DAMPING,
     loss = TFT_OPT_LOSS,
-    loss_scale = TFT_OPT_LOSS_SCALE
+    loss_scale = TFT_OPT_LOSS_SCALE,
+    ransac_max_samples = TFT_OPT_RANSAC_MAX_SAMPLES,
+    ransac_sampler = TFT_OPT_RANSAC_SAMPLER,
+    ransac_local_rounds = TFT_OPT_RANSAC_LOCAL_ROUNDS,
+    epipoles = TFT_OPT_EPIPOLES,
+    point_reweight = TFT_OPT_POINT_REWEIGHT
+};
+
+/* Minimal samples of the robust solve (option::ransac_sampler). */
+enum class sampler : int {
+    linear = TFT_SAMPLER_LINEAR,       /* points and lines mixed */
+    six_point = TFT_SAMPLER_SIX_POINT, /* 6-point solver, points only */
+    automatic = TFT_SAMPLER_AUTO       /* TFT_SAMPLER_AUTO (default) */
+};
+
+/* How the epipoles are found (option::epipoles). */
+enum class epipole_method : int {
+    paper = TFT_EPIPOLES_PAPER,        /* Proposition 2 */
+    algebraic = TFT_EPIPOLES_ALGEBRAIC /* H&Z Algorithm 16.2 */
 };
 
 enum class camera_method : int {
@@ -243,6 +273,39 @@ enum class residual_kind : int {
     refined = TFT_RESIDUALS_REFINED
 };
 
+/* Degeneracy indicators of the last solve (tft_diagnostic). */
+enum class diag : int {
+    null_gap = TFT_DIAG_NULL_GAP,
+    sv_ratio = TFT_DIAG_SV_RATIO,
+    homography_12 = TFT_DIAG_HOMOGRAPHY_12,
+    homography_13 = TFT_DIAG_HOMOGRAPHY_13,
+    homography_23 = TFT_DIAG_HOMOGRAPHY_23,
+    line_concurrency = TFT_DIAG_LINE_CONCURRENCY,
+    image_collinearity = TFT_DIAG_IMAGE_COLLINEARITY
+};
+
+/* Figures of the last robust solve (tft_robust_info). */
+enum class rinfo : int {
+    samples = TFT_RINFO_SAMPLES,
+    degenerate_samples = TFT_RINFO_DEGENERATE_SAMPLES,
+    models = TFT_RINFO_MODELS,
+    inlier_points = TFT_RINFO_INLIER_POINTS,
+    inlier_lines = TFT_RINFO_INLIER_LINES,
+    score = TFT_RINFO_SCORE,
+    required_samples = TFT_RINFO_REQUIRED_SAMPLES
+};
+
+/* What a caller-owned buffer must serve (tft_work_flags), combined with |. */
+enum class work : unsigned {
+    solve = TFT_WORK_SOLVE,
+    refine = TFT_WORK_REFINE,
+    robust = TFT_WORK_ROBUST
+};
+constexpr work operator|(work a, work b) noexcept
+{
+    return static_cast<work>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+}
+
 /* Summary of the last tft_refine(). Costs are sums of squares, pixels^2. */
 struct RefineSummary {
     int iterations = 0;
@@ -253,6 +316,34 @@ struct RefineSummary {
     double initial_cost = 0.0;
     double final_cost = 0.0;
     termination reason = termination::convergence;
+};
+
+/* Summary of the last tft_solve_robust(). */
+struct RobustSummary {
+    long long samples = 0;            /* samples drawn */
+    long long degenerate_samples = 0; /* samples that gave no model */
+    long long models = 0;             /* models scored */
+    std::size_t inlier_points = 0;
+    std::size_t inlier_lines = 0;
+    double score = 0.0;               /* MSAC score of the best model */
+    long long required_samples = 0;   /* adaptive bound at the end */
+};
+
+/* Inlier masks of the last robust solve (true = inlier). */
+struct Inliers {
+    std::vector<bool> points{};
+    std::vector<bool> lines{};
+};
+
+/* Every degeneracy indicator of the last solve (see diag). */
+struct Diagnostics {
+    double null_gap = 0.0;           /* s26 / s1 (0: tensor not determined) */
+    double sv_ratio = 0.0;           /* s27 / s26 */
+    double homography_12 = 0.0;      /* RMS px of the best homography 1-2 */
+    double homography_13 = 0.0;
+    double homography_23 = 0.0;
+    double line_concurrency = 0.0;   /* RMS px of the lines to one point */
+    double image_collinearity = 0.0; /* RMS px of an image to one line */
 };
 
 inline const char *to_string(termination t) noexcept
@@ -309,14 +400,47 @@ TRIFOCAL_HPP_ERROR_(zero_length_error, TFT_ERR_ZERO_LENGTH)
 TRIFOCAL_HPP_ERROR_(too_few_error, TFT_ERR_TOO_FEW)
 TRIFOCAL_HPP_ERROR_(coincident_error, TFT_ERR_COINCIDENT)
 TRIFOCAL_HPP_ERROR_(collinear_error, TFT_ERR_COLLINEAR)
-TRIFOCAL_HPP_ERROR_(degenerate_error, TFT_ERR_DEGENERATE)
 TRIFOCAL_HPP_ERROR_(no_convergence_error, TFT_ERR_NO_CONVERGENCE)
 TRIFOCAL_HPP_ERROR_(out_of_memory_error, TFT_ERR_NOMEM)
 TRIFOCAL_HPP_ERROR_(lapack_error, TFT_ERR_LAPACK)
 TRIFOCAL_HPP_ERROR_(misuse_error, TFT_ERR_MISUSE)
 TRIFOCAL_HPP_ERROR_(not_solved_error, TFT_ERR_NOT_SOLVED)
 TRIFOCAL_HPP_ERROR_(parse_error, TFT_ERR_PARSE)
+TRIFOCAL_HPP_ERROR_(bad_threshold_error, TFT_ERR_BAD_THRESHOLD)
+TRIFOCAL_HPP_ERROR_(bad_confidence_error, TFT_ERR_BAD_CONFIDENCE)
 #undef TRIFOCAL_HPP_ERROR_
+
+/* TFT_ERR_DEGENERATE, and the base of the named degeneracies below. */
+class degenerate_error : public error {
+public:
+    explicit degenerate_error(const std::string &message, const char *function = "",
+                              std::size_t line = 0)
+        : error(TFT_ERR_DEGENERATE, message, function, line)
+    {
+    }
+
+protected:
+    degenerate_error(int code, const std::string &message, const char *function,
+                     std::size_t line)
+        : error(code, message, function, line)
+    {
+    }
+};
+
+#define TRIFOCAL_HPP_DEGENERACY_(name, value)                                 \
+    class name : public degenerate_error {                                    \
+    public:                                                                   \
+        explicit name(const std::string &message, const char *function = "", \
+                      std::size_t line = 0)                                   \
+            : degenerate_error(value, message, function, line)                \
+        {                                                                     \
+        }                                                                     \
+    };
+TRIFOCAL_HPP_DEGENERACY_(planar_error, TFT_ERR_PLANAR)
+TRIFOCAL_HPP_DEGENERACY_(concurrent_error, TFT_ERR_CONCURRENT)
+TRIFOCAL_HPP_DEGENERACY_(coincident_centres_error, TFT_ERR_COINCIDENT_CENTRES)
+TRIFOCAL_HPP_DEGENERACY_(no_good_sample_error, TFT_ERR_NO_GOOD_SAMPLE)
+#undef TRIFOCAL_HPP_DEGENERACY_
 
 /*
  * Throws the trifocal::error subclass of a non-zero status code (a code the
@@ -348,6 +472,16 @@ TRIFOCAL_HPP_ERROR_(parse_error, TFT_ERR_PARSE)
     case TFT_ERR_MISUSE: throw misuse_error(message, function, line);
     case TFT_ERR_NOT_SOLVED: throw not_solved_error(message, function, line);
     case TFT_ERR_PARSE: throw parse_error(message, function, line);
+    case TFT_ERR_PLANAR: throw planar_error(message, function, line);
+    case TFT_ERR_CONCURRENT: throw concurrent_error(message, function, line);
+    case TFT_ERR_COINCIDENT_CENTRES:
+        throw coincident_centres_error(message, function, line);
+    case TFT_ERR_BAD_THRESHOLD:
+        throw bad_threshold_error(message, function, line);
+    case TFT_ERR_BAD_CONFIDENCE:
+        throw bad_confidence_error(message, function, line);
+    case TFT_ERR_NO_GOOD_SAMPLE:
+        throw no_good_sample_error(message, function, line);
     default: throw error(code, message, function, line);
     }
 }
@@ -470,6 +604,8 @@ struct Result {
     } residuals{};
     std::optional<RefineSummary> refinement{}; /* set after refine() */
     FeatureResiduals feature_residuals{};      /* of the final solution */
+    std::optional<Inliers> inliers{};       /* set after solve_robust() */
+    std::optional<RobustSummary> robust{};  /* set after solve_robust() */
 
     /* T_i^{jk} of tensor; std::out_of_range outside 0..2. */
     double T(int i, int j, int k) const { return tensor_at(tensor, i, j, k); }
@@ -491,6 +627,18 @@ public:
     {
         int rc = tft_problem_create_with(fn, ud, &h_);
         detail::check(rc, "tft_problem_create_with");
+    }
+    /* A handle inside the caller's buffer of size bytes (at least
+     * workspace_size(...) for the problem it will hold; aligned to 16
+     * bytes): every later allocation is served from it, none reaches
+     * malloc. The buffer must stay valid and untouched until the Problem is
+     * destroyed. invalid_argument_error for a NULL or misaligned buffer,
+     * out_of_memory_error if it cannot even hold the handle. */
+    static Problem in_buffer(void *buf, std::size_t size)
+    {
+        tft_problem *h = nullptr;
+        detail::check(tft_problem_create_in(buf, size, &h), "tft_problem_create_in");
+        return Problem(h, adopt_tag{});
     }
     /* Take ownership of a handle created by the C API (not NULL). */
     static Problem adopt(tft_problem *handle)
@@ -698,6 +846,26 @@ public:
     {
         return set_option(option::loss_scale, pixels);
     }
+    Problem &set_epipole_method(epipole_method m)
+    {
+        return set_option(option::epipoles, static_cast<int>(m));
+    }
+    Problem &set_point_reweight(int iterations)
+    {
+        return set_option(option::point_reweight, iterations);
+    }
+    Problem &set_ransac_max_samples(long samples)
+    {
+        return set_option(option::ransac_max_samples, static_cast<double>(samples));
+    }
+    Problem &set_ransac_sampler(sampler s)
+    {
+        return set_option(option::ransac_sampler, static_cast<int>(s));
+    }
+    Problem &set_ransac_local_rounds(int rounds)
+    {
+        return set_option(option::ransac_local_rounds, rounds);
+    }
 
     /* ---- solving ---- */
 
@@ -714,6 +882,22 @@ public:
     {
         check(tft_refine(live()), "tft_refine");
         return refine_summary();
+    }
+
+    /* Robust estimation (tft_solve_robust): RANSAC over minimal samples,
+     * MSAC scores with threshold_px the inlier bound on a correspondence's
+     * RMS reprojection error, adaptive stopping at confidence, then the
+     * linear pipeline and the refinement (skipped with max_iterations 0)
+     * on the inliers. Deterministic for a given seed. Afterwards the
+     * getters report the solution of the inliers (see inliers()).
+     * bad_threshold_error, bad_confidence_error, too_few_error,
+     * no_good_sample_error and the errors of solve() and refine(). */
+    RobustSummary solve_robust(double threshold_px = 2.0, double confidence = 0.999,
+                               unsigned long long seed = 1)
+    {
+        check(tft_solve_robust(live(), threshold_px, confidence, seed),
+              "tft_solve_robust");
+        return robust_summary();
     }
 
     /* Start from given cameras (3 x 12 = 36 doubles) instead of solve(). */
@@ -935,6 +1119,85 @@ public:
         return s;
     }
 
+    /* Whether the current solution comes from solve_robust(). */
+    [[nodiscard]] bool robust() const
+    {
+        double v = 0.0;
+        int rc = tft_get_robust_info(live(), TFT_RINFO_SAMPLES, &v);
+        if (rc == TFT_ERR_NOT_SOLVED)
+            return false;
+        getter(rc, "tft_get_robust_info");
+        return true;
+    }
+    /* One figure of the last robust solve (not_solved_error before one). */
+    [[nodiscard]] double robust_info(rinfo key) const
+    {
+        double v = 0.0;
+        getter(tft_get_robust_info(live(), static_cast<int>(key), &v),
+               "tft_get_robust_info");
+        return v;
+    }
+    [[nodiscard]] RobustSummary robust_summary() const
+    {
+        RobustSummary s;
+        s.samples = static_cast<long long>(robust_info(rinfo::samples));
+        s.degenerate_samples =
+            static_cast<long long>(robust_info(rinfo::degenerate_samples));
+        s.models = static_cast<long long>(robust_info(rinfo::models));
+        s.inlier_points = static_cast<std::size_t>(robust_info(rinfo::inlier_points));
+        s.inlier_lines = static_cast<std::size_t>(robust_info(rinfo::inlier_lines));
+        s.score = robust_info(rinfo::score);
+        s.required_samples =
+            static_cast<long long>(robust_info(rinfo::required_samples));
+        return s;
+    }
+    /* Inlier masks of the last robust solve (not_solved_error before one). */
+    [[nodiscard]] Inliers inliers() const
+    {
+        std::size_t n = point_count(), m = line_count();
+        std::vector<unsigned char> mask(n + m);
+        inliers(mask);
+        Inliers r;
+        auto mid = mask.begin() + static_cast<std::ptrdiff_t>(n);
+        r.points.assign(mask.begin(), mid);
+        r.lines.assign(mid, mask.end());
+        return r;
+    }
+    /* Into a caller-owned view of point_count() + line_count() bytes,
+     * points first, 1 = inlier. */
+    void inliers(span<unsigned char> mask) const
+    {
+        tft_problem *p = live();
+        std::size_t k = point_count() + line_count();
+        if (mask.size() != k)
+            detail::bad_size("inliers: mask", k, mask.size(), "bytes");
+        unsigned char dummy = 0;
+        getter(tft_get_inliers(p, mask.empty() ? &dummy : mask.data()),
+               "tft_get_inliers");
+    }
+
+    /* One degeneracy indicator of the last solve (also of one that failed
+     * with a degeneracy error); not_solved_error before one. */
+    [[nodiscard]] double diagnostic(diag key) const
+    {
+        double v = 0.0;
+        getter(tft_get_diagnostic(live(), static_cast<int>(key), &v),
+               "tft_get_diagnostic");
+        return v;
+    }
+    [[nodiscard]] Diagnostics diagnostics() const
+    {
+        Diagnostics d;
+        d.null_gap = diagnostic(diag::null_gap);
+        d.sv_ratio = diagnostic(diag::sv_ratio);
+        d.homography_12 = diagnostic(diag::homography_12);
+        d.homography_13 = diagnostic(diag::homography_13);
+        d.homography_23 = diagnostic(diag::homography_23);
+        d.line_concurrency = diagnostic(diag::line_concurrency);
+        d.image_collinearity = diagnostic(diag::image_collinearity);
+        return d;
+    }
+
     /* Every result of the current solution in one struct. */
     [[nodiscard]] Result result() const
     {
@@ -954,6 +1217,10 @@ public:
             r.refinement = refine_summary();
         }
         r.feature_residuals = feature_residuals();
+        if (robust()) {
+            r.inliers = inliers();
+            r.robust = robust_summary();
+        }
         return r;
     }
 
@@ -1005,6 +1272,14 @@ inline Result solve(Problem &p, bool refine = true)
     return p.result();
 }
 
+/* solve_robust() on p, then p.result() (with inliers and robust set). */
+inline Result solve_robust(Problem &p, double threshold_px = 2.0,
+                           double confidence = 0.999, unsigned long long seed = 1)
+{
+    p.solve_robust(threshold_px, confidence, seed);
+    return p.result();
+}
+
 /* Correspondence text (DESIGN.md format), default options. */
 inline Result solve(std::string_view text, bool refine = true)
 {
@@ -1021,6 +1296,19 @@ inline Result solve(span<const double> points_xy, span<const double> lines_seg,
     p.add_points(points_xy);
     p.add_lines(lines_seg);
     return solve(p, refine);
+}
+
+/* Bytes of a buffer for Problem::in_buffer() that serves n_points points
+ * and n_lines lines (given before the first solve), for solve() and, with
+ * work::refine / work::robust, refine() / solve_robust(). */
+inline std::size_t workspace_size(std::size_t n_points, std::size_t n_lines,
+                                  work flags = work::solve)
+{
+    std::size_t bytes = 0;
+    detail::check(tft_workspace_size(n_points, n_lines,
+                                     static_cast<unsigned>(flags), &bytes),
+                  "tft_workspace_size");
+    return bytes;
 }
 
 /* ---- free functions on raw arrays ---------------------------------------- */

@@ -221,6 +221,14 @@ TEST(library_statuses_map_to_subclasses)
                     TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.refine_summary(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK(!ns.refined());
+    CHECK(!ns.robust());
+    CHECK_TFT_ERROR(ns.inliers(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.robust_summary(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.robust_info(tf::rinfo::samples), tf::not_solved_error,
+                    TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.diagnostics(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.diagnostic(tf::diag::null_gap), tf::not_solved_error,
+                    TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.set_points_h(std::vector<double>(4 * ns.point_count(), 1.0)),
                     tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     ns.solve();
@@ -251,6 +259,8 @@ TEST(library_statuses_map_to_subclasses)
 
     /* invalid arguments the library rejects */
     tf::Problem ia;
+    const double eq_default = ia.get_option(tf::option::equations_per_point);
+    CHECK(eq_default == 4.0 || eq_default == 9.0);
     CHECK_TFT_ERROR(ia.set_equations_per_point(5), tf::invalid_argument_error,
                     TFT_ERR_INVALID_ARGUMENT);
     CHECK_TFT_ERROR(ia.set_camera_method(static_cast<tf::camera_method>(7)),
@@ -265,7 +275,17 @@ TEST(library_statuses_map_to_subclasses)
                     tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
     CHECK_TFT_ERROR(ia.get_option(static_cast<tf::option>(99)), tf::invalid_argument_error,
                     TFT_ERR_INVALID_ARGUMENT);
-    CHECK(ia.get_option(tf::option::equations_per_point) == 9.0); /* unchanged */
+    CHECK(ia.get_option(tf::option::equations_per_point) == eq_default); /* unchanged */
+    CHECK_TFT_ERROR(ia.set_ransac_sampler(static_cast<tf::sampler>(3)),
+                    tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(ia.set_ransac_max_samples(0), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(ia.set_ransac_local_rounds(-1), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(ia.set_epipole_method(static_cast<tf::epipole_method>(2)),
+                    tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(ia.set_point_reweight(-1), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
     tf::Problem rs = solved();
     CHECK_TFT_ERROR(rs.residuals(static_cast<tf::residual_kind>(5)),
                     tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
@@ -367,6 +387,29 @@ TEST(throw_status_maps_every_code)
     CHECK_TFT_ERROR(tf::throw_status(11), tf::misuse_error, 11);
     CHECK_TFT_ERROR(tf::throw_status(12), tf::not_solved_error, 12);
     CHECK_TFT_ERROR(tf::throw_status(13), tf::parse_error, 13);
+    CHECK_TFT_ERROR(tf::throw_status(14), tf::planar_error, 14);
+    CHECK_TFT_ERROR(tf::throw_status(15), tf::concurrent_error, 15);
+    CHECK_TFT_ERROR(tf::throw_status(16), tf::coincident_centres_error, 16);
+    CHECK_TFT_ERROR(tf::throw_status(17), tf::bad_threshold_error, 17);
+    CHECK_TFT_ERROR(tf::throw_status(18), tf::bad_confidence_error, 18);
+    CHECK_TFT_ERROR(tf::throw_status(19), tf::no_good_sample_error, 19);
+    /* the named degeneracies are caught as degenerate_error, with their code */
+    for (int code : {TFT_ERR_PLANAR, TFT_ERR_CONCURRENT, TFT_ERR_COINCIDENT_CENTRES,
+                     TFT_ERR_NO_GOOD_SAMPLE})
+        CHECK_TFT_ERROR(tf::throw_status(code), tf::degenerate_error, code);
+    CHECK_THROWS_EXACT(tf::throw_status(14), tf::planar_error);
+    CHECK_THROWS_EXACT(tf::throw_status(7), tf::degenerate_error);
+    /* every code the library has a text for has its subclass */
+    for (int code = 1; std::string(tft_strerror(code)) != "unknown status code"; code++) {
+        bool typed = false;
+        try {
+            tf::throw_status(code);
+        } catch (const tf::error &e) {
+            typed = typeid(e) != typeid(tf::error) && e.code() == code;
+        }
+        CHECK(typed);
+        CHECK(code <= TFT_ERR_NO_GOOD_SAMPLE);
+    }
     CHECK_TFT_ERROR(tf::throw_status(99), tf::error, 99);
     CHECK_THROWS(tf::throw_status(0), std::logic_error);
     try {

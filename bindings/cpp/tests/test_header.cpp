@@ -15,6 +15,20 @@ static_assert(static_cast<int>(trifocal::status::parse) == TFT_ERR_PARSE, "");
 static_assert(static_cast<int>(trifocal::option::loss_scale) == TFT_OPT_LOSS_SCALE, "");
 static_assert(static_cast<int>(trifocal::info::jacobian_evaluations) ==
                   TFT_INFO_JACOBIAN_EVALUATIONS, "");
+static_assert(static_cast<int>(trifocal::status::no_good_sample) == TFT_ERR_NO_GOOD_SAMPLE, "");
+static_assert(static_cast<int>(trifocal::option::point_reweight) == TFT_OPT_POINT_REWEIGHT, "");
+static_assert(static_cast<int>(trifocal::sampler::automatic) == TFT_SAMPLER_AUTO, "");
+static_assert(static_cast<int>(trifocal::epipole_method::algebraic) ==
+                  TFT_EPIPOLES_ALGEBRAIC, "");
+static_assert(static_cast<int>(trifocal::diag::image_collinearity) ==
+                  TFT_DIAG_IMAGE_COLLINEARITY, "");
+static_assert(static_cast<int>(trifocal::rinfo::required_samples) ==
+                  TFT_RINFO_REQUIRED_SAMPLES, "");
+static_assert(static_cast<unsigned>(trifocal::work::refine | trifocal::work::robust) ==
+                  (TFT_WORK_REFINE | TFT_WORK_ROBUST), "");
+static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::planar_error>, "");
+static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::no_good_sample_error>, "");
+static_assert(!std::is_base_of_v<trifocal::degenerate_error, trifocal::bad_threshold_error>, "");
 
 int main(int argc, char **argv)
 {

@@ -173,7 +173,13 @@ static void every_member_throws_logic_error(tf::Problem &p)
         [&] { p.set_initial_damping(1e-3); },
         [&] { p.set_loss(tf::loss::cauchy); },
         [&] { p.set_loss_scale(2); },
+        [&] { p.set_epipole_method(tf::epipole_method::paper); },
+        [&] { p.set_point_reweight(1); },
+        [&] { p.set_ransac_max_samples(10); },
+        [&] { p.set_ransac_sampler(tf::sampler::linear); },
+        [&] { p.set_ransac_local_rounds(1); },
         [&] { p.solve(); },
+        [&] { (void)p.solve_robust(); },
         [&] { (void)p.refine(); },
         [&] { p.set_cameras(std::vector<double>(36)); },
         [&] { p.set_points_h(std::vector<double>{}); },
@@ -200,7 +206,15 @@ static void every_member_throws_logic_error(tf::Problem &p)
         [&] { (void)p.refine_info(tf::info::iterations); },
         [&] { (void)p.refine_summary(); },
         [&] { (void)p.result(); },
+        [&] { (void)p.robust(); },
+        [&] { (void)p.robust_info(tf::rinfo::samples); },
+        [&] { (void)p.robust_summary(); },
+        [&] { (void)p.inliers(); },
+        [&] { std::vector<unsigned char> m; p.inliers(m); },
+        [&] { (void)p.diagnostic(tf::diag::null_gap); },
+        [&] { (void)p.diagnostics(); },
         [&] { (void)tf::solve(p); },
+        [&] { (void)tf::solve_robust(p); },
     };
     for (const auto &call : calls)
         CHECK_THROWS_EXACT(call(), std::logic_error);
@@ -259,13 +273,15 @@ TEST(release_and_adopt)
 TEST(independent_handles)
 {
     tf::Problem a, b;
-    a.add_text(th::scene_text()).set_equations_per_point(4);
-    CHECK(b.get_option(tf::option::equations_per_point) == 9.0);
+    const double def = b.get_option(tf::option::equations_per_point);
+    const int other = def == 9.0 ? 4 : 9;
+    a.add_text(th::scene_text()).set_equations_per_point(other);
+    CHECK(b.get_option(tf::option::equations_per_point) == def);
     CHECK(b.point_count() == 0);
     a.solve();
     CHECK_THROWS(b.tensor(), tf::not_solved_error);
     a.clear();
     CHECK(a.point_count() == 0);
-    CHECK(a.get_option(tf::option::equations_per_point) == 4.0); /* kept */
+    CHECK(a.get_option(tf::option::equations_per_point) == other); /* kept */
     CHECK_THROWS(a.tensor(), tf::not_solved_error);
 }

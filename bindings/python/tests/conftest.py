@@ -1,6 +1,6 @@
 """Shared fixtures: the bundled demo scene, the C CLI (TFT_CLI), the
-conformance vectors (TFT_VECTORS_DIR), a seeded synthetic scene, and a
-counting allocator.
+conformance vectors (TFT_VECTORS_DIR), seeded synthetic scenes (general,
+with wrong matches, degenerate), and a counting allocator.
 
 Environment:
   TRIFOCAL_LIBRARY  the library under test (else the package's own lookup)
@@ -72,6 +72,73 @@ def make_scene(n, m, seed=3, noise=0.5):
     return pts, segs, np.array(cams)
 
 
+def project(cams, X, rng=None, noise=0.0):
+    """n x 6 images of the 3D points X (n x 3) by the three cameras."""
+    out = []
+    for P in cams:
+        x = (P @ np.vstack([X.T, np.ones(len(X))])).T
+        q = x[:, :2] / x[:, 2:]
+        if noise:
+            q = q + rng.normal(scale=noise, size=q.shape)
+        out.append(q)
+    return np.hstack(out)
+
+
+def segments(cams, A, B):
+    """m x 12 images of the 3D segments A-B (m x 3 each)."""
+    pa, pb = project(cams, A), project(cams, B)
+    return np.hstack([np.hstack([pa[:, 2 * v:2 * v + 2],
+                                 pb[:, 2 * v:2 * v + 2]]) for v in range(3)])
+
+
+def wrong_matches(pts, segs, n_bad, m_bad, seed=1):
+    """Copies of pts and segs in which n_bad points and m_bad lines have
+    their view-3 measurement taken from another correspondence (a cyclic
+    shift among them: wrong matches), and the inlier masks of the truth."""
+    rng = np.random.default_rng(seed)
+    pts, segs = pts.copy(), segs.copy()
+    ip = rng.choice(len(pts), n_bad, replace=False)
+    il = rng.choice(len(segs), m_bad, replace=False)
+    pts[ip, 4:6] = pts[np.roll(ip, 1), 4:6]
+    segs[il, 8:12] = segs[np.roll(il, 1), 8:12]
+    good_p = np.ones(len(pts), bool)
+    good_l = np.ones(len(segs), bool)
+    good_p[ip] = False
+    good_l[il] = False
+    return pts, segs, good_p, good_l
+
+
+def planar_points(n, seed=1):
+    """n exact point correspondences of 3D points on one tilted plane."""
+    _, _, cams = make_scene(0, 0)
+    rng = np.random.default_rng(seed)
+    xy = rng.uniform(-2, 2, size=(n, 2))
+    X = np.column_stack([xy, 6 + 0.3 * xy[:, 0] - 0.2 * xy[:, 1]])
+    return project(cams, X)
+
+
+def concurrent_lines(m, seed=1):
+    """m exact line correspondences of 3D lines through one point."""
+    _, _, cams = make_scene(0, 0)
+    rng = np.random.default_rng(seed)
+    X0 = np.array([0.2, -0.1, 6.0])
+    D = rng.normal(size=(m, 3))
+    return segments(cams, X0 + D * rng.uniform(0.5, 1, (m, 1)),
+                    X0 - D * rng.uniform(0.5, 1, (m, 1)))
+
+
+def coincident_centres_points(n, seed=1):
+    """n exact point correspondences where camera 2 has camera 1's centre
+    (it is camera 1 turned by 4.6 degrees)."""
+    _, _, cams = make_scene(0, 0)
+    K = np.array([[700.0, 0, 320], [0, 700.0, 240], [0, 0, 1]])
+    c, s = np.cos(0.08), np.sin(0.08)
+    R = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    cams[1] = K @ R @ np.linalg.inv(K) @ cams[0]
+    rng = np.random.default_rng(seed)
+    return project(cams, rng.uniform([-2, -2, 4], [2, 2, 8], size=(n, 3)))
+
+
 def write_scene(path, pts, segs):
     with open(path, "w") as f:
         for r in pts:
@@ -92,16 +159,34 @@ def demo_scene(demo_path):
     return read_scene(demo_path)
 
 
-@pytest.fixture(scope="session")
-def cli():
-    """A function running `tft solve --no-refine [args] FILE` and returning
-    its JSON (numbers parsed by float(): exact for %.17g)."""
+def _cli_exe():
     exe = os.environ.get("TFT_CLI")
     if not exe:
         pytest.skip("TFT_CLI is not set: set it to the built tft program "
                     "(BUILD/src/cli/tft) to compare with the C results")
     if not os.access(exe, os.X_OK):
         pytest.skip("TFT_CLI=%s is not an executable" % exe)
+    return exe
+
+
+@pytest.fixture(scope="session")
+def cli_robust():
+    """A function running `tft solve --ransac [args] FILE` (refined unless
+    args hold --no-refine) and returning its JSON."""
+    exe = _cli_exe()
+
+    def run(path, *args):
+        out = subprocess.run([exe, "solve", "--ransac", *args, path],
+                             check=True, capture_output=True, text=True)
+        return json.loads(out.stdout, parse_float=float)
+    return run
+
+
+@pytest.fixture(scope="session")
+def cli():
+    """A function running `tft solve --no-refine [args] FILE` and returning
+    its JSON (numbers parsed by float(): exact for %.17g)."""
+    exe = _cli_exe()
 
     def run(path, *args):
         out = subprocess.run([exe, "solve", "--no-refine", *args, path],

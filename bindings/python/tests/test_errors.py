@@ -17,8 +17,19 @@ CLASSES = {
     3: trifocal.ZeroLength, 4: trifocal.TooFew, 5: trifocal.Coincident,
     6: trifocal.Collinear, 7: trifocal.Degenerate, 8: trifocal.NoConvergence,
     9: trifocal.OutOfMemory, 10: trifocal.LapackError, 11: trifocal.Misuse,
-    12: trifocal.NotSolved, 13: trifocal.ParseError,
+    12: trifocal.NotSolved, 13: trifocal.ParseError, 14: trifocal.Planar,
+    15: trifocal.Concurrent, 16: trifocal.CoincidentCentres,
+    17: trifocal.BadThreshold, 18: trifocal.BadConfidence,
+    19: trifocal.NoGoodSample,
 }
+
+
+def test_every_library_code_has_a_class():
+    """Every code tft_strerror knows (the last one before "unknown status
+    code") has its class here."""
+    known = [c for c in range(1, 64)
+             if trifocal.strerror(c) != "unknown status code"]
+    assert known == sorted(CLASSES)
 
 
 def check(excinfo, cls):
@@ -52,8 +63,12 @@ def test_unknown_code_and_ok():
 
 def test_python_base_classes():
     for cls in (trifocal.InvalidArgument, trifocal.NonFinite,
-                trifocal.ZeroLength, trifocal.ParseError, trifocal.Misuse):
+                trifocal.ZeroLength, trifocal.ParseError, trifocal.Misuse,
+                trifocal.BadThreshold, trifocal.BadConfidence):
         assert issubclass(cls, ValueError)
+    for cls in (trifocal.Planar, trifocal.Concurrent,
+                trifocal.CoincidentCentres, trifocal.NoGoodSample):
+        assert issubclass(cls, trifocal.Degenerate)
     assert issubclass(trifocal.OutOfMemory, MemoryError)
     assert issubclass(trifocal.NotSolved, RuntimeError)
     assert issubclass(trifocal.LibraryNotFound, ImportError)
@@ -296,7 +311,8 @@ def test_not_solved():
         for call in (p.tensor, p.tensor_linear, p.singular_values, p.cameras,
                      p.epipoles, p.fundamental, p.points, p.points_h, p.lines,
                      p.lines_h, p.residuals, p.feature_residuals, p.refine,
-                     p.refine_info, p.result):
+                     p.refine_info, p.result, p.inliers, p.robust_info,
+                     p.diagnostics):
             with pytest.raises(trifocal.NotSolved) as ei:
                 call()
             assert type(ei.value) is trifocal.NotSolved
@@ -398,13 +414,16 @@ CALLS = [("clear", ()), ("add_point", (np.ones(6),)),
          ("tensor_linear", ()), ("singular_values", ()), ("cameras", ()),
          ("epipoles", ()), ("fundamental", ()), ("points", ()),
          ("points_h", ()), ("lines", ()), ("lines_h", ()), ("residuals", ()),
-         ("feature_residuals", ()), ("result", ())]
+         ("feature_residuals", ()), ("result", ()), ("solve_robust", ()),
+         ("robust_info", ()), ("inliers", ()), ("diagnostic", ("null_gap",)),
+         ("diagnostics", ())]
 
 
 def test_calls_cover_the_public_methods():
     public = {n for n in dir(trifocal.Problem) if not n.startswith("_")
               and callable(getattr(trifocal.Problem, n))}
-    assert public - {c for c, _ in CALLS} == {"close", "add_file"}
+    assert public - {c for c, _ in CALLS} == {"close", "add_file",
+                                              "in_buffer"}
 
 
 @pytest.mark.parametrize("name,args", CALLS, ids=[c for c, _ in CALLS])

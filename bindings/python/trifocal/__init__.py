@@ -6,6 +6,8 @@ IJCV 1997), through ctypes.
 >>> r = trifocal.solve(points, lines)           # n x 6, m x 12 arrays
 >>> r.tensor.shape, r.cameras.shape             # ((3, 3, 3), (3, 3, 4))
 >>> r.residuals["refined"]["points_rms"]        # pixels
+>>> r = trifocal.solve(points, lines, ransac=True, threshold=2.0, seed=1)
+>>> r.inliers["points"], r.robust["samples"]    # (n,) bool, robust figures
 
 ``solve`` is the one-call entry point; :class:`Problem` exposes the library
 handle step by step.  Errors are :class:`TrifocalError` subclasses, one per
@@ -15,16 +17,18 @@ system (see :mod:`trifocal._loader`).
 """
 
 from . import _capi
-from ._errors import (Coincident, Collinear, Degenerate, InvalidArgument,
-                      LapackError, LibraryNotFound, Misuse, NoConvergence,
-                      NonFinite, NotSolved, OutOfMemory, ParseError, TooFew,
-                      TrifocalError, ZeroLength)
+from ._errors import (BadConfidence, BadThreshold, Coincident,
+                      CoincidentCentres, Collinear, Concurrent, Degenerate,
+                      InvalidArgument, LapackError, LibraryNotFound, Misuse,
+                      NoConvergence, NoGoodSample, NonFinite, NotSolved,
+                      OutOfMemory, ParseError, Planar, TooFew, TrifocalError,
+                      ZeroLength)
 from ._free import (epipoles_from_tensor, fundamental_from_tensor,
                     tensor_from_cameras, tensor_transform, transfer_line,
                     transfer_point)
-from ._problem import Allocator, Problem
-from ._result import (RMS, Epipoles, Fundamental, Refinement, Residuals,
-                      Result)
+from ._problem import Allocator, Problem, workspace_size
+from ._result import (RMS, Diagnostics, Epipoles, Fundamental, Inliers,
+                      Refinement, Residuals, Result, RobustInfo)
 from ._solve import solve
 
 __version__ = "0.1.0"
@@ -47,11 +51,14 @@ def strerror(code: int) -> str:
 
 __all__ = [
     "solve", "Problem", "Result", "Residuals", "RMS", "Refinement",
-    "Epipoles", "Fundamental", "Allocator",
+    "Epipoles", "Fundamental", "Allocator", "Inliers", "RobustInfo",
+    "Diagnostics", "workspace_size",
     "tensor_from_cameras", "transfer_point", "transfer_line",
     "tensor_transform", "epipoles_from_tensor", "fundamental_from_tensor",
     "TrifocalError", "InvalidArgument", "NonFinite", "ZeroLength", "TooFew",
     "Coincident", "Collinear", "Degenerate", "NoConvergence", "OutOfMemory",
-    "LapackError", "Misuse", "NotSolved", "ParseError", "LibraryNotFound",
+    "LapackError", "Misuse", "NotSolved", "ParseError", "Planar",
+    "Concurrent", "CoincidentCentres", "BadThreshold", "BadConfidence",
+    "NoGoodSample", "LibraryNotFound",
     "library_path", "library_version", "strerror", "__version__",
 ]

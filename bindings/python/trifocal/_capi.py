@@ -22,7 +22,7 @@ Nothing here allocates arrays or loops over data.
 from __future__ import annotations
 
 from ctypes import (CFUNCTYPE, POINTER, byref, c_char_p, c_double, c_int,
-                    c_size_t, c_void_p)
+                    c_size_t, c_uint, c_ulonglong, c_void_p)
 from typing import Any, Callable, List, Optional, Tuple
 
 from ._errors import make_error
@@ -48,6 +48,12 @@ TFT_ERR_LAPACK = 10
 TFT_ERR_MISUSE = 11
 TFT_ERR_NOT_SOLVED = 12
 TFT_ERR_PARSE = 13
+TFT_ERR_PLANAR = 14
+TFT_ERR_CONCURRENT = 15
+TFT_ERR_COINCIDENT_CENTRES = 16
+TFT_ERR_BAD_THRESHOLD = 17
+TFT_ERR_BAD_CONFIDENCE = 18
+TFT_ERR_NO_GOOD_SAMPLE = 19
 
 TFT_OPT_EQUATIONS_PER_POINT = 1
 TFT_OPT_CAMERA_METHOD = 2
@@ -60,6 +66,18 @@ TFT_OPT_GRADIENT_TOLERANCE = 8
 TFT_OPT_INITIAL_DAMPING = 9
 TFT_OPT_LOSS = 10
 TFT_OPT_LOSS_SCALE = 11
+TFT_OPT_RANSAC_MAX_SAMPLES = 12
+TFT_OPT_RANSAC_SAMPLER = 13
+TFT_OPT_RANSAC_LOCAL_ROUNDS = 14
+TFT_OPT_EPIPOLES = 15
+TFT_OPT_POINT_REWEIGHT = 16
+
+TFT_SAMPLER_LINEAR = 0
+TFT_SAMPLER_SIX_POINT = 1
+TFT_SAMPLER_AUTO = 2
+
+TFT_EPIPOLES_PAPER = 0
+TFT_EPIPOLES_ALGEBRAIC = 1
 
 TFT_LOSS_NONE = 0
 TFT_LOSS_HUBER = 1
@@ -84,6 +102,26 @@ TFT_INFO_JACOBIAN_EVALUATIONS = 8
 
 TFT_RESIDUALS_LINEAR = 0
 TFT_RESIDUALS_REFINED = 1
+
+TFT_DIAG_NULL_GAP = 1
+TFT_DIAG_SV_RATIO = 2
+TFT_DIAG_HOMOGRAPHY_12 = 3
+TFT_DIAG_HOMOGRAPHY_13 = 4
+TFT_DIAG_HOMOGRAPHY_23 = 5
+TFT_DIAG_LINE_CONCURRENCY = 6
+TFT_DIAG_IMAGE_COLLINEARITY = 7
+
+TFT_RINFO_SAMPLES = 1
+TFT_RINFO_DEGENERATE_SAMPLES = 2
+TFT_RINFO_MODELS = 3
+TFT_RINFO_INLIER_POINTS = 4
+TFT_RINFO_INLIER_LINES = 5
+TFT_RINFO_SCORE = 6
+TFT_RINFO_REQUIRED_SAMPLES = 7
+
+TFT_WORK_SOLVE = 0
+TFT_WORK_REFINE = 1
+TFT_WORK_ROBUST = 2
 
 #: void *(*tft_alloc_fn)(void *ud, void *ptr, size_t old_size, size_t new_size)
 tft_alloc_fn = CFUNCTYPE(c_void_p, c_void_p, c_void_p, c_size_t, c_size_t)
@@ -213,6 +251,26 @@ tft_get_residuals = _fn("tft_get_residuals", c_int, [_P, c_int, _P, _P], _H)
 tft_get_feature_residuals = _fn("tft_get_feature_residuals", c_int,
                                 [_P, _P, _P], _H)
 
+# ---- degeneracy diagnostics ------------------------------------------------
+
+tft_get_diagnostic = _fn("tft_get_diagnostic", c_int,
+                         [_P, c_int, POINTER(c_double)], _H)
+
+# ---- robust estimation -----------------------------------------------------
+
+tft_solve_robust = _fn("tft_solve_robust", c_int,
+                       [_P, c_double, c_double, c_ulonglong], _H)
+tft_get_inliers = _fn("tft_get_inliers", c_int, [_P, _P], _H)
+tft_get_robust_info = _fn("tft_get_robust_info", c_int,
+                          [_P, c_int, POINTER(c_double)], _H)
+
+# ---- caller-owned memory -----------------------------------------------------
+
+tft_workspace_size = _fn("tft_workspace_size", c_int,
+                         [c_size_t, c_size_t, c_uint, POINTER(c_size_t)], _F)
+tft_problem_create_in = _fn("tft_problem_create_in", c_int,
+                            [_P, c_size_t, _P], _F)
+
 # ---- free functions ----------------------------------------------------------
 
 tft_tensor_from_cameras = _fn("tft_tensor_from_cameras", c_int,
@@ -238,7 +296,9 @@ FUNCTIONS = (
     "tft_get_tensor_linear", "tft_get_singular_values", "tft_get_cameras",
     "tft_get_epipoles", "tft_get_fundamental", "tft_get_points",
     "tft_get_points_h", "tft_get_lines", "tft_get_lines_h",
-    "tft_get_residuals", "tft_get_feature_residuals",
+    "tft_get_residuals", "tft_get_feature_residuals", "tft_get_diagnostic",
+    "tft_solve_robust", "tft_get_inliers", "tft_get_robust_info",
+    "tft_workspace_size", "tft_problem_create_in",
     "tft_tensor_from_cameras", "tft_transfer_point", "tft_transfer_line",
     "tft_tensor_transform", "tft_epipoles_from_tensor",
     "tft_fundamental_from_tensor",
@@ -282,6 +342,22 @@ def problem_create_with(fn: Any, ud: Any = None) -> int:
     h = c_void_p()
     tft_problem_create_with(fn, ud, byref(h))
     return h.value  # type: ignore[return-value]
+
+
+def problem_create_in(buf: Any, size: int) -> int:
+    """tft_problem_create_in(buf, size, &p) returning p; buf is an address
+    (aligned to 16 bytes) of size bytes that the caller keeps alive until
+    the handle is destroyed."""
+    h = c_void_p()
+    tft_problem_create_in(buf, size, byref(h))
+    return h.value  # type: ignore[return-value]
+
+
+def workspace_size(n_points: int, n_lines: int, flags: int) -> int:
+    """tft_workspace_size(n_points, n_lines, flags, &bytes) returning bytes."""
+    b = c_size_t()
+    tft_workspace_size(n_points, n_lines, flags, byref(b))
+    return b.value
 
 
 def count(p: int) -> Tuple[int, int]:

@@ -5,7 +5,10 @@ class registered for that code, carrying the code and the library's message
 (``tft_errmsg`` of the handle, or ``tft_strerror`` of the code for the free
 functions).  Classes for input problems also derive from :class:`ValueError`,
 :class:`OutOfMemory` from :class:`MemoryError`, so ordinary ``except``
-clauses work.
+clauses work.  The named degeneracies (:class:`Planar`, :class:`Concurrent`,
+:class:`CoincidentCentres`) and :class:`NoGoodSample` derive from
+:class:`Degenerate`, which a planar scene raised before the library named
+its causes, so ``except Degenerate`` still catches them all.
 """
 
 from __future__ import annotations
@@ -27,6 +30,12 @@ __all__ = [
     "Misuse",
     "NotSolved",
     "ParseError",
+    "Planar",
+    "Concurrent",
+    "CoincidentCentres",
+    "BadThreshold",
+    "BadConfidence",
+    "NoGoodSample",
     "LibraryNotFound",
     "error_class",
     "make_error",
@@ -41,10 +50,14 @@ class TrifocalError(Exception):
         message: the library's explanation (``tft_errmsg``/``tft_strerror``).
         line: for errors in correspondence text (``Problem.add_text``), the
             1-based line number the library reported, else None.
+        diagnostics: for a failed solve in :func:`trifocal.solve`, the
+            degeneracy indicators the library measured
+            (:meth:`Problem.diagnostics`), else None.
     """
 
     code: int = -1
     line: Optional[int] = None
+    diagnostics: Optional[Dict[str, float]] = None
 
     def __init__(self, message: str, code: Optional[int] = None) -> None:
         super().__init__(message)
@@ -143,6 +156,42 @@ class ParseError(TrifocalError, ValueError):
     code = 13
 
 
+class Planar(Degenerate):
+    """TFT_ERR_PLANAR: all points on one plane, no line off it."""
+
+    code = 14
+
+
+class Concurrent(Degenerate):
+    """TFT_ERR_CONCURRENT: all lines through one 3D point."""
+
+    code = 15
+
+
+class CoincidentCentres(Degenerate):
+    """TFT_ERR_COINCIDENT_CENTRES: two camera centres coincide."""
+
+    code = 16
+
+
+class BadThreshold(TrifocalError, ValueError):
+    """TFT_ERR_BAD_THRESHOLD: robust threshold <= 0, NaN or Inf."""
+
+    code = 17
+
+
+class BadConfidence(TrifocalError, ValueError):
+    """TFT_ERR_BAD_CONFIDENCE: robust confidence outside (0, 1)."""
+
+    code = 18
+
+
+class NoGoodSample(Degenerate):
+    """TFT_ERR_NO_GOOD_SAMPLE: every robust sample was degenerate."""
+
+    code = 19
+
+
 class LibraryNotFound(ImportError):
     """The shared library libtrifocal could not be loaded.
 
@@ -159,7 +208,9 @@ _BY_CODE: Dict[int, Type[TrifocalError]] = {
     cls.code: cls
     for cls in (InvalidArgument, NonFinite, ZeroLength, TooFew, Coincident,
                 Collinear, Degenerate, NoConvergence, OutOfMemory,
-                LapackError, Misuse, NotSolved, ParseError)
+                LapackError, Misuse, NotSolved, ParseError, Planar,
+                Concurrent, CoincidentCentres, BadThreshold, BadConfidence,
+                NoGoodSample)
 }
 
 

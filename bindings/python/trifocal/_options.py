@@ -14,6 +14,11 @@ CAMERA_METHODS = {"recompute": cap.TFT_CAMERAS_RECOMPUTE,
                   "direct": cap.TFT_CAMERAS_DIRECT}
 LOSSES = {"none": cap.TFT_LOSS_NONE, "huber": cap.TFT_LOSS_HUBER,
           "cauchy": cap.TFT_LOSS_CAUCHY}
+SAMPLERS = {"linear": cap.TFT_SAMPLER_LINEAR,
+            "six_point": cap.TFT_SAMPLER_SIX_POINT,
+            "auto": cap.TFT_SAMPLER_AUTO}
+EPIPOLE_METHODS = {"paper": cap.TFT_EPIPOLES_PAPER,
+                   "algebraic": cap.TFT_EPIPOLES_ALGEBRAIC}
 
 # name -> (key, kind); kind: "int", "float" or an enum table
 OPTIONS: Dict[str, Tuple[int, Any]] = {
@@ -28,6 +33,11 @@ OPTIONS: Dict[str, Tuple[int, Any]] = {
     "initial_damping": (cap.TFT_OPT_INITIAL_DAMPING, "float"),
     "loss": (cap.TFT_OPT_LOSS, LOSSES),
     "loss_scale": (cap.TFT_OPT_LOSS_SCALE, "float"),
+    "ransac_max_samples": (cap.TFT_OPT_RANSAC_MAX_SAMPLES, "int"),
+    "ransac_sampler": (cap.TFT_OPT_RANSAC_SAMPLER, SAMPLERS),
+    "ransac_local_rounds": (cap.TFT_OPT_RANSAC_LOCAL_ROUNDS, "int"),
+    "epipoles": (cap.TFT_OPT_EPIPOLES, EPIPOLE_METHODS),
+    "point_reweight": (cap.TFT_OPT_POINT_REWEIGHT, "int"),
 }
 _BY_KEY = {key: name for name, (key, _) in OPTIONS.items()}
 

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import operator
 import os
 import threading
 import weakref
-from ctypes import byref, c_double, c_size_t, c_void_p
-from typing import Any, Callable, Dict, Optional, Tuple, Union
+from ctypes import addressof, byref, c_char, c_double, c_size_t, c_void_p
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -14,8 +15,10 @@ from . import _capi as cap
 from . import _options
 from ._arrays import CAMERAS_SHAPES, fixed, rows, rows_exact
 from ._errors import InvalidArgument, Misuse
-from ._result import (RMS, Epipoles, Fundamental, Refinement, Result,
-                      collect, is_refined, refine_info)
+from ._result import (DIAGNOSTICS, RMS, Diagnostics, Epipoles, Fundamental,
+                      Inliers, Refinement, Result, RobustInfo, collect,
+                      diagnostics, inliers, is_refined, is_robust,
+                      refine_info, robust_info)
 
 #: allocator(ptr, old_size, new_size) -> address or None (lua_Alloc contract)
 Allocator = Callable[[Optional[int], int, int], Optional[int]]
@@ -26,9 +29,60 @@ _KINDS = {"linear": cap.TFT_RESIDUALS_LINEAR,
           "refined": cap.TFT_RESIDUALS_REFINED}
 
 
+#: alignment of the buffer given to tft_problem_create_in (the library
+#: needs 16 bytes; a cache line leaves room)
+_BUFFER_ALIGN = 64
+
+
 def _destroy(handle: int, keepalive: Any) -> None:
-    # keepalive: the allocator callback, which the library calls to free
+    # keepalive: the allocator callback, which the library calls to free,
+    # or the buffer of a handle made by tft_problem_create_in
     cap.tft_problem_destroy(handle)
+
+
+def _count(x: Any, name: str) -> int:
+    v = operator.index(x)
+    if v < 0:
+        raise ValueError("%s must be >= 0, got %d" % (name, v))
+    return v
+
+
+def _real(x: Any, name: str) -> float:
+    if isinstance(x, (str, bytes)) or x is None:
+        raise TypeError("%s needs a number, got %r" % (name, x))
+    return float(x)
+
+
+def _seed(x: Any) -> int:
+    v = operator.index(x)
+    if not 0 <= v < 1 << 64:
+        raise ValueError("seed must be an integer in [0, 2**64), got %d" % v)
+    return v
+
+
+def robust_args(threshold: Any, confidence: Any,
+                seed: Any) -> Tuple[float, float, int]:
+    """The arguments of tft_solve_robust, converted (TypeError for a
+    non-number, ValueError for a seed outside an unsigned 64-bit integer);
+    the library judges the threshold and the confidence."""
+    return (_real(threshold, "threshold"), _real(confidence, "confidence"),
+            _seed(seed))
+
+
+def _work_flags(refine: bool, robust: bool) -> int:
+    return ((cap.TFT_WORK_REFINE if refine else 0) |
+            (cap.TFT_WORK_ROBUST if robust else 0))
+
+
+def workspace_size(n_points: int, n_lines: int, *, refine: bool = False,
+                   robust: bool = False) -> int:
+    """Bytes of a buffer that serves a problem of n_points points and
+    n_lines lines (tft_workspace_size) for solve(), plus refine() with
+    ``refine=True`` and solve_robust() with ``robust=True``; see
+    :meth:`Problem.in_buffer`."""
+    return cap.workspace_size(_count(n_points, "n_points"),
+                              _count(n_lines, "n_lines"),
+                              _work_flags(refine, robust))
 
 
 def _wrap_allocator(fn: Allocator) -> Any:
@@ -50,6 +104,9 @@ class Problem:
     passed to the library.  Methods hold a per-object lock, so a Problem
     shared between threads is used by one at a time.
 
+    :meth:`in_buffer` makes a Problem whose every allocation is served from
+    one buffer sized in advance (tft_problem_create_in).
+
     Args:
         allocator: optional ``f(ptr, old_size, new_size) -> address or None``
             through which every allocation of the handle goes
@@ -70,13 +127,17 @@ class Problem:
                  **options: Any) -> None:
         self._handle: Optional[int] = None
         pairs = _options.encode_all(options, "Problem(): ")
-        self._lock = threading.RLock()
         if allocator is None:
             keep = None
             handle = cap.problem_create()
         else:
             keep = _wrap_allocator(allocator)
             handle = cap.problem_create_with(keep)
+        self._adopt(handle, keep, pairs)
+
+    def _adopt(self, handle: int, keep: Any,
+               pairs: List[Tuple[int, float]]) -> None:
+        self._lock = threading.RLock()
         self._finalizer = weakref.finalize(self, _destroy, handle, keep)
         self._handle = handle
         try:
@@ -84,6 +145,28 @@ class Problem:
         except BaseException:
             self.close()
             raise
+
+    @classmethod
+    def in_buffer(cls, n_points: int, n_lines: int, *, refine: bool = True,
+                  robust: bool = False, **options: Any) -> "Problem":
+        """A Problem living in one buffer of tft_workspace_size() bytes
+        (tft_problem_create_in): no allocation after this one, so its
+        memory use is fixed in advance. The buffer serves n_points points
+        and n_lines lines given before the first solve, for solve() and,
+        with ``refine=True`` (default), refine(), and with ``robust=True``,
+        solve_robust(). More input than that raises OutOfMemory. The
+        buffer (a ctypes array) is kept alive by the Problem until the
+        handle is freed."""
+        pairs = _options.encode_all(options, "Problem.in_buffer(): ")
+        size = workspace_size(n_points, n_lines, refine=refine,
+                              robust=robust)
+        buf = (c_char * (size + _BUFFER_ALIGN - 1))()
+        start = -addressof(buf) % _BUFFER_ALIGN
+        handle = cap.problem_create_in(addressof(buf) + start, size)
+        self = cls.__new__(cls)
+        self._handle = None
+        self._adopt(handle, buf, pairs)
+        return self
 
     # ---- life cycle -----------------------------------------------------
 
@@ -209,8 +292,10 @@ class Problem:
         "closed_form", "direct"), line_reweight, triangulation_iterations,
         max_iterations, function_tolerance, parameter_tolerance,
         gradient_tolerance, initial_damping, loss ("none", "huber",
-        "cauchy"), loss_scale. Out-of-range values raise InvalidArgument
-        from the library (the option keeps its value)."""
+        "cauchy"), loss_scale, ransac_max_samples, ransac_sampler
+        ("linear", "six_point", "auto"), ransac_local_rounds, epipoles
+        ("paper", "algebraic"), point_reweight. Out-of-range values raise
+        InvalidArgument from the library (the option keeps its value)."""
         key, v = _options.encode(name, value)
         with self._lock:
             cap.tft_set_option(self._live(), key, v)
@@ -255,6 +340,65 @@ class Problem:
         """The summary of the last refinement (NotSolved without one)."""
         with self._lock:
             return refine_info(self._live())
+
+    def solve_robust(self, threshold: float = 2.0, confidence: float = 0.999,
+                     seed: int = 1) -> RobustInfo:
+        """Robust estimation (tft_solve_robust): RANSAC over minimal
+        samples scored by MSAC, with threshold the inlier bound in pixels
+        on a correspondence's RMS reprojection error, stopping at the given
+        confidence, then the linear pipeline and the refinement on the
+        inliers (no refinement with ``max_iterations=0``). Deterministic
+        for a given seed. Returns the figures of the sampling; the getters
+        then report the solution of the inliers (see :meth:`inliers`).
+        Raises BadThreshold, BadConfidence (ValueErrors), TooFew,
+        NoGoodSample and the errors of solve() and refine()."""
+        args = robust_args(threshold, confidence, seed)
+        with self._lock:
+            h = self._live()
+            cap.tft_solve_robust(h, *args)
+            return robust_info(h)
+
+    def robust_info(self) -> RobustInfo:
+        """The figures of the last robust solve (NotSolved without one)."""
+        with self._lock:
+            return robust_info(self._live())
+
+    def inliers(self) -> Inliers:
+        """{"points": (n,) bool, "lines": (m,) bool}: the inliers of the
+        last robust solve (NotSolved without one)."""
+        with self._lock:
+            h = self._live()
+            n, m = cap.count(h)
+            return inliers(h, n, m)
+
+    def diagnostic(self, key: Union[str, int]) -> float:
+        """One degeneracy indicator of the last solve, by name (see
+        :meth:`diagnostics`) or raw TFT_DIAG_* key. They are measured by
+        every solve that got past input validation, also by one that failed
+        with a degeneracy error. NotSolved before one; InvalidArgument for
+        an unknown name or key."""
+        if isinstance(key, str):
+            k = DIAGNOSTICS.get(key)
+            if k is None:
+                raise InvalidArgument(
+                    "invalid argument: unknown diagnostic %r; diagnostics "
+                    "are: %s" % (key, ", ".join(DIAGNOSTICS)),
+                    cap.TFT_ERR_INVALID_ARGUMENT)
+        else:
+            k = operator.index(key)
+        v = c_double()
+        with self._lock:
+            cap.tft_get_diagnostic(self._live(), k, byref(v))
+        return float(v.value)
+
+    def diagnostics(self) -> Diagnostics:
+        """Every degeneracy indicator of the last solve by name: null_gap
+        (s26/s1), sv_ratio (s27/s26), homography_12, homography_13,
+        homography_23 (RMS pixels of the best homography between two views;
+        0: planar scene or coincident centres), line_concurrency and
+        image_collinearity (pixels)."""
+        with self._lock:
+            return diagnostics(self._live())
 
     def set_cameras(self, cameras: Any) -> None:
         """Start from given cameras (3 x 3 x 4, or 3 x 12) instead of
@@ -388,8 +532,9 @@ class Problem:
 
     def result(self) -> Result:
         """Every result of the current solution at once (as solve() returns
-        them); ``refinement`` is None unless it comes from refine()."""
+        them); ``refinement`` is None unless it comes from a refinement,
+        ``inliers`` and ``robust`` unless from solve_robust()."""
         with self._lock:
             h = self._live()
             n, m = cap.count(h)
-            return collect(h, n, m, is_refined(h))
+            return collect(h, n, m, is_refined(h), is_robust(h))

@@ -44,6 +44,37 @@ class Refinement(TypedDict):
     jacobian_evaluations: int
 
 
+class Inliers(TypedDict):
+    """Inlier masks of a robust solve (tft_get_inliers), True = inlier."""
+
+    points: np.ndarray  #: (n,) bool
+    lines: np.ndarray   #: (m,) bool
+
+
+class RobustInfo(TypedDict):
+    """Figures of a robust solve (tft_get_robust_info)."""
+
+    samples: int             #: samples drawn
+    degenerate_samples: int  #: samples that gave no model
+    models: int              #: models scored
+    inlier_points: int
+    inlier_lines: int
+    score: float             #: MSAC score of the best model
+    required_samples: int    #: adaptive bound at the end
+
+
+class Diagnostics(TypedDict):
+    """Degeneracy indicators of the last solve (tft_get_diagnostic)."""
+
+    null_gap: float            #: s26 / s1 (0: tensor not determined)
+    sv_ratio: float            #: s27 / s26
+    homography_12: float       #: RMS px of the best homography, views 1-2
+    homography_13: float
+    homography_23: float
+    line_concurrency: float    #: RMS px of the lines to a common point
+    image_collinearity: float  #: RMS px of an image to a common line
+
+
 class Epipoles(TypedDict):
     e21: np.ndarray  #: (3,) image of camera 1's centre in view 2
     e31: np.ndarray  #: (3,) ... in view 3
@@ -67,6 +98,23 @@ _INFO = (("iterations", cap.TFT_INFO_ITERATIONS, int),
          ("cost_evaluations", cap.TFT_INFO_COST_EVALUATIONS, int),
          ("jacobian_evaluations", cap.TFT_INFO_JACOBIAN_EVALUATIONS, int))
 
+
+_RINFO = (("samples", cap.TFT_RINFO_SAMPLES, int),
+          ("degenerate_samples", cap.TFT_RINFO_DEGENERATE_SAMPLES, int),
+          ("models", cap.TFT_RINFO_MODELS, int),
+          ("inlier_points", cap.TFT_RINFO_INLIER_POINTS, int),
+          ("inlier_lines", cap.TFT_RINFO_INLIER_LINES, int),
+          ("score", cap.TFT_RINFO_SCORE, float),
+          ("required_samples", cap.TFT_RINFO_REQUIRED_SAMPLES, int))
+
+#: diagnostic name -> TFT_DIAG_* key
+DIAGNOSTICS = {"null_gap": cap.TFT_DIAG_NULL_GAP,
+               "sv_ratio": cap.TFT_DIAG_SV_RATIO,
+               "homography_12": cap.TFT_DIAG_HOMOGRAPHY_12,
+               "homography_13": cap.TFT_DIAG_HOMOGRAPHY_13,
+               "homography_23": cap.TFT_DIAG_HOMOGRAPHY_23,
+               "line_concurrency": cap.TFT_DIAG_LINE_CONCURRENCY,
+               "image_collinearity": cap.TFT_DIAG_IMAGE_COLLINEARITY}
 
 _INT_SLOTS = np.dtype(np.intc).itemsize
 _FIXED = 145  # doubles before the per-feature part of a result buffer
@@ -96,15 +144,23 @@ class Result:
         line_residuals: (m,) per-line RMS endpoint distance, pixels.
         residuals: ``{"linear": RMS, "refined": RMS or None}``.
         refinement: the refinement summary, or None without refinement.
+        inliers: after a robust solve, ``{"points": (n,) bool, "lines":
+            (m,) bool}`` (True = inlier), else None.
+        robust: after a robust solve, its figures (:class:`RobustInfo`:
+            samples, inlier counts, score, ...), else None.
     """
 
     def __init__(self, buf: np.ndarray, n: int, m: int, residuals: Residuals,
-                 refinement: Optional[Refinement]) -> None:
+                 refinement: Optional[Refinement],
+                 inliers: Optional[Inliers] = None,
+                 robust: Optional[RobustInfo] = None) -> None:
         self._buf = buf
         self._n = n
         self._m = m
         self.residuals = residuals
         self.refinement = refinement
+        self.inliers = inliers
+        self.robust = robust
 
     @cached_property
     def tensor(self) -> np.ndarray:
@@ -165,6 +221,9 @@ class Result:
         if ref is not None:
             s += "; refined rms: points %.4g px, lines %.4g px" % (
                 ref["points_rms"], ref["lines_rms"])
+        if self.robust is not None:
+            s += "; inliers: %d points, %d lines" % (
+                self.robust["inlier_points"], self.robust["inlier_lines"])
         return s + ")"
 
 
@@ -179,10 +238,45 @@ def refine_info(h: int) -> Refinement:
     return out  # type: ignore[return-value]
 
 
-def collect(h: int, n: int, m: int, refined: bool) -> Result:
+def robust_info(h: int) -> RobustInfo:
+    """The figures of the last robust solve of a live handle."""
+    v = c_double()
+    out: Dict[str, object] = {}
+    for name, key, conv in _RINFO:
+        cap.tft_get_robust_info(h, key, byref(v))
+        out[name] = conv(v.value)
+    return out  # type: ignore[return-value]
+
+
+def inliers(h: int, n: int, m: int) -> Inliers:
+    """The inlier masks of the last robust solve (n points, m lines)."""
+    mask = np.empty(n + m + 1, dtype=np.uint8)
+    cap.tft_get_inliers(h, address(mask))
+    return {"points": mask[:n] != 0, "lines": mask[n:n + m] != 0}
+
+
+def diagnostic_values(h: int) -> Dict[str, float]:
+    """Every degeneracy indicator of the last solve of a live handle."""
+    v = c_double()
+    out: Dict[str, float] = {}
+    for name, key in DIAGNOSTICS.items():
+        cap.tft_get_diagnostic(h, key, byref(v))
+        out[name] = float(v.value)
+    return out
+
+
+def diagnostics(h: int) -> Diagnostics:
+    """diagnostic_values(h) as the Diagnostics TypedDict."""
+    return diagnostic_values(h)  # type: ignore[return-value]
+
+
+def collect(h: int, n: int, m: int, refined: bool,
+            robust: bool = False) -> Result:
     """Every result of a solved handle with n points and m lines, read into
     one preallocated buffer (no per-result allocation, no Python loops).
-    refined: whether tft_refine succeeded on it.
+    refined: whether tft_refine succeeded on it; robust: whether the
+    solution comes from tft_solve_robust (then the inliers and the robust
+    figures are read too).
 
     Buffer layout (doubles): tensor 0, tensor_linear 27, singular values 54,
     cameras 81, e21 117, e31 120, F21 123, F31 132, linear RMS 141-142,
@@ -213,7 +307,19 @@ def collect(h: int, n: int, m: int, refined: bool) -> Result:
     if refined:
         ref = {"points_rms": float(buf[143]), "lines_rms": float(buf[144])}
     return Result(buf, n, m, {"linear": lin, "refined": ref},
-                  refine_info(h) if refined else None)
+                  refine_info(h) if refined else None,
+                  inliers(h, n, m) if robust else None,
+                  robust_info(h) if robust else None)
+
+
+def is_robust(h: int) -> bool:
+    """Whether the handle's current solution comes from tft_solve_robust."""
+    v = c_double()
+    try:
+        cap.tft_get_robust_info(h, cap.TFT_RINFO_SAMPLES, byref(v))
+    except NotSolved:
+        return False
+    return True
 
 
 def is_refined(h: int) -> bool:

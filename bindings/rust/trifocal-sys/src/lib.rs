@@ -16,7 +16,7 @@
 #![allow(non_camel_case_types, non_snake_case)]
 #![no_std]
 
-use core::ffi::{c_char, c_int, c_void};
+use core::ffi::{c_char, c_int, c_uchar, c_uint, c_ulonglong, c_void};
 
 // ---- version ---------------------------------------------------------------
 
@@ -60,6 +60,18 @@ pub const TFT_ERR_MISUSE: tft_status = 11;
 pub const TFT_ERR_NOT_SOLVED: tft_status = 12;
 /// Malformed correspondence text.
 pub const TFT_ERR_PARSE: tft_status = 13;
+/// All points on one plane, no line off it.
+pub const TFT_ERR_PLANAR: tft_status = 14;
+/// All lines through one 3D point.
+pub const TFT_ERR_CONCURRENT: tft_status = 15;
+/// Two camera centres coincide.
+pub const TFT_ERR_COINCIDENT_CENTRES: tft_status = 16;
+/// Robust threshold <= 0, NaN or Inf.
+pub const TFT_ERR_BAD_THRESHOLD: tft_status = 17;
+/// Robust confidence outside (0, 1).
+pub const TFT_ERR_BAD_CONFIDENCE: tft_status = 18;
+/// Every robust sample was degenerate.
+pub const TFT_ERR_NO_GOOD_SAMPLE: tft_status = 19;
 
 // ---- options (tft_option) ----------------------------------------------------
 
@@ -75,6 +87,24 @@ pub const TFT_OPT_GRADIENT_TOLERANCE: tft_option = 8;
 pub const TFT_OPT_INITIAL_DAMPING: tft_option = 9;
 pub const TFT_OPT_LOSS: tft_option = 10;
 pub const TFT_OPT_LOSS_SCALE: tft_option = 11;
+pub const TFT_OPT_RANSAC_MAX_SAMPLES: tft_option = 12;
+pub const TFT_OPT_RANSAC_SAMPLER: tft_option = 13;
+pub const TFT_OPT_RANSAC_LOCAL_ROUNDS: tft_option = 14;
+pub const TFT_OPT_EPIPOLES: tft_option = 15;
+pub const TFT_OPT_POINT_REWEIGHT: tft_option = 16;
+
+pub type tft_sampler = c_int;
+/// Minimal linear samples mixing points and lines.
+pub const TFT_SAMPLER_LINEAR: tft_sampler = 0;
+/// The 6-point solver (points only).
+pub const TFT_SAMPLER_SIX_POINT: tft_sampler = 1;
+pub const TFT_SAMPLER_AUTO: tft_sampler = 2;
+
+pub type tft_epipole_method = c_int;
+/// Proposition 2.
+pub const TFT_EPIPOLES_PAPER: tft_epipole_method = 0;
+/// Hartley & Zisserman Algorithm 16.2 (algebraic error over e21, e31).
+pub const TFT_EPIPOLES_ALGEBRAIC: tft_epipole_method = 1;
 
 pub type tft_loss = c_int;
 pub const TFT_LOSS_NONE: tft_loss = 0;
@@ -109,6 +139,32 @@ pub const TFT_INFO_JACOBIAN_EVALUATIONS: tft_info = 8;
 pub type tft_residual_kind = c_int;
 pub const TFT_RESIDUALS_LINEAR: tft_residual_kind = 0;
 pub const TFT_RESIDUALS_REFINED: tft_residual_kind = 1;
+
+// ---- degeneracy diagnostics, robust estimation, caller-owned memory ----------
+
+pub type tft_diagnostic = c_int;
+pub const TFT_DIAG_NULL_GAP: tft_diagnostic = 1;
+pub const TFT_DIAG_SV_RATIO: tft_diagnostic = 2;
+pub const TFT_DIAG_HOMOGRAPHY_12: tft_diagnostic = 3;
+pub const TFT_DIAG_HOMOGRAPHY_13: tft_diagnostic = 4;
+pub const TFT_DIAG_HOMOGRAPHY_23: tft_diagnostic = 5;
+pub const TFT_DIAG_LINE_CONCURRENCY: tft_diagnostic = 6;
+pub const TFT_DIAG_IMAGE_COLLINEARITY: tft_diagnostic = 7;
+
+pub type tft_robust_info = c_int;
+pub const TFT_RINFO_SAMPLES: tft_robust_info = 1;
+pub const TFT_RINFO_DEGENERATE_SAMPLES: tft_robust_info = 2;
+pub const TFT_RINFO_MODELS: tft_robust_info = 3;
+pub const TFT_RINFO_INLIER_POINTS: tft_robust_info = 4;
+pub const TFT_RINFO_INLIER_LINES: tft_robust_info = 5;
+pub const TFT_RINFO_SCORE: tft_robust_info = 6;
+pub const TFT_RINFO_REQUIRED_SAMPLES: tft_robust_info = 7;
+
+/// Flags of `tft_workspace_size` (an `unsigned` in its prototype).
+pub type tft_work_flags = c_int;
+pub const TFT_WORK_SOLVE: tft_work_flags = 0;
+pub const TFT_WORK_REFINE: tft_work_flags = 1;
+pub const TFT_WORK_ROBUST: tft_work_flags = 2;
 
 // ---- the handle --------------------------------------------------------------
 
@@ -202,6 +258,33 @@ extern "C" {
         p: *const tft_problem,
         point_rms: *mut f64,
         line_rms: *mut f64,
+    ) -> c_int;
+
+    // degeneracy diagnostics
+    pub fn tft_get_diagnostic(p: *const tft_problem, key: c_int, value: *mut f64) -> c_int;
+
+    // robust estimation
+    pub fn tft_solve_robust(
+        p: *mut tft_problem,
+        threshold_px: f64,
+        confidence: f64,
+        seed: c_ulonglong,
+    ) -> c_int;
+    /// `mask`: `n + m` bytes, points first, 1 = inlier.
+    pub fn tft_get_inliers(p: *const tft_problem, mask: *mut c_uchar) -> c_int;
+    pub fn tft_get_robust_info(p: *const tft_problem, key: c_int, value: *mut f64) -> c_int;
+
+    // caller-owned memory (`buf` must stay valid until tft_problem_destroy)
+    pub fn tft_workspace_size(
+        n_points: usize,
+        n_lines: usize,
+        flags: c_uint,
+        bytes: *mut usize,
+    ) -> c_int;
+    pub fn tft_problem_create_in(
+        buf: *mut c_void,
+        size: usize,
+        out: *mut *mut tft_problem,
     ) -> c_int;
 
     // free functions on raw arrays

@@ -8,7 +8,7 @@
 //! function to the listed pointer type, which also makes the linker resolve
 //! every symbol), and to the header at run time.
 use std::collections::BTreeMap;
-use std::ffi::{c_char, c_int, c_void, CStr};
+use std::ffi::{c_char, c_int, c_uchar, c_uint, c_ulonglong, c_void, CStr};
 use std::path::PathBuf;
 use trifocal_sys::*;
 
@@ -144,6 +144,11 @@ fn rust_type_of(decl: &str, is_return: bool) -> (String, String) {
     while i < toks.len() && toks[i] != "*" {
         match toks[i] {
             "const" => base_const = true,
+            "unsigned" if base.is_empty() => base = "unsigned".to_string(),
+            "char" | "short" | "int" | "long" if base.starts_with("unsigned") => {
+                base.push(' ');
+                base.push_str(toks[i]);
+            }
             "double" | "int" | "size_t" | "char" | "void" | "tft_problem" | "tft_alloc_fn"
                 if base.is_empty() =>
             {
@@ -156,6 +161,9 @@ fn rust_type_of(decl: &str, is_return: bool) -> (String, String) {
     let mut ty = match base.as_str() {
         "double" => "f64",
         "int" => "c_int",
+        "unsigned" | "unsigned int" => "c_uint",
+        "unsigned char" => "c_uchar",
+        "unsigned long long" => "c_ulonglong",
         "size_t" => "usize",
         "char" => "c_char",
         "void" => "c_void",
@@ -293,6 +301,12 @@ fn rust_signatures() -> Vec<(&'static str, String)> {
         tft_get_lines_h: fn(*const tft_problem, *mut f64) -> c_int;
         tft_get_residuals: fn(*const tft_problem, c_int, *mut f64, *mut f64) -> c_int;
         tft_get_feature_residuals: fn(*const tft_problem, *mut f64, *mut f64) -> c_int;
+        tft_get_diagnostic: fn(*const tft_problem, c_int, *mut f64) -> c_int;
+        tft_solve_robust: fn(*mut tft_problem, f64, f64, c_ulonglong) -> c_int;
+        tft_get_inliers: fn(*const tft_problem, *mut c_uchar) -> c_int;
+        tft_get_robust_info: fn(*const tft_problem, c_int, *mut f64) -> c_int;
+        tft_workspace_size: fn(usize, usize, c_uint, *mut usize) -> c_int;
+        tft_problem_create_in: fn(*mut c_void, usize, *mut *mut tft_problem) -> c_int;
         tft_tensor_from_cameras: fn(*const f64, *const f64, *const f64, *mut f64) -> c_int;
         tft_transfer_point: fn(*const f64, *const f64, *const f64, *mut f64) -> c_int;
         tft_transfer_line: fn(*const f64, *const f64, *const f64, *mut f64) -> c_int;
@@ -329,6 +343,12 @@ fn rust_constants() -> Vec<(&'static str, i64)> {
         TFT_ERR_MISUSE,
         TFT_ERR_NOT_SOLVED,
         TFT_ERR_PARSE,
+        TFT_ERR_PLANAR,
+        TFT_ERR_CONCURRENT,
+        TFT_ERR_COINCIDENT_CENTRES,
+        TFT_ERR_BAD_THRESHOLD,
+        TFT_ERR_BAD_CONFIDENCE,
+        TFT_ERR_NO_GOOD_SAMPLE,
         TFT_OPT_EQUATIONS_PER_POINT,
         TFT_OPT_CAMERA_METHOD,
         TFT_OPT_LINE_REWEIGHT,
@@ -340,6 +360,16 @@ fn rust_constants() -> Vec<(&'static str, i64)> {
         TFT_OPT_INITIAL_DAMPING,
         TFT_OPT_LOSS,
         TFT_OPT_LOSS_SCALE,
+        TFT_OPT_RANSAC_MAX_SAMPLES,
+        TFT_OPT_RANSAC_SAMPLER,
+        TFT_OPT_RANSAC_LOCAL_ROUNDS,
+        TFT_OPT_EPIPOLES,
+        TFT_OPT_POINT_REWEIGHT,
+        TFT_SAMPLER_LINEAR,
+        TFT_SAMPLER_SIX_POINT,
+        TFT_SAMPLER_AUTO,
+        TFT_EPIPOLES_PAPER,
+        TFT_EPIPOLES_ALGEBRAIC,
         TFT_LOSS_NONE,
         TFT_LOSS_HUBER,
         TFT_LOSS_CAUCHY,
@@ -359,6 +389,23 @@ fn rust_constants() -> Vec<(&'static str, i64)> {
         TFT_INFO_JACOBIAN_EVALUATIONS,
         TFT_RESIDUALS_LINEAR,
         TFT_RESIDUALS_REFINED,
+        TFT_DIAG_NULL_GAP,
+        TFT_DIAG_SV_RATIO,
+        TFT_DIAG_HOMOGRAPHY_12,
+        TFT_DIAG_HOMOGRAPHY_13,
+        TFT_DIAG_HOMOGRAPHY_23,
+        TFT_DIAG_LINE_CONCURRENCY,
+        TFT_DIAG_IMAGE_COLLINEARITY,
+        TFT_RINFO_SAMPLES,
+        TFT_RINFO_DEGENERATE_SAMPLES,
+        TFT_RINFO_MODELS,
+        TFT_RINFO_INLIER_POINTS,
+        TFT_RINFO_INLIER_LINES,
+        TFT_RINFO_SCORE,
+        TFT_RINFO_REQUIRED_SAMPLES,
+        TFT_WORK_SOLVE,
+        TFT_WORK_REFINE,
+        TFT_WORK_ROBUST,
     ]
 }
 
@@ -395,7 +442,7 @@ fn constants_match_header() {
 #[test]
 fn enum_types_declared() {
     // Each header enum type has a Rust alias (checked by compiling this list).
-    let declared: [(&str, c_int); 7] = [
+    let declared: [(&str, c_int); 12] = [
         ("tft_status", 0 as tft_status),
         ("tft_option", 0 as tft_option),
         ("tft_loss", 0 as tft_loss),
@@ -403,6 +450,11 @@ fn enum_types_declared() {
         ("tft_termination", 0 as tft_termination),
         ("tft_info", 0 as tft_info),
         ("tft_residual_kind", 0 as tft_residual_kind),
+        ("tft_sampler", 0 as tft_sampler),
+        ("tft_epipole_method", 0 as tft_epipole_method),
+        ("tft_diagnostic", 0 as tft_diagnostic),
+        ("tft_robust_info", 0 as tft_robust_info),
+        ("tft_work_flags", 0 as tft_work_flags),
     ];
     let mut from_header = header_enum_types(&header_text());
     from_header.sort();
@@ -479,9 +531,18 @@ fn raw_calls_on_null_do_not_crash() {
         tft_problem_destroy(std::ptr::null_mut());
         let unknown = CStr::from_ptr(tft_strerror(999)).to_str().unwrap();
         assert!(!unknown.is_empty());
-        for code in TFT_OK..=TFT_ERR_PARSE {
-            assert!(!tft_strerror(code).is_null());
+        for code in TFT_OK..=TFT_ERR_NO_GOOD_SAMPLE {
+            let text = CStr::from_ptr(tft_strerror(code)).to_str().unwrap();
+            assert_ne!(text, unknown, "code {code} has no text");
         }
+        assert_eq!(
+            tft_problem_create_in(std::ptr::null_mut(), 0, std::ptr::null_mut()),
+            TFT_ERR_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            tft_workspace_size(1, 1, 0, std::ptr::null_mut()),
+            TFT_ERR_INVALID_ARGUMENT
+        );
     }
 }
 

@@ -42,6 +42,18 @@ pub enum Error {
     NotSolved(String),
     /// `TFT_ERR_PARSE`: malformed correspondence text.
     Parse(String),
+    /// `TFT_ERR_PLANAR`: all points on one plane, no line off it.
+    Planar(String),
+    /// `TFT_ERR_CONCURRENT`: all lines through one 3D point.
+    Concurrent(String),
+    /// `TFT_ERR_COINCIDENT_CENTRES`: two camera centres coincide.
+    CoincidentCentres(String),
+    /// `TFT_ERR_BAD_THRESHOLD`: robust threshold <= 0, NaN or Inf.
+    BadThreshold(String),
+    /// `TFT_ERR_BAD_CONFIDENCE`: robust confidence outside (0, 1).
+    BadConfidence(String),
+    /// `TFT_ERR_NO_GOOD_SAMPLE`: every robust sample was degenerate.
+    NoGoodSample(String),
     /// A status code this version of the crate does not know.
     Unknown(i32, String),
 }
@@ -66,6 +78,12 @@ impl Error {
             Error::Misuse(_) => sys::TFT_ERR_MISUSE,
             Error::NotSolved(_) => sys::TFT_ERR_NOT_SOLVED,
             Error::Parse(_) => sys::TFT_ERR_PARSE,
+            Error::Planar(_) => sys::TFT_ERR_PLANAR,
+            Error::Concurrent(_) => sys::TFT_ERR_CONCURRENT,
+            Error::CoincidentCentres(_) => sys::TFT_ERR_COINCIDENT_CENTRES,
+            Error::BadThreshold(_) => sys::TFT_ERR_BAD_THRESHOLD,
+            Error::BadConfidence(_) => sys::TFT_ERR_BAD_CONFIDENCE,
+            Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
             Error::Unknown(code, _) => *code,
         }
     }
@@ -86,8 +104,29 @@ impl Error {
             | Error::Misuse(m)
             | Error::NotSolved(m)
             | Error::Parse(m)
+            | Error::Planar(m)
+            | Error::Concurrent(m)
+            | Error::CoincidentCentres(m)
+            | Error::BadThreshold(m)
+            | Error::BadConfidence(m)
+            | Error::NoGoodSample(m)
             | Error::Unknown(_, m) => m,
         }
+    }
+
+    /// Whether the tensor or the cameras could not be determined: `Degenerate`
+    /// and the named degeneracies (`Planar`, `Concurrent`,
+    /// `CoincidentCentres`; `NoGoodSample` for a robust solve), which the
+    /// library reported as `TFT_ERR_DEGENERATE` before it named the cause.
+    pub fn is_degenerate(&self) -> bool {
+        matches!(
+            self,
+            Error::Degenerate(_)
+                | Error::Planar(_)
+                | Error::Concurrent(_)
+                | Error::CoincidentCentres(_)
+                | Error::NoGoodSample(_)
+        )
     }
 
     /// The error for a non-zero status code with the given message.
@@ -107,6 +146,12 @@ impl Error {
             sys::TFT_ERR_MISUSE => Error::Misuse(m),
             sys::TFT_ERR_NOT_SOLVED => Error::NotSolved(m),
             sys::TFT_ERR_PARSE => Error::Parse(m),
+            sys::TFT_ERR_PLANAR => Error::Planar(m),
+            sys::TFT_ERR_CONCURRENT => Error::Concurrent(m),
+            sys::TFT_ERR_COINCIDENT_CENTRES => Error::CoincidentCentres(m),
+            sys::TFT_ERR_BAD_THRESHOLD => Error::BadThreshold(m),
+            sys::TFT_ERR_BAD_CONFIDENCE => Error::BadConfidence(m),
+            sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
             other => Error::Unknown(other, m),
         }
     }

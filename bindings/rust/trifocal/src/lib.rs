@@ -43,6 +43,11 @@ pub use free::{
     abi_version, epipoles_from_tensor, fundamental_from_tensor, tensor_from_cameras,
     tensor_transform, transfer_line, transfer_point, version, version_number,
 };
-pub use options::{CameraMethod, Loss, OptionKey, ResidualKind, Setting, Termination};
-pub use problem::{Problem, RefineInfo, Residuals, Solution};
+pub use options::{
+    CameraMethod, Diagnostic, EpipoleMethod, Loss, OptionKey, ResidualKind, Sampler, Setting,
+    Termination, Work,
+};
+pub use problem::{
+    workspace_size, Diagnostics, Inliers, Problem, RefineInfo, Residuals, RobustInfo, Solution,
+};
 pub use trifocal_sys as sys;

@@ -16,6 +16,11 @@ pub enum OptionKey {
     InitialDamping = sys::TFT_OPT_INITIAL_DAMPING,
     Loss = sys::TFT_OPT_LOSS,
     LossScale = sys::TFT_OPT_LOSS_SCALE,
+    RansacMaxSamples = sys::TFT_OPT_RANSAC_MAX_SAMPLES,
+    RansacSampler = sys::TFT_OPT_RANSAC_SAMPLER,
+    RansacLocalRounds = sys::TFT_OPT_RANSAC_LOCAL_ROUNDS,
+    Epipoles = sys::TFT_OPT_EPIPOLES,
+    PointReweight = sys::TFT_OPT_POINT_REWEIGHT,
 }
 
 /// How the cameras are computed from the tensor (`tft_camera_method`).
@@ -41,6 +46,30 @@ pub enum Loss {
     Cauchy = sys::TFT_LOSS_CAUCHY,
 }
 
+/// Minimal samples of the robust solve (`tft_sampler`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[repr(i32)]
+pub enum Sampler {
+    /// Minimal linear samples mixing points and lines.
+    Linear = sys::TFT_SAMPLER_LINEAR,
+    /// The 6-point solver (points only).
+    SixPoint = sys::TFT_SAMPLER_SIX_POINT,
+    /// The library's choice from the data (default).
+    #[default]
+    Auto = sys::TFT_SAMPLER_AUTO,
+}
+
+/// How the epipoles are found (`tft_epipole_method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum EpipoleMethod {
+    /// Proposition 2 of the paper.
+    Paper = sys::TFT_EPIPOLES_PAPER,
+    /// Hartley & Zisserman Algorithm 16.2: the algebraic error of the
+    /// recomputed tensor minimised over e21, e31.
+    Algebraic = sys::TFT_EPIPOLES_ALGEBRAIC,
+}
+
 /// One option with its value, for [`crate::Problem::set_option`].
 ///
 /// The variants are typed, but the library still checks the ranges: for
@@ -49,7 +78,8 @@ pub enum Loss {
 /// [`crate::Error::NonFinite`], and the option keeps its previous value.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Setting {
-    /// 9 (default, eq. 8/9) or 4 (eq. 11) equations per point.
+    /// 9 (eq. 8/9) or 4 (eq. 11) equations per point (see
+    /// [`crate::Problem::option`] for the library's default).
     EquationsPerPoint(u32),
     /// Camera method (default [`CameraMethod::Recompute`]).
     CameraMethod(CameraMethod),
@@ -71,6 +101,18 @@ pub enum Setting {
     Loss(Loss),
     /// Scale of the robust loss in pixels (default 1).
     LossScale(f64),
+    /// Robust solve: most samples drawn (default 100000).
+    RansacMaxSamples(u32),
+    /// Robust solve: the minimal samples (default [`Sampler::Auto`]).
+    RansacSampler(Sampler),
+    /// Robust solve: local-optimisation rounds on the inliers of each new
+    /// best model (default 4; 0 = off).
+    RansacLocalRounds(u32),
+    /// How the epipoles are found.
+    Epipoles(EpipoleMethod),
+    /// Iterations of the re-weighting of each point equation towards a
+    /// geometric distance (0 = off).
+    PointReweight(u32),
 }
 
 impl Setting {
@@ -88,6 +130,11 @@ impl Setting {
             Setting::InitialDamping(_) => OptionKey::InitialDamping,
             Setting::Loss(_) => OptionKey::Loss,
             Setting::LossScale(_) => OptionKey::LossScale,
+            Setting::RansacMaxSamples(_) => OptionKey::RansacMaxSamples,
+            Setting::RansacSampler(_) => OptionKey::RansacSampler,
+            Setting::RansacLocalRounds(_) => OptionKey::RansacLocalRounds,
+            Setting::Epipoles(_) => OptionKey::Epipoles,
+            Setting::PointReweight(_) => OptionKey::PointReweight,
         }
     }
 
@@ -97,9 +144,14 @@ impl Setting {
             Setting::EquationsPerPoint(v)
             | Setting::LineReweight(v)
             | Setting::TriangulationIterations(v)
-            | Setting::MaxIterations(v) => f64::from(v),
+            | Setting::MaxIterations(v)
+            | Setting::RansacMaxSamples(v)
+            | Setting::RansacLocalRounds(v)
+            | Setting::PointReweight(v) => f64::from(v),
             Setting::CameraMethod(m) => f64::from(m as i32),
             Setting::Loss(l) => f64::from(l as i32),
+            Setting::RansacSampler(s) => f64::from(s as i32),
+            Setting::Epipoles(e) => f64::from(e as i32),
             Setting::FunctionTolerance(v)
             | Setting::ParameterTolerance(v)
             | Setting::GradientTolerance(v)
@@ -117,6 +169,54 @@ pub enum ResidualKind {
     Linear = sys::TFT_RESIDUALS_LINEAR,
     /// After [`crate::Problem::refine`].
     Refined = sys::TFT_RESIDUALS_REFINED,
+}
+
+/// A degeneracy indicator of the last solve (`tft_diagnostic`), for
+/// [`crate::Problem::diagnostic`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum Diagnostic {
+    /// s26 / s1 of the normalised equations (0: tensor not determined).
+    NullGap = sys::TFT_DIAG_NULL_GAP,
+    /// s27 / s26.
+    SvRatio = sys::TFT_DIAG_SV_RATIO,
+    /// RMS transfer error (pixels) of the best homography between views 1, 2.
+    Homography12 = sys::TFT_DIAG_HOMOGRAPHY_12,
+    /// ... between views 1, 3.
+    Homography13 = sys::TFT_DIAG_HOMOGRAPHY_13,
+    /// ... between views 2, 3.
+    Homography23 = sys::TFT_DIAG_HOMOGRAPHY_23,
+    /// Largest over the views of the RMS distance (pixels) of the lines to
+    /// their best common point.
+    LineConcurrency = sys::TFT_DIAG_LINE_CONCURRENCY,
+    /// Smallest over the views of the RMS distance (pixels) of every point
+    /// and endpoint to their best common line.
+    ImageCollinearity = sys::TFT_DIAG_IMAGE_COLLINEARITY,
+}
+
+/// What a caller-owned buffer must serve ([`crate::workspace_size`],
+/// [`crate::Problem::in_buffer`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Work {
+    /// `solve()` only.
+    #[default]
+    Solve,
+    /// `solve()` and `refine()`.
+    Refine,
+    /// `solve_robust()` (which ends with a refinement), and the above.
+    Robust,
+}
+
+impl Work {
+    /// The `TFT_WORK_*` flags.
+    pub fn flags(self) -> u32 {
+        let f = match self {
+            Work::Solve => sys::TFT_WORK_SOLVE,
+            Work::Refine => sys::TFT_WORK_REFINE,
+            Work::Robust => sys::TFT_WORK_REFINE | sys::TFT_WORK_ROBUST,
+        };
+        f as u32
+    }
 }
 
 /// Why the refinement stopped (`tft_termination`).

@@ -5,7 +5,7 @@ use std::ptr::{self, NonNull};
 use trifocal_sys as sys;
 
 use crate::error::{strerror, Error, Result};
-use crate::options::{OptionKey, ResidualKind, Setting, Termination};
+use crate::options::{Diagnostic, OptionKey, ResidualKind, Setting, Termination, Work};
 
 /// RMS residuals in pixels (Section 7 of the paper).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -30,6 +30,44 @@ pub struct RefineInfo {
     pub termination: Termination,
     pub cost_evaluations: u64,
     pub jacobian_evaluations: u64,
+}
+
+/// The figures of the last robust solve (`tft_get_robust_info`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobustInfo {
+    /// Samples drawn.
+    pub samples: u64,
+    /// Samples that gave no model.
+    pub degenerate_samples: u64,
+    /// Models scored.
+    pub models: u64,
+    pub inlier_points: usize,
+    pub inlier_lines: usize,
+    /// MSAC score of the best model.
+    pub score: f64,
+    /// The adaptive bound on the samples at the end.
+    pub required_samples: u64,
+}
+
+/// The inliers of the last robust solve (`tft_get_inliers`), true = inlier.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Inliers {
+    /// One flag per point correspondence.
+    pub points: Vec<bool>,
+    /// One flag per line correspondence.
+    pub lines: Vec<bool>,
+}
+
+/// Every degeneracy indicator of the last solve (see [`Diagnostic`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Diagnostics {
+    pub null_gap: f64,
+    pub sv_ratio: f64,
+    pub homography_12: f64,
+    pub homography_13: f64,
+    pub homography_23: f64,
+    pub line_concurrency: f64,
+    pub image_collinearity: f64,
 }
 
 /// A snapshot of every result of a problem (the refined solution after
@@ -69,6 +107,10 @@ pub struct Solution {
     pub line_residuals: Vec<f64>,
     /// The refinement report, if it ran.
     pub refine_info: Option<RefineInfo>,
+    /// The inliers, if the solution comes from [`Problem::solve_robust`].
+    pub inliers: Option<Inliers>,
+    /// The robust figures, if the solution comes from [`Problem::solve_robust`].
+    pub robust_info: Option<RobustInfo>,
 }
 
 impl Solution {
@@ -108,6 +150,25 @@ impl Solution {
 /// ```
 pub struct Problem {
     raw: NonNull<sys::tft_problem>,
+    // The memory of a handle made by `in_buffer`; dropped after the handle
+    // (fields drop after `Drop::drop`).
+    _buf: Option<Box<[Chunk]>>,
+}
+
+/// A piece of an `in_buffer` workspace: the library needs 16-byte alignment.
+#[derive(Clone, Copy)]
+#[repr(C, align(64))]
+struct Chunk([u8; 64]);
+
+/// Bytes of a buffer that serves a problem of `n_points` points and
+/// `n_lines` lines (given before the first solve) for the `work` asked
+/// (`tft_workspace_size`). `Error::InvalidArgument` if it overflows.
+pub fn workspace_size(n_points: usize, n_lines: usize, work: Work) -> Result<usize> {
+    let mut bytes = 0usize;
+    // SAFETY: a valid out pointer.
+    let rc = unsafe { sys::tft_workspace_size(n_points, n_lines, work.flags(), &mut bytes) };
+    crate::error::check_free(rc, "tft_workspace_size")?;
+    Ok(bytes)
 }
 
 // SAFETY: the C library keeps no global mutable state and a handle owns all
@@ -145,7 +206,30 @@ impl Problem {
         let rc = unsafe { sys::tft_problem_create(&mut raw) };
         crate::error::check_free(rc, "tft_problem_create")?;
         NonNull::new(raw)
-            .map(|raw| Problem { raw })
+            .map(|raw| Problem { raw, _buf: None })
+            .ok_or_else(|| Error::NoMem(strerror(sys::TFT_ERR_NOMEM).to_string()))
+    }
+
+    /// A problem whose memory is one buffer of [`workspace_size`] bytes,
+    /// allocated here and owned by the `Problem` (`tft_problem_create_in`):
+    /// no later call allocates. It serves `n_points` points and `n_lines`
+    /// lines given before the first solve, for the `work` asked; more input
+    /// than that gives `Error::NoMem`.
+    pub fn in_buffer(n_points: usize, n_lines: usize, work: Work) -> Result<Problem> {
+        let size = workspace_size(n_points, n_lines, work)?;
+        let chunk = std::mem::size_of::<Chunk>();
+        let chunks = size / chunk + 1; // rust-version 1.70: no div_ceil
+        let mut buf = vec![Chunk([0; 64]); chunks].into_boxed_slice();
+        let mut raw: *mut sys::tft_problem = ptr::null_mut();
+        // SAFETY: buf holds at least size writable bytes, 64-byte aligned;
+        // it lives in the Problem until after tft_problem_destroy.
+        let rc = unsafe { sys::tft_problem_create_in(buf.as_mut_ptr().cast(), size, &mut raw) };
+        crate::error::check_free(rc, "tft_problem_create_in")?;
+        NonNull::new(raw)
+            .map(|raw| Problem {
+                raw,
+                _buf: Some(buf),
+            })
             .ok_or_else(|| Error::NoMem(strerror(sys::TFT_ERR_NOMEM).to_string()))
     }
 
@@ -163,11 +247,13 @@ impl Problem {
     /// uses while the `Problem` lives. Its allocation hook and user data must
     /// outlive the `Problem` and be usable from any thread it is moved to.
     pub unsafe fn from_raw(raw: *mut sys::tft_problem) -> Option<Problem> {
-        NonNull::new(raw).map(|raw| Problem { raw })
+        NonNull::new(raw).map(|raw| Problem { raw, _buf: None })
     }
 
     /// Give up ownership: the caller must destroy the handle
     /// (`sys::tft_problem_destroy`) or pass it back to [`Problem::from_raw`].
+    /// The buffer of an [`in_buffer`](Problem::in_buffer) problem is then
+    /// leaked (it must outlive the handle).
     pub fn into_raw(self) -> *mut sys::tft_problem {
         let raw = self.raw.as_ptr();
         std::mem::forget(self);
@@ -389,6 +475,83 @@ impl Problem {
         let rc = unsafe { sys::tft_refine(self.mut_ptr()) };
         self.check(rc)?;
         self.refine_info()
+    }
+
+    /// Robust estimation (`tft_solve_robust`): RANSAC over minimal samples
+    /// scored by MSAC, `threshold_px` the inlier bound on a
+    /// correspondence's RMS reprojection error, adaptive stopping at
+    /// `confidence`, then the linear pipeline and the refinement (skipped
+    /// with `MaxIterations(0)`) on the inliers. Deterministic for a given
+    /// seed. Returns every result (the solution of the inliers, with
+    /// `inliers` and `robust_info` set). Errors: `BadThreshold`,
+    /// `BadConfidence`, `TooFew`, `NoGoodSample` and those of `solve` and
+    /// `refine`.
+    pub fn solve_robust(
+        &mut self,
+        threshold_px: f64,
+        confidence: f64,
+        seed: u64,
+    ) -> Result<Solution> {
+        // SAFETY: live handle.
+        let rc = unsafe { sys::tft_solve_robust(self.mut_ptr(), threshold_px, confidence, seed) };
+        self.check(rc)?;
+        self.solution()
+    }
+
+    /// The figures of the last robust solve (`Error::NotSolved` without one).
+    pub fn robust_info(&self) -> Result<RobustInfo> {
+        let get = |key: c_int| -> Result<f64> {
+            let mut v = 0.0;
+            // SAFETY: live handle, valid out pointer.
+            let rc = unsafe { sys::tft_get_robust_info(self.ptr(), key, &mut v) };
+            Self::check_get(rc, "tft_get_robust_info")?;
+            Ok(v)
+        };
+        Ok(RobustInfo {
+            samples: get(sys::TFT_RINFO_SAMPLES)? as u64,
+            degenerate_samples: get(sys::TFT_RINFO_DEGENERATE_SAMPLES)? as u64,
+            models: get(sys::TFT_RINFO_MODELS)? as u64,
+            inlier_points: get(sys::TFT_RINFO_INLIER_POINTS)? as usize,
+            inlier_lines: get(sys::TFT_RINFO_INLIER_LINES)? as usize,
+            score: get(sys::TFT_RINFO_SCORE)?,
+            required_samples: get(sys::TFT_RINFO_REQUIRED_SAMPLES)? as u64,
+        })
+    }
+
+    /// The inliers of the last robust solve (`Error::NotSolved` without one).
+    pub fn inliers(&self) -> Result<Inliers> {
+        let (n, m) = (self.point_count(), self.line_count());
+        let mut mask = rows(n + m, 0u8);
+        // SAFETY: n + m writable bytes (the buffer has >= 1).
+        let rc = unsafe { sys::tft_get_inliers(self.ptr(), mask.as_mut_ptr()) };
+        Self::check_get(rc, "inliers")?;
+        Ok(Inliers {
+            points: mask[..n].iter().map(|&b| b != 0).collect(),
+            lines: mask[n..n + m].iter().map(|&b| b != 0).collect(),
+        })
+    }
+
+    /// One degeneracy indicator of the last solve, also of one that failed
+    /// with a degeneracy error (`Error::NotSolved` before one).
+    pub fn diagnostic(&self, key: Diagnostic) -> Result<f64> {
+        let mut v = 0.0;
+        // SAFETY: live handle, valid out pointer.
+        let rc = unsafe { sys::tft_get_diagnostic(self.ptr(), key as c_int, &mut v) };
+        Self::check_get(rc, "tft_get_diagnostic")?;
+        Ok(v)
+    }
+
+    /// Every degeneracy indicator of the last solve.
+    pub fn diagnostics(&self) -> Result<Diagnostics> {
+        Ok(Diagnostics {
+            null_gap: self.diagnostic(Diagnostic::NullGap)?,
+            sv_ratio: self.diagnostic(Diagnostic::SvRatio)?,
+            homography_12: self.diagnostic(Diagnostic::Homography12)?,
+            homography_13: self.diagnostic(Diagnostic::Homography13)?,
+            homography_23: self.diagnostic(Diagnostic::Homography23)?,
+            line_concurrency: self.diagnostic(Diagnostic::LineConcurrency)?,
+            image_collinearity: self.diagnostic(Diagnostic::ImageCollinearity)?,
+        })
     }
 
     /// The report of the last refinement (`Error::NotSolved` before one).
@@ -627,6 +790,15 @@ impl Problem {
             Some(_) => Some(self.residuals(ResidualKind::Refined)?),
             None => None,
         };
+        let robust_info = match self.robust_info() {
+            Ok(info) => Some(info),
+            Err(Error::NotSolved(_)) => None,
+            Err(e) => return Err(e),
+        };
+        let inliers = match robust_info {
+            Some(_) => Some(self.inliers()?),
+            None => None,
+        };
         Ok(Solution {
             tensor: self.tensor()?,
             tensor_linear: self.tensor_linear()?,
@@ -644,6 +816,8 @@ impl Problem {
             point_residuals,
             line_residuals,
             refine_info,
+            inliers,
+            robust_info,
         })
     }
 }

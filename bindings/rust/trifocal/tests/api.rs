@@ -4,7 +4,8 @@ mod common;
 use common::*;
 use trifocal::{
     epipoles_from_tensor, fundamental_from_tensor, tensor_from_cameras, tensor_transform,
-    transfer_line, transfer_point, CameraMethod, Problem, ResidualKind, Setting, Termination,
+    transfer_line, transfer_point, CameraMethod, EpipoleMethod, OptionKey, Problem, ResidualKind,
+    Setting, Termination,
 };
 
 fn demo_problem() -> Problem {
@@ -62,9 +63,23 @@ fn demo_scene_solve_and_refine() {
 
 #[test]
 fn options_change_the_solution() {
-    let base = demo_problem().solve().unwrap().tensor;
+    let mut d = demo_problem();
+    let base = d.solve().unwrap().tensor;
+    // the equation count and epipole method the library does not default to
+    let eq = if d.option(OptionKey::EquationsPerPoint).unwrap() == 9.0 {
+        4
+    } else {
+        9
+    };
+    let ep = if d.option(OptionKey::Epipoles).unwrap() == 0.0 {
+        EpipoleMethod::Algebraic
+    } else {
+        EpipoleMethod::Paper
+    };
     for s in [
-        Setting::EquationsPerPoint(4),
+        Setting::EquationsPerPoint(eq),
+        Setting::Epipoles(ep),
+        Setting::PointReweight(2),
         Setting::CameraMethod(CameraMethod::ClosedForm),
         Setting::CameraMethod(CameraMethod::Direct),
     ] {

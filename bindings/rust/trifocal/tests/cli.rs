@@ -28,23 +28,6 @@ fn cli_json(cli: &Path, file: &Path) -> String {
     String::from_utf8(out.stdout).expect("CLI output is UTF-8")
 }
 
-/// The file's correspondences parsed on the Rust side (str::parse).
-fn parse_rust(text: &str) -> (Vec<[f64; 6]>, Vec<[f64; 12]>) {
-    let (mut pts, mut segs) = (Vec::new(), Vec::new());
-    for line in text.lines() {
-        let line = line.split('#').next().unwrap();
-        let mut it = line.split_whitespace();
-        let Some(kind) = it.next() else { continue };
-        let v: Vec<f64> = it.map(|t| t.parse().unwrap()).collect();
-        match kind {
-            "p" => pts.push(<[f64; 6]>::try_from(v.as_slice()).unwrap()),
-            "l" => segs.push(<[f64; 12]>::try_from(v.as_slice()).unwrap()),
-            other => panic!("unexpected record {other}"),
-        }
-    }
-    (pts, segs)
-}
-
 fn assert_bits(what: &str, ours: &[f64], theirs: &[f64]) {
     assert_eq!(ours.len(), theirs.len(), "{what}: length");
     for (i, (a, b)) in ours.iter().zip(theirs).enumerate() {
@@ -75,7 +58,7 @@ fn compare(cli: &Path, file: &Path) {
         assert_bits(&format!("{name}: cameras"), &ours, &cams);
     }
 
-    let (pts, segs) = parse_rust(&text);
+    let (pts, segs) = parse_text(&text);
     let mut q = Problem::new().unwrap();
     if !pts.is_empty() {
         q.add_points(&pts).unwrap();

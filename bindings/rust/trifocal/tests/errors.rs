@@ -7,8 +7,8 @@ use std::alloc::{alloc, dealloc, realloc, Layout};
 use std::ffi::c_void;
 use std::sync::atomic::{AtomicIsize, Ordering};
 use trifocal::{
-    epipoles_from_tensor, tensor_from_cameras, transfer_point, CameraMethod, Error, Loss,
-    OptionKey, Problem, ResidualKind, Setting,
+    epipoles_from_tensor, tensor_from_cameras, transfer_point, CameraMethod, EpipoleMethod, Error,
+    Loss, OptionKey, Problem, ResidualKind, Sampler, Setting,
 };
 
 fn problem_with(n_points: usize) -> Problem {
@@ -194,6 +194,9 @@ fn bad_option_values() {
         Setting::MaxIterations(2_000_000),
         Setting::LineReweight(101),
         Setting::TriangulationIterations(1001),
+        Setting::RansacMaxSamples(0),
+        Setting::RansacLocalRounds(101),
+        Setting::PointReweight(1_000_000),
     ];
     for s in cases {
         let before = p.option(s.key()).unwrap();
@@ -232,6 +235,11 @@ fn bad_option_values() {
         Setting::InitialDamping(1e-3),
         Setting::Loss(Loss::Huber),
         Setting::LossScale(2.0),
+        Setting::RansacMaxSamples(500),
+        Setting::RansacSampler(Sampler::SixPoint),
+        Setting::RansacLocalRounds(0),
+        Setting::Epipoles(EpipoleMethod::Paper),
+        Setting::PointReweight(3),
     ];
     for s in good {
         p.set_option(s).unwrap();
@@ -335,11 +343,23 @@ fn error_trait_and_codes() {
     let e = Error::from_code(trifocal::sys::TFT_ERR_PARSE, "x");
     takes_std_error(&e);
     assert!(matches!(e, Error::Parse(_)));
-    for code in 1..=13 {
+    // every code the library has a text for has its variant
+    let unknown = trifocal::strerror(-1);
+    let last = (1..).find(|&c| trifocal::strerror(c) == unknown).unwrap() - 1;
+    assert_eq!(last, trifocal::sys::TFT_ERR_NO_GOOD_SAMPLE);
+    for code in 1..=last {
         let e = Error::from_code(code, trifocal::strerror(code));
         assert_eq!(e.code(), code);
         assert_eq!(e.to_string(), trifocal::strerror(code));
         assert!(!matches!(e, Error::Unknown(..)));
+        let named = [
+            trifocal::sys::TFT_ERR_DEGENERATE,
+            trifocal::sys::TFT_ERR_PLANAR,
+            trifocal::sys::TFT_ERR_CONCURRENT,
+            trifocal::sys::TFT_ERR_COINCIDENT_CENTRES,
+            trifocal::sys::TFT_ERR_NO_GOOD_SAMPLE,
+        ];
+        assert_eq!(e.is_degenerate(), named.contains(&code), "{e:?}");
     }
     assert!(matches!(Error::from_code(77, "?"), Error::Unknown(77, _)));
     // `?` converts into Box<dyn Error>

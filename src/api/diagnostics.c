@@ -1,0 +1,17 @@
+/* diagnostics.c - tft_get_diagnostic: the degeneracy indicators of the last
+ * tft_solve (measured by geom/degeneracy_measure.c, kept in p->diag). */
+#include "internal.h"
+
+int tft_get_diagnostic(const tft_problem *p, int key, double *value)
+{
+    int rc = tfti_check(p);
+    if (rc)
+        return rc;
+    if (!value || key < TFT_DIAG_NULL_GAP ||
+        key > TFT_DIAG_IMAGE_COLLINEARITY)
+        return TFT_ERR_INVALID_ARGUMENT;
+    if (!p->diag.valid)
+        return TFT_ERR_NOT_SOLVED;
+    *value = p->diag.value[key];
+    return TFT_OK;
+}

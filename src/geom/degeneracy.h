@@ -1,0 +1,76 @@
+/*
+ * degeneracy.h - is the tensor determined, and if not, why? Indicators
+ * (p->diag, tft_get_diagnostic) are measured in O(n) after the linear
+ * solve; the decision and its policy are in degeneracy.c.
+ */
+#ifndef TFT_GEOM_DEGENERACY_H
+#define TFT_GEOM_DEGENERACY_H
+
+#include "geom/system.h"
+
+/* Stand-in distance (pixels) of a point a homography sends to infinity. */
+#define TFTI_FAR 1e6
+
+/* homography_fit.c: the streamed normal matrix of the fit u_b ~ H u_a in
+ * normalised coordinates, kept in Kronecker form: pm[k] sums the point
+ * weight k times u_a u_a^T, lm the line terms l_b l_b^T (x) q q^T (6
+ * distinct entries of each symmetric 3 x 3). Zero it to start. */
+typedef struct tfti_hfit {
+    double pm[4][6];
+    double lm[6][6];
+} tfti_hfit;
+
+void tfti_hfit_point(tfti_hfit *h, const double ua[3], const double ub[3]);
+void tfti_hfit_line(tfti_hfit *h, const double qa[2][3], const double lb[3]);
+/* The fit as a pixel homography Ninv_b Hn N_a. */
+int tfti_hfit_solve(const tfti_hfit *h, const double Na[9],
+                    const double Nbinv[9], double H[9]);
+/* Symmetric squared transfer errors (pixels), H from view a to b and Hi
+ * its inverse: a point (x_a -> x_b and back); a line, the endpoints ea of
+ * view a against its line lb in view b and eb against la. */
+double tfti_hfit_point_sq(const double H[9], const double Hi[9],
+                          const double xa[2], const double xb[2]);
+double tfti_hfit_line_sq(const double H[9], const double Hi[9],
+                         const double ea[4], const double la[3],
+                         const double eb[4], const double lb[3]);
+
+/* degeneracy_errors.c. The unit normal of the total least-squares line
+ * through the origin of the scatter S = (xx, xy, yy) and the squared
+ * distance of u to it; the squared distance (pixels) of a segment's two
+ * endpoints e to the best line through the homogeneous pixel point x; the
+ * squared pixel distance of a transferred point u (normalised, Ninv back
+ * to pixels) to xy, and of view 1's endpoints e to a transferred line
+ * (normalised, N^T back to pixels). */
+void tfti_tls_normal(const double S[3], double n[2]);
+double tfti_tls_sq(const double n[2], const double u[3]);
+double tfti_pencil_sq(const double x[3], const double e[4]);
+double tfti_point_transfer_sq(const double Ninv[9], const double u[3],
+                              const double xy[2]);
+double tfti_line_transfer_sq(const double N[9], const double ln[3],
+                             const double e[4]);
+/* Approximate median of a stream of squares (quarter-octave bins). */
+#define TFTI_HIST_BINS 512
+typedef struct tfti_hist {
+    double count[TFTI_HIST_BINS], n;
+} tfti_hist;
+void tfti_hist_add(tfti_hist *h, double sq);
+double tfti_hist_median(const tfti_hist *h);
+/* Squared Sampson distance (pixels^2) of (xa, xb) from x_b^T F x_a = 0. */
+double tfti_sampson_sq(const double F[9], const double xa[2],
+                       const double xb[2]);
+
+/* degeneracy_measure.c: every indicator of p->diag from the normalised
+ * frames f, the normalised linear tensor t and the singular values sv. */
+int tfti_diag_measure(tft_problem *p, const tfti_frames *f,
+                      const double t[27], const double sv[27]);
+
+/* degeneracy.c: measure, then TFT_OK if the tensor is determined, or fail
+ * p with the code of the cause (COLLINEAR, PLANAR, COINCIDENT_CENTRES,
+ * CONCURRENT, else DEGENERATE) and a message naming the indicator. */
+int tfti_degeneracy_check(tft_problem *p, const tfti_frames *f,
+                          const double t[27], const double sv[27]);
+/* The epipole or camera step failed with rc: fail p with rc, or with the
+ * cause the indicators name when rc is TFT_ERR_DEGENERATE. */
+int tfti_degeneracy_camera(tft_problem *p, int rc, const char *what);
+
+#endif

@@ -1,0 +1,264 @@
+/*
+ * degeneracy_measure.c - the indicators of tft_get_diagnostic, in two
+ * streamed passes over the data (no allocation, O(n)): the first sums the
+ * normal matrices of the three pairwise homographies, of each view's line
+ * pencil and each view's scatter; the second measures the pixel errors of
+ * those fits, and of the linear tensor itself: the noise level the
+ * tolerances of degeneracy.c scale with. With 8 points or more that is the
+ * Sampson distance to its epipolar geometries F21, F31 (eq. 15; Hartley &
+ * Zisserman eq. 11.9): well conditioned, about the noise sigma per
+ * constraint whether the tensor is determined or a member of a degenerate
+ * family, and taken from its median, which outliers hardly move (a mean
+ * would let them inflate the tolerances). Otherwise it is the RMS transfer
+ * error (eq. 7 to view 3, eq. 4 to view 1), which grows with the
+ * transfer's conditioning. Either is scaled by sqrt(r / (r - 26)),
+ * r = 4 n + 2 m independent equations, for the 26 fitted parameters.
+ */
+#include <math.h>
+#include <string.h>
+#include "geom/degeneracy.h"
+
+static const int pair_of[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+
+typedef struct fits {
+    tfti_hfit G[3];  /* homographies 1-2, 1-3, 2-3 (normalised frames) */
+    double C[3][9];  /* sum of l l^T, lines with l1^2 + l2^2 = 1 */
+    double S[3][3];  /* scatter xx, xy, yy of points and endpoints */
+    double n[3][2];  /* normal of each view's total least-squares line */
+    double H[3][9], Hi[3][9]; /* the fitted homographies (pixels), inverses */
+    int singular[3];          /* H not invertible: every error TFTI_FAR */
+    double x[3][3];  /* best common point of each view's lines, pixels */
+    double F[2][9];  /* F21, F31 of the linear tensor (pixels) */
+    int epipolar;    /* F computed (the epipoles are defined) */
+    double hsq[3], csq[3], lsq[3], tsq;
+    tfti_hist esq;   /* squared Sampson distances */
+} fits;
+
+static void scatter_add(double S[3], const double u[3])
+{
+    S[0] += u[0] * u[0];
+    S[1] += u[0] * u[1];
+    S[2] += u[1] * u[1];
+}
+
+/* Normalised coordinates of (x, y) in view v. */
+static void to_norm(const tfti_frames *f, int v, const double xy[2],
+                    double u[3])
+{
+    u[0] = f->N[v][0] * xy[0] + f->N[v][2];
+    u[1] = f->N[v][4] * xy[1] + f->N[v][5];
+    u[2] = 1.0;
+}
+
+/* A line's view v in the first pass: its endpoints join the scatter, its
+ * line l (normalised, scaled to l1^2 + l2^2 = 1) the pencil's normal
+ * matrix. */
+static void line_view_first(fits *w, const tfti_frames *f, int v,
+                            const double e[4], const double l[3])
+{
+    double a[3], b[3], s = 1.0 / (l[0] * l[0] + l[1] * l[1]);
+    to_norm(f, v, e, a);
+    to_norm(f, v, e + 2, b);
+    scatter_add(w->S[v], a);
+    scatter_add(w->S[v], b);
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            w->C[v][3 * r + c] += l[r] * l[c] * s;
+}
+
+static void first_pass(const tft_problem *p, const tfti_frames *f, fits *w)
+{
+    for (size_t i = 0; i < p->n_points; i++) {
+        double u[3][3];
+        for (int v = 0; v < 3; v++) {
+            tfti_norm_point(p, f, i, v, u[v]);
+            scatter_add(w->S[v], u[v]);
+        }
+        for (int k = 0; k < 3; k++)
+            tfti_hfit_point(&w->G[k], u[pair_of[k][0]], u[pair_of[k][1]]);
+    }
+    for (size_t i = 0; i < p->n_lines; i++) {
+        double q[3][2][3], l[3][3];
+        for (int v = 0; v < 3; v++) {
+            tfti_norm_line(p, f, i, v, q[v], l[v]);
+            line_view_first(w, f, v, p->lines[i].ends[v], l[v]);
+        }
+        for (int k = 0; k < 3; k++)
+            tfti_hfit_line(&w->G[k], q[pair_of[k][0]], l[pair_of[k][1]]);
+    }
+}
+
+/* Pixel point x (homogeneous) nearest, in the least-squares sense, to all
+ * lines of view v: smallest eigenvector of C, in normalised coordinates. */
+static int common_point(const tfti_frames *f, int v, double C[9],
+                        double x[3])
+{
+    double s[3], Vt[9], xn[3];
+    if (tfti_svd_small(3, 3, C, s, NULL, Vt) != TFT_OK)
+        return TFT_ERR_LAPACK;
+    for (int c = 0; c < 3; c++)
+        xn[c] = Vt[2 + 3 * c];
+    tfti_mat3_vec(f->Ninv[v], xn, x);
+    return TFT_OK;
+}
+
+/* Pixel line of view v of line i (through its two points q). */
+static void pixel_line(const tfti_line *ln, int v, double l[3])
+{
+    tfti_cross(ln->q[v][0], ln->q[v][1], l);
+}
+
+/* Symmetric transfer errors (a -> b by H, b -> a by H^-1), so that a
+ * singular fit, which can send all of view a to one point on every line
+ * of view b (concurrent lines), does not pass for a homography. */
+static double hom_point_sq(const fits *w, int k, const double xy[6])
+{
+    if (w->singular[k])
+        return 2.0 * TFTI_FAR * TFTI_FAR;
+    return tfti_hfit_point_sq(w->H[k], w->Hi[k], xy + 2 * pair_of[k][0],
+                              xy + 2 * pair_of[k][1]);
+}
+
+static double hom_line_sq(const fits *w, int k, const tfti_line *ln)
+{
+    int a = pair_of[k][0], b = pair_of[k][1];
+    double la[3], lb[3];
+    if (w->singular[k])
+        return 4.0 * TFTI_FAR * TFTI_FAR;
+    pixel_line(ln, a, la);
+    pixel_line(ln, b, lb);
+    return tfti_hfit_line_sq(w->H[k], w->Hi[k], ln->ends[a], la, ln->ends[b],
+                             lb);
+}
+
+/* F21, F31 of the linear tensor (eq. 15), moved to pixels: N_b^T F N_1.
+ * 0 when its epipoles are not defined (Proposition 2 fails). */
+static int epipolar_pair(const tfti_frames *f, const double t[27],
+                         double F[2][9])
+{
+    double e21[3], e31[3], Fn[2][9];
+    if (tfti_epipoles(t, e21, e31) != TFT_OK)
+        return 0;
+    tfti_fundamental(t, e21, e31, Fn[0], Fn[1]);
+    for (int k = 0; k < 2; k++) {
+        double FN[9];
+        const double *Nb = f->N[k + 1];
+        tfti_mat3_mul(Fn[k], f->N[0], FN);
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++)
+                F[k][3 * r + c] = Nb[r] * FN[c] + Nb[3 + r] * FN[3 + c] +
+                                  Nb[6 + r] * FN[6 + c];
+    }
+    return 1;
+}
+
+/* Point i in the second pass: errors of the fits, noise of the tensor. */
+static void point_second(const tft_problem *p, const tfti_frames *f,
+                         const double t[27], size_t i, fits *w)
+{
+    const double *xy = p->pts + 6 * i;
+    double u[3][3], u3[3];
+    for (int k = 0; k < 3; k++)
+        w->hsq[k] += hom_point_sq(w, k, xy);
+    for (int v = 0; v < 3; v++) {
+        tfti_norm_point(p, f, i, v, u[v]);
+        w->lsq[v] += tfti_tls_sq(w->n[v], u[v]);
+    }
+    if (w->epipolar) {
+        tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[0], xy, xy + 2));
+        tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[1], xy, xy + 4));
+    } else {
+        tfti_transfer_point_raw(t, u[0], u[1], u3);
+        w->tsq += tfti_point_transfer_sq(f->Ninv[2], u3, xy + 4);
+    }
+}
+
+/* Line i in the second pass. */
+static void line_second(const tft_problem *p, const tfti_frames *f,
+                        const double t[27], size_t i, fits *w)
+{
+    const tfti_line *ln = &p->lines[i];
+    double q[2][3], l[3][3], l1[3];
+    for (int k = 0; k < 3; k++)
+        w->hsq[k] += hom_line_sq(w, k, ln);
+    for (int v = 0; v < 3; v++) {
+        const double *e = ln->ends[v];
+        double a[3], b[3];
+        w->csq[v] += tfti_pencil_sq(w->x[v], e);
+        tfti_norm_line(p, f, i, v, q, l[v]);
+        to_norm(f, v, e, a);
+        to_norm(f, v, e + 2, b);
+        w->lsq[v] += tfti_tls_sq(w->n[v], a) + tfti_tls_sq(w->n[v], b);
+    }
+    if (!w->epipolar) {
+        tfti_transfer_line_raw(t, l[1], l[2], l1);
+        w->tsq += tfti_line_transfer_sq(f->N[0], l1, ln->ends[0]);
+    }
+}
+
+/* Noise sigma (pixels) implied by the linear tensor (see the top). */
+static double noise_of(const tft_problem *p, const fits *w)
+{
+    double terms = (double)p->n_points + 2.0 * (double)p->n_lines;
+    double eqs = 4.0 * (double)p->n_points + 2.0 * (double)p->n_lines;
+    double s = w->epipolar /* median Sampson^2 = 0.455 sigma^2 (chi^2_1) */
+                   ? sqrt(tfti_hist_median(&w->esq) / 0.455)
+                   : sqrt(w->tsq / terms); /* per point or endpoint */
+    return s * sqrt(eqs / fmax(eqs - 26.0, 0.5));
+}
+
+static void store(tft_problem *p, const tfti_frames *f, const fits *w,
+                  const double sv[27])
+{
+    tfti_diag *d = &p->diag;
+    double terms = (double)p->n_points + 2.0 * (double)p->n_lines;
+    memset(d, 0, sizeof *d);
+    d->value[TFT_DIAG_NULL_GAP] = sv[0] > 0.0 ? sv[25] / sv[0] : 0.0;
+    d->value[TFT_DIAG_SV_RATIO] = sv[25] > 0.0 ? sv[26] / sv[25] : 1.0;
+    for (int k = 0; k < 3; k++)
+        d->value[TFT_DIAG_HOMOGRAPHY_12 + k] =
+            sqrt(w->hsq[k] / (2.0 * terms));
+    d->value[TFT_DIAG_IMAGE_COLLINEARITY] = HUGE_VAL;
+    for (int v = 0; v < 3; v++) {
+        double c = sqrt(w->lsq[v] / terms) / f->N[v][0];
+        if (c < d->value[TFT_DIAG_IMAGE_COLLINEARITY])
+            d->value[TFT_DIAG_IMAGE_COLLINEARITY] = c;
+        if (p->n_lines > 0)
+            d->value[TFT_DIAG_LINE_CONCURRENCY] =
+                fmax(d->value[TFT_DIAG_LINE_CONCURRENCY],
+                     sqrt(w->csq[v] / (2.0 * (double)p->n_lines)));
+        d->spread[v] = sqrt(2.0) / f->N[v][0];
+    }
+    d->noise = noise_of(p, w);
+    for (int k = 1; k < 8; k++) /* overflow (huge coordinates): say so */
+        if (isnan(d->value[k]))
+            d->value[k] = HUGE_VAL;
+    d->valid = 1;
+}
+
+int tfti_diag_measure(tft_problem *p, const tfti_frames *f,
+                      const double t[27], const double sv[27])
+{
+    fits w;
+    memset(&w, 0, sizeof w);
+    p->diag.valid = 0;
+    first_pass(p, f, &w);
+    for (int k = 0; k < 3; k++) {
+        int a = pair_of[k][0], b = pair_of[k][1];
+        if (tfti_hfit_solve(&w.G[k], f->N[a], f->Ninv[b], w.H[k]) != TFT_OK)
+            return TFT_ERR_LAPACK;
+        w.singular[k] = !tfti_inv3(w.H[k], w.Hi[k]);
+    }
+    for (int v = 0; v < 3; v++) {
+        if (common_point(f, v, w.C[v], w.x[v]) != TFT_OK)
+            return TFT_ERR_LAPACK;
+        tfti_tls_normal(w.S[v], w.n[v]);
+    }
+    w.epipolar = p->n_points >= 8 && epipolar_pair(f, t, w.F);
+    for (size_t i = 0; i < p->n_points; i++)
+        point_second(p, f, t, i, &w);
+    for (size_t i = 0; i < p->n_lines; i++)
+        line_second(p, f, t, i, &w);
+    store(p, f, &w, sv);
+    return TFT_OK;
+}

@@ -1,0 +1,117 @@
+/* ransac.c - the sampling loop: minimal samples, MSAC scores, adaptive
+ * stopping (Fischler & Bolles 1981; Hartley & Zisserman Algorithm 4.5),
+ * and local optimisation (Chum, Matas & Kittler 2003): every sample model
+ * that is the best sample model so far is re-estimated from its inliers
+ * while the score improves. The trigger compares sample models with
+ * sample models, so that a clean but loose minimal model still gets
+ * optimised after a contaminated sample's optimised model set the best. */
+#include <math.h>
+#include <string.h>
+#include "robust/robust.h"
+
+/* A model with no clean sample found yet is given up on after this many
+ * degenerate samples in a row (e.g. every subset planar). */
+#define TFTI_DEGENERATE_LIMIT 1000
+
+/* Score P (into r->err2); keep it if it beats the best. */
+static double consider(tfti_ransac *r, const double P[36])
+{
+    double s;
+    size_t a, b, na, nb;
+    r->sum.models++;
+    tfti_score(r, P, 0, &s, &a, &b);
+    if (s < r->best_score) {
+        r->best_score = s;
+        r->best_in_pts = a;
+        r->best_in_lines = b;
+        memcpy(r->best_P, P, sizeof r->best_P);
+        tfti_inliers_of(r, r->mask, &na, &nb);
+    }
+    return s;
+}
+
+/* Local optimisation from the model just scored (r->err2): re-estimate
+ * from its inliers with the caller's settings while the score falls. The
+ * first round takes inliers at twice the threshold, since a minimal
+ * sample's model fits even clean data loosely. */
+static int local_optimise(tfti_ransac *r, double score)
+{
+    unsigned char *scratch = r->mask + r->n + r->m;
+    for (int k = 0; k < r->p->ransac.local_rounds; k++) {
+        tft_problem sub;
+        double P[36], thr2 = r->thr2;
+        size_t a, b;
+        if (k == 0)
+            r->thr2 *= 4.0;
+        tfti_inliers_of(r, scratch, &a, &b);
+        r->thr2 = thr2;
+        if (4 * a + 2 * b < 26)
+            return TFT_OK;
+        tfti_sub_problem(r, a, b, &sub);
+        int rc = tfti_sub_model(&sub, 0, P);
+        if (rc == TFT_ERR_NOMEM)
+            return rc;
+        if (rc)
+            return TFT_OK;
+        double s = consider(r, P);
+        if (!(s < score))
+            return TFT_OK;
+        score = s;
+    }
+    return TFT_OK;
+}
+
+/* The models of one sample, into P; returns their number (0: degenerate)
+ * or -1 when memory ran out. */
+static int sample_models(tfti_ransac *r, tfti_mix mix, double P[3][36])
+{
+    int count = 0, rc;
+    if (r->sampler == TFT_SAMPLER_SIX_POINT) {
+        rc = tfti_six_point_models(r, P, &count);
+    } else {
+        tft_problem sub;
+        tfti_sub_problem(r, (size_t)mix.points, (size_t)mix.lines, &sub);
+        rc = tfti_sub_model(&sub, 1, P[0]);
+        count = 1;
+    }
+    if (rc == TFT_ERR_NOMEM)
+        return -1;
+    return rc ? 0 : count;
+}
+
+int tfti_ransac_run(tfti_ransac *r)
+{
+    long cap = r->p->ransac.max_samples;
+    double best_sample = HUGE_VAL; /* of the samples' own models */
+    r->best_score = HUGE_VAL;
+    for (long k = 0; k < cap; k++) {
+        tfti_mix mix;
+        double prob, P[3][36];
+        tfti_mix_choose(r, &mix, &prob);
+        r->sum.required = r->best_score < HUGE_VAL
+            ? tfti_samples_needed(r->confidence, prob, cap) : cap;
+        if (k >= r->sum.required)
+            break;
+        if (r->sum.models == 0 && r->sum.degenerate >= TFTI_DEGENERATE_LIMIT)
+            break;
+        tfti_sample_draw(r, mix);
+        r->sum.samples++;
+        int count = sample_models(r, mix, P);
+        if (count < 0)
+            return tfti_fail(r->p, TFT_ERR_NOMEM, "robust sample");
+        r->sum.degenerate += count == 0;
+        for (int s = 0; s < count; s++) {
+            double score = consider(r, P[s]);
+            if (!(score < best_sample))
+                continue; /* LO only from the best sample model so far */
+            best_sample = score;
+            if (local_optimise(r, score) == TFT_ERR_NOMEM)
+                return tfti_fail(r->p, TFT_ERR_NOMEM, "local optimisation");
+        }
+    }
+    if (!(r->best_score < HUGE_VAL))
+        return tfti_fail(r->p, TFT_ERR_NO_GOOD_SAMPLE,
+                         "every sample was degenerate");
+    r->sum.score = r->best_score;
+    return TFT_OK;
+}

@@ -1,0 +1,70 @@
+/* robust.h - RANSAC/MSAC over minimal samples of points and lines. */
+#ifndef TFT_ROBUST_H
+#define TFT_ROBUST_H
+
+#include <stdint.h>
+#include "api/pipeline.h"
+
+/* splitmix64: a seeded stream, deterministic on every platform. */
+typedef struct tfti_rng { uint64_t s; } tfti_rng;
+void tfti_rng_seed(tfti_rng *r, uint64_t seed);
+uint64_t tfti_rng_next(tfti_rng *r);
+size_t tfti_rng_below(tfti_rng *r, size_t n); /* uniform in [0, n) */
+
+/* A sample's make-up: points and lines drawn. */
+typedef struct tfti_mix { int points, lines; } tfti_mix;
+
+/* The state of one robust solve. Index arrays hold points first, then
+ * lines (offset n). */
+typedef struct tfti_ransac {
+    tft_problem *p;
+    int sampler;            /* TFT_SAMPLER_LINEAR or _SIX_POINT */
+    tfti_frames f;          /* normalisations of all the data */
+    double thr2;            /* squared inlier threshold, pixels^2 */
+    double confidence;
+    tfti_rng rng;
+    size_t n, m;
+    double *err2;           /* n + m squared errors of the model scored */
+    unsigned char *mask;    /* inliers of the best model, then scratch */
+    size_t *idx;            /* sample / inlier index list */
+    double *pts;            /* sub-problem copies */
+    tfti_line *lines;
+    double best_P[36];      /* best model, pixel cameras, P1 = [I | 0] */
+    double best_score;
+    size_t best_in_pts, best_in_lines;
+    tfti_robust_summary sum;
+} tfti_ransac;
+
+int tfti_ransac_init(tfti_ransac *r, tft_problem *p);
+void tfti_ransac_free(tfti_ransac *r);
+
+/* Minimal samples (sample.c). */
+int tfti_mix_choose(tfti_ransac *r, tfti_mix *mix, double *prob);
+void tfti_sample_draw(tfti_ransac *r, tfti_mix mix);
+/* Samples needed for confidence when a sample is clean with prob. */
+long tfti_samples_needed(double confidence, double prob, long cap);
+
+/* A sub-problem over r->idx[0..k) (hypothesis.c). sub shares p's
+ * allocator and options and owns nothing but its results. */
+void tfti_sub_problem(tfti_ransac *r, size_t n_pts, size_t n_lines,
+                      tft_problem *sub);
+/* Linear model of the sub-problem: pixel cameras (P1 = [I | 0]). fast
+ * uses the cheapest settings (minimal samples). */
+int tfti_sub_model(tft_problem *sub, int fast, double P[36]);
+/* Models of a 6-point sample: up to 3 camera triples. */
+int tfti_six_point_models(tfti_ransac *r, double P[3][36], int *count);
+
+/* Scoring (score.c): squared RMS error of every correspondence under the
+ * pixel cameras P (iters: triangulation refinement steps), MSAC score. */
+int tfti_score(tfti_ransac *r, const double P[36], int iters, double *score,
+               size_t *in_pts, size_t *in_lines);
+/* Inlier mask and index list (points then lines) of r->err2. */
+void tfti_inliers_of(tfti_ransac *r, unsigned char *mask, size_t *n_pts,
+                     size_t *n_lines);
+
+/* The sampling loop with local optimisation (ransac.c). */
+int tfti_ransac_run(tfti_ransac *r);
+/* The final solve and refinement on the inliers into p (final.c). */
+int tfti_ransac_finish(tfti_ransac *r);
+
+#endif

@@ -1,0 +1,13 @@
+# noheap: a handle in a caller-owned buffer makes no allocator call. The
+# executable interposes malloc & co., so it cannot run under ASan, which
+# owns the allocator: skipped with TFT_SANITIZE.
+if(TFT_SANITIZE)
+  message(STATUS "noheap test skipped (TFT_SANITIZE replaces malloc)")
+  return()
+endif()
+add_executable(tft_noheap noheap.c)
+target_compile_options(tft_noheap PRIVATE ${TFT_WARN})
+target_compile_definitions(tft_noheap PRIVATE _GNU_SOURCE)
+target_link_libraries(tft_noheap PRIVATE trifocal_static tftsynth)
+add_test(NAME noheap COMMAND tft_noheap)
+set_tests_properties(noheap PROPERTIES TIMEOUT 300)

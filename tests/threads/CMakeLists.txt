@@ -1,0 +1,12 @@
+# Concurrent handles: tft_threads solves (plain and robust) and refines
+# different scenes from several threads at once and compares every result
+# bit for bit with the single-threaded run. CI also runs it under
+# ThreadSanitizer (-DTFT_TSAN=ON).
+find_package(Threads REQUIRED)
+add_executable(tft_threads threads.c)
+target_compile_options(tft_threads PRIVATE ${TFT_WARN})
+target_compile_definitions(tft_threads PRIVATE _XOPEN_SOURCE=700)
+target_link_libraries(tft_threads PRIVATE trifocal tftsynth Threads::Threads m)
+add_test(NAME threads COMMAND tft_threads 4 3)
+set_tests_properties(threads PROPERTIES TIMEOUT 600
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
