@@ -13,15 +13,17 @@
 #     "dynamic" without ",bounded": a VLA or alloca; "dynamic,bounded" is a
 #     fixed frame plus pushed call arguments, its figure is the bound).
 #
-# STACK_BOUND: the largest frame allowed to one function. Measured with GCC
-# 12 at -Os: tfti_svd_small/tfti_lstsq_small (LAPACK work on the stack)
-# about 7.3 KiB, tfti_lm_evaluate 9.1 KiB, and solve_in (geom/
-# linear_tensor.c: two 27 x 27 snapshots of the triangle and the SVD's
-# right singular vectors) 17.7 KiB; 20 KiB keeps ~10 % headroom over that.
+# STACK_BOUND: the largest frame allowed to one function (documented in
+# the README). Measured with GCC 12 at -Os: tfti_recompute_small (the
+# Section 5.2 solve for fixed epipoles, on the stack so that the
+# algebraic minimisation allocates nothing) 11.1 KiB, tfti_algebraic_
+# epipoles 9.2 KiB, tfti_lm_evaluate 9.1 KiB, tfti_six_point 8.6 KiB;
+# 12 KiB is the bound. (solve_in's two 27 x 27 snapshots, 17.7 KiB, moved
+# to the heap.)
 # Override with STACK_BOUND=<bytes> in the environment.
 set -euo pipefail
 
-STACK_BOUND=${STACK_BOUND:-20480}
+STACK_BOUND=${STACK_BOUND:-12288}
 CC=${CC:-cc}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 OUT=${1:?usage: footprint.sh BUILD_DIR}

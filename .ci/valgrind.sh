@@ -2,9 +2,10 @@
 # valgrind memcheck over the whole Check suite: every suite of
 # tests/support/suites.h in its own valgrind process (nproc at a time),
 # in the suite's light mode (TFT_TEST_LIGHT=1: fewer statistical trials,
-# strided allocation sweeps; every test and code path still runs). Any
-# memcheck error or definite/possible leak fails the forked test (exit 99)
-# and so the run. Usage: .ci/valgrind.sh BUILD_DIR
+# strided allocation sweeps; every test and code path still runs), without
+# Check's fork per test (CK_FORK=no: a leak check per forked test costs
+# 5x the suite). Any memcheck error or definite/possible leak makes the
+# process exit 99 and fails the run. Usage: .ci/valgrind.sh BUILD_DIR
 set -euo pipefail
 BUILD=${1:?usage: valgrind.sh BUILD_DIR}
 cd "$(dirname "$0")/.."
@@ -13,7 +14,7 @@ SUITES=$(sed -n 's/^Suite \*\([a-z0-9_]*\)_suite(void);$/\1/p' tests/support/sui
 LOG=$(mktemp -d)
 run_one() {
   local s=$1 log=$2/$1.log
-  if CK_RUN_SUITE=$s TFT_TEST_LIGHT=1 OPENBLAS_NUM_THREADS=1 \
+  if CK_FORK=no CK_RUN_SUITE=$s TFT_TEST_LIGHT=1 OPENBLAS_NUM_THREADS=1 \
      valgrind -q --error-exitcode=99 --leak-check=full \
        --errors-for-leak-kinds=definite,possible \
        "$3/tests/tft_tests" >"$log" 2>&1; then

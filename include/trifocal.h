@@ -249,7 +249,8 @@ TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
 /*
  * The linear pipeline: per-image isotropic normalisation, equations, the
  * SVD of A t = 0 (row blocks compressed into a 27x27 triangle, dgesvd with
- * jobu='N'), epipoles (Proposition 2), fundamental matrices (eq. 15),
+ * jobu='N'), epipoles (Proposition 2, then by default the algebraic
+ * minimisation of TFT_OPT_EPIPOLES), fundamental matrices (eq. 15),
  * cameras (Section 5.2 by default), denormalisation to pixels with
  * P1 = [I | 0], triangulation of points and lines, residuals.
  * Codes: TFT_OK, TOO_FEW, COINCIDENT, NOMEM, LAPACK, MISUSE, and, when
@@ -424,6 +425,7 @@ TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
  * Deterministic for a given seed. Afterwards the getters report the
  * solution of the inliers (structure and residuals of every correspondence
  * are computed with its cameras; tft_get_residuals covers the inliers).
+ * A later tft_refine() refines every correspondence of the handle.
  * Codes: TFT_OK, BAD_THRESHOLD, BAD_CONFIDENCE, TOO_FEW, NO_GOOD_SAMPLE and
  * those of tft_solve and tft_refine.
  */

@@ -136,7 +136,8 @@ START_TEST(test_costs_agree)
 END_TEST
 
 /* A second refinement starts at the optimum: it may not raise the cost
- * and ends where the first did. */
+ * (beyond the rounding of the state's round trip through the pixel frame,
+ * 1e-13 relative) and ends where the first did. */
 START_TEST(test_refine_twice)
 {
     tfs_scene s;
@@ -151,7 +152,9 @@ START_TEST(test_refine_twice)
     tr_refine(p);
     ck_assert_double_lt(tr_rel(tr_info(p, TFT_INFO_INITIAL_COST), first),
                         1e-9);
-    ck_assert_double_le(tr_info(p, TFT_INFO_FINAL_COST), first);
+    ck_assert_double_le(tr_info(p, TFT_INFO_FINAL_COST), first * (1 + 1e-13));
+    ck_assert_double_le(tr_info(p, TFT_INFO_FINAL_COST),
+                        tr_info(p, TFT_INFO_INITIAL_COST));
     ck_assert_double_lt(tr_rel(tr_info(p, TFT_INFO_FINAL_COST), first),
                         1e-9);
     tft_problem_destroy(p);

@@ -55,11 +55,24 @@ static int build(tft_problem *p, const tfti_frames *f, tfti_sys *s,
 static int solve_in(tft_problem *p, const tfti_frames *f, tfti_sys *s,
                     double t[27], double sv[27])
 {
-    double empty[27 * 27], saved[27 * 27], tp[27], tl[27];
-    size_t empty_rows = 0, saved_rows = 0;
+    double tp[27], tl[27], *empty, *saved;
+    size_t empty_rows = 0, saved_rows = 0, snap = 2 * 27 * 27 * sizeof(double);
     int full_u = s->mode == TFTI_SYS_FULL_A, rc = TFT_OK;
     int np = p->n_points > 0 ? p->point_reweight : 0;
     int nl = p->n_lines > 0 ? p->line_reweight : 0;
+    if (np == 0 && nl == 0) { /* one pass, nothing to restore */
+        rc = tfti_add_point_rows(p, f, NULL, s);
+        if (!rc)
+            rc = tfti_sys_flush(s);
+        if (!rc)
+            rc = build(p, f, s, NULL);
+        return rc ? rc : null_vector(p, f, s, full_u, t, sv);
+    }
+    /* the two snapshots of the system live on the heap: 11.7 KB of stack
+     * is too much for small embedded threads */
+    if (!(empty = tfti_alloc(p, snap)))
+        return TFT_ERR_NOMEM;
+    saved = empty + 27 * 27;
     tfti_sys_mark(s, empty, &empty_rows);
     for (int k = 0; !rc && k <= (np > nl ? np : nl); k++) {
         if (k > 0 && k <= nl)
@@ -81,6 +94,7 @@ static int solve_in(tft_problem *p, const tfti_frames *f, tfti_sys *s,
         if (!rc)
             rc = null_vector(p, f, s, full_u, t, sv);
     }
+    tfti_free(p, empty, snap);
     return rc;
 }
 

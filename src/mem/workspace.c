@@ -16,7 +16,9 @@
  *             (api/solve.c estimate, then finish.c). The largest is the QR
  *             storage (geom/system.c: the 27 x 27 triangle M, a block of
  *             TFTI_BLOCK_ROWS rows, the dtpqrt work; the Gram path holds M
- *             alone and frees it before falling back to QR) with, on top,
+ *             alone and frees it before falling back to QR; with line or
+ *             point re-weighting, linear_tensor.c's two 27 x 27 snapshots
+ *             of the system) with, on top,
  *             either the SVD of the triangle (geom/linear_tensor.c: a 27 x
  *             27 copy and dgesvd's lwork) or the recomputation's (geom/
  *             recompute.c: 27 x 33 doubles and the 27 x 15 dgesvd lwork),
@@ -106,6 +108,7 @@ static void solve_blocks(wsum *s, size_t lw27, size_t lw15)
     doubles(s, 27 * 27);
     doubles(s, (size_t)TFTI_BLOCK_ROWS * 27);
     doubles(s, tfti_qr_work_size(27, TFTI_BLOCK_ROWS));
+    doubles(s, 2 * 27 * 27); /* re-weighting: the system's two snapshots */
     doubles(&svd, 27 * 27);
     doubles(&svd, lw27);
     doubles(&rec, 27 * 6); /* algebraic epipoles: J and residuals */

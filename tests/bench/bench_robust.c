@@ -5,7 +5,9 @@
  * features). Prints, per sampler, the CPU time of the sampling loop (the
  * final refinement off: TFT_OPT_MAX_ITERATIONS 0), samples and models
  * drawn, and the inlier recall, as means over seeded scenes; then the
- * ratio. Usage: bench_robust [POINTS [SCENES]].
+ * ratio. Usage: bench_robust [POINTS [SCENES [SAMPLER]]]; SAMPLER 0
+ * (7-point linear) or 1 (6-point) runs that one alone (for timing the whole
+ * process from outside).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,6 +64,7 @@ int main(int argc, char **argv)
 {
     size_t n = argc > 1 ? (size_t)atol(argv[1]) : 200;
     int scenes = argc > 2 ? atoi(argv[2]) : 20;
+    int only = argc > 3 ? atoi(argv[3]) : -1;
     const double fracs[] = {0.3, 0.5};
     const char *names[] = {"7-point linear", "6-point solver"};
     printf("RANSAC to 99 %% confidence, %zu points, sigma 1 px, threshold "
@@ -70,6 +73,8 @@ int main(int argc, char **argv)
         double ms[2] = {0, 0};
         for (int k = 0; k < 2; k++) {
             figures sum = {0, 0, 0, 0};
+            if (only >= 0 && k != only)
+                continue;
             int sampler = k ? TFT_SAMPLER_SIX_POINT : TFT_SAMPLER_LINEAR;
             for (int i = 0; i < scenes; i++) {
                 figures f = run(n, fracs[c], sampler, 1000u * (unsigned)c +
@@ -84,8 +89,9 @@ int main(int argc, char **argv)
                    "models  recall %.4f\n", 100 * fracs[c], names[k], sum.ms,
                    sum.samples, sum.models, sum.recall);
         }
-        printf("  %2.0f %% outliers: 7-point / 6-point time %.2fx\n",
-               100 * fracs[c], ms[0] / ms[1]);
+        if (only < 0)
+            printf("  %2.0f %% outliers: 7-point / 6-point time %.2fx\n",
+                   100 * fracs[c], ms[0] / ms[1]);
     }
     return 0;
 }
