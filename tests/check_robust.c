@@ -245,6 +245,17 @@ START_TEST(test_all_degenerate)
 }
 END_TEST
 
+/* A handle on the test allocator t holding the scene. */
+static tft_problem *counted_problem(const tfs_scene *s, talloc *t)
+{
+    tft_problem *p = NULL;
+    talloc_init(t, -1);
+    ck_assert_int_eq(tft_problem_create_with(talloc_fn, t, &p), TFT_OK);
+    ck_assert_int_eq(tft_add_points(p, s->pts, s->n_points), TFT_OK);
+    ck_assert_int_eq(tft_add_lines(p, s->segs, s->n_lines), TFT_OK);
+    return p;
+}
+
 /* Refusing the k-th allocation for every k: NOMEM, no leak, handle usable. */
 START_TEST(test_alloc_failures)
 {
@@ -256,11 +267,7 @@ START_TEST(test_alloc_failures)
     long total;
     { /* count the requests of a full run */
         talloc t;
-        tft_problem *p = NULL;
-        talloc_init(&t, -1);
-        ck_assert_int_eq(tft_problem_create_with(talloc_fn, &t, &p), TFT_OK);
-        tft_add_points(p, s.pts, s.n_points);
-        tft_add_lines(p, s.segs, s.n_lines);
+        tft_problem *p = counted_problem(&s, &t);
         long before = t.requests;
         ck_assert_int_eq(tft_solve_robust(p, THRESHOLD, 0.99, 3), TFT_OK);
         total = t.requests - before;
@@ -269,11 +276,7 @@ START_TEST(test_alloc_failures)
     }
     for (long k = 0; k < total; k += tl_stride()) {
         talloc t;
-        tft_problem *p = NULL;
-        talloc_init(&t, -1);
-        ck_assert_int_eq(tft_problem_create_with(talloc_fn, &t, &p), TFT_OK);
-        tft_add_points(p, s.pts, s.n_points);
-        tft_add_lines(p, s.segs, s.n_lines);
+        tft_problem *p = counted_problem(&s, &t);
         t.fail_at = t.requests + k;
         ck_assert_int_eq(tft_solve_robust(p, THRESHOLD, 0.99, 3),
                          TFT_ERR_NOMEM);
