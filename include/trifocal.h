@@ -425,7 +425,9 @@ TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
  * Deterministic for a given seed. Afterwards the getters report the
  * solution of the inliers (structure and residuals of every correspondence
  * are computed with its cameras; tft_get_residuals covers the inliers).
- * A later tft_refine() refines every correspondence of the handle.
+ * A later tft_refine(), tft_set_points_h() or tft_set_lines_h() works on
+ * every correspondence of the handle and ends the robust result
+ * (tft_get_inliers and tft_get_robust_info then give TFT_ERR_NOT_SOLVED).
  * Codes: TFT_OK, BAD_THRESHOLD, BAD_CONFIDENCE, TOO_FEW, NO_GOOD_SAMPLE and
  * those of tft_solve and tft_refine.
  */

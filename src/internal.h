@@ -138,6 +138,11 @@ size_t tfti_mul(size_t n, size_t size);
 int tfti_set_robust_option(tft_problem *p, int key, double value);
 int tfti_get_robust_option(const tft_problem *p, int key, double *value);
 
+/* Ends a robust result (robust/solve_robust.c): once the solution is
+ * refined or replaced over every correspondence, the mask and the inliers'
+ * summaries no longer describe it. */
+void tfti_robust_forget(tft_problem *p);
+
 /* Bytes tft_solve_robust() needs beyond tft_solve() (robust/workspace.c). */
 size_t tfti_robust_workspace(size_t n_points, size_t n_lines);
 

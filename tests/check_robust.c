@@ -200,6 +200,12 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(tft_get_option(p, TFT_OPT_RANSAC_LOCAL_ROUNDS, &v),
                      TFT_OK);
     ck_assert(v == 4.0);
+    /* refining everything again ends the robust result */
+    ck_assert_int_eq(tft_get_inliers(p, mask), TFT_OK);
+    ck_assert_int_eq(tft_refine(p), TFT_OK);
+    ck_assert_int_eq(tft_get_inliers(p, mask), TFT_ERR_NOT_SOLVED);
+    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, &v),
+                     TFT_ERR_NOT_SOLVED);
     tft_problem_destroy(p);
     /* fewer correspondences than a minimal sample: 6 points + 0 lines,
      * 5 points + 2 lines; 5 points + 3 lines for the 6-point sampler */

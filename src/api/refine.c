@@ -20,6 +20,7 @@ static void store_state(tft_problem *p, const tfti_frames *f,
         tfti_denormalize_point(f, X + 4, p->res.L + 8 * i + 4);
     }
     tfti_pixel_results(p, f, NULL, s->P);
+    tfti_robust_forget(p);
     tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
                    p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
 }

@@ -111,6 +111,7 @@ static int set_structure(tft_problem *p, const double *in, size_t count,
     }
     for (size_t i = 0; i < count * per / 4; i++)
         point_in(p->frame_inv, in + 4 * i, dst + 4 * i);
+    tfti_robust_forget(p);
     tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
                    p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
     p->res.lin_points_rms = p->res.points_rms;

@@ -83,6 +83,13 @@ int tft_solve_robust(tft_problem *p, double threshold_px, double confidence,
     return rc;
 }
 
+void tfti_robust_forget(tft_problem *p)
+{
+    tfti_free(p, p->res.inliers, p->n_points + p->n_lines);
+    p->res.inliers = NULL;
+    memset(&p->res.robust, 0, sizeof p->res.robust);
+}
+
 int tft_get_inliers(const tft_problem *p, unsigned char *mask)
 {
     int rc = tfti_check(p);

@@ -18,8 +18,8 @@ void fz_op_robust(fz_ctx *c)
     FZ_REQUIRE(tft_point_count(c->p, &n) == TFT_OK);
     FZ_REQUIRE(tft_line_count(c->p, &m) == TFT_OK);
     FZ_REQUIRE(tft_get_option(c->p, TFT_OPT_RANSAC_MAX_SAMPLES, &old) == 0);
-    if (old > 64.0)
-        FZ_REQUIRE(tft_set_option(c->p, TFT_OPT_RANSAC_MAX_SAMPLES, 64) == 0);
+    if (old > 16.0)
+        FZ_REQUIRE(tft_set_option(c->p, TFT_OPT_RANSAC_MAX_SAMPLES, 16) == 0);
     fz_cap_iterations(c->p);
     int rc = tft_solve_robust(c->p, thr, conf, seed);
     fz_check_call(c->p, rc);
@@ -52,7 +52,7 @@ void fz_op_robust(fz_ctx *c)
     }
     c->st.solved = c->st.has_linear = rc == TFT_OK ? FZ_YES : FZ_NO;
     c->st.refined = rc == TFT_OK ? FZ_UNKNOWN : FZ_NO;
-    if (old > 64.0)
+    if (old > 16.0)
         FZ_REQUIRE(tft_set_option(c->p, TFT_OPT_RANSAC_MAX_SAMPLES, old) == 0);
 }
 

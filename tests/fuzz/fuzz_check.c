@@ -200,10 +200,15 @@ static void check_structure(const tft_problem *p, bufs *b)
         FZ_REQUIRE(fz_is_unit(b->segh + 4 * i, 4));
 }
 
-/* RMS figures; points_rms^2 is the mean of the per-point RMS^2. */
+/* RMS figures; points_rms^2 is the mean of the per-point RMS^2 (over the
+ * inliers after a robust solve). */
 static void check_residuals(const tft_problem *p, bufs *b, int refined)
 {
     double pr, lr, rp, rl, s = 0.0;
+    size_t used = 0;
+    unsigned char *mask = malloc(b->n + b->m + 1);
+    FZ_REQUIRE(mask != NULL);
+    int robust = tft_get_inliers(p, mask) == TFT_OK;
     int kind = refined ? TFT_RESIDUALS_REFINED : TFT_RESIDUALS_LINEAR;
     FZ_REQUIRE(tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &pr, &lr) == TFT_OK);
     FZ_REQUIRE(fz_is_rms(pr) && fz_is_rms(lr));
@@ -216,12 +221,16 @@ static void check_residuals(const tft_problem *p, bufs *b, int refined)
     FZ_REQUIRE(tft_get_feature_residuals(p, NULL, b->lres) == TFT_OK);
     for (size_t i = 0; i < b->n; i++) {
         FZ_REQUIRE(fz_is_rms(b->pres[i]));
-        s += b->pres[i] * b->pres[i];
+        if (!robust || mask[i]) {
+            s += b->pres[i] * b->pres[i];
+            used++;
+        }
     }
     for (size_t i = 0; i < b->m; i++)
         FZ_REQUIRE(fz_is_rms(b->lres[i]));
-    if (b->n && isfinite(s) && isfinite(rp))
-        FZ_REQUIRE(fabs(sqrt(s / (double)b->n) - rp) <= 1e-6 * (rp + 1e-300));
+    if (used && isfinite(s) && isfinite(rp))
+        FZ_REQUIRE(fabs(sqrt(s / (double)used) - rp) <= 1e-6 * (rp + 1e-300));
+    free(mask);
 }
 
 static void check_refine_info(const tft_problem *p)
