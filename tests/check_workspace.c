@@ -512,17 +512,18 @@ static void robust_run(tft_problem *p, const tfs_scene *s, outcome *o)
     ck_assert_ptr_nonnull(o->v);
     o->rc[0] = add_mixed(p, s);
     o->rc[1] = o->rc[0] ? -1 : tft_solve_robust(p, 3.0, 0.99, 17);
-    o->rc[2] = o->rc[1] ? -1 : tft_refine(p);
     memset(o->T_solve, 0, sizeof o->T_solve);
-    if (o->rc[1] == TFT_OK) {
+    if (o->rc[1] == TFT_OK) { /* the mask, before refine ends it */
         unsigned char *mask = malloc(k);
         ck_assert_ptr_nonnull(mask);
         ck_assert_int_eq(tft_get_inliers(p, mask), TFT_OK);
         for (size_t i = 0; i < k; i++)
             o->v[27 + i] = mask[i];
         free(mask);
-        ck_assert_int_eq(tft_get_tensor(p, o->v), TFT_OK);
     }
+    o->rc[2] = o->rc[1] ? -1 : tft_refine(p);
+    if (o->rc[1] == TFT_OK)
+        ck_assert_int_eq(tft_get_tensor(p, o->v), TFT_OK);
 }
 
 /* Loop index: a scene with 20 % outliers. TFT_WORK_ROBUST bytes serve
