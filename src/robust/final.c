@@ -10,16 +10,12 @@
 /* Solve and refine the inliers in r->mask into sub. */
 static int solve_inliers(tfti_ransac *r, tft_problem *sub)
 {
-    size_t a = 0, k = 0;
-    for (size_t i = 0; i < r->n + r->m; i++)
-        if (r->mask[i]) {
-            r->idx[k++] = i;
-            a += i < r->n;
-        }
-    if (4 * a + 2 * (k - a) < 26)
+    size_t a, b;
+    tfti_index_of(r, r->mask, &a, &b);
+    if (4 * a + 2 * b < 26)
         return tfti_fail(r->p, TFT_ERR_NO_GOOD_SAMPLE,
                          "too few inliers for the final solve");
-    tfti_sub_problem(r, a, k - a, sub);
+    tfti_sub_problem(r, a, b, sub);
     int rc = tft_solve(sub);
     if (!rc && sub->lm.max_iterations > 0)
         rc = tft_refine(sub);

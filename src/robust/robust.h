@@ -58,6 +58,9 @@ int tfti_six_point_models(tfti_ransac *r, double P[3][36], int *count);
  * pixel cameras P (iters: triangulation refinement steps), MSAC score. */
 int tfti_score(tfti_ransac *r, const double P[36], int iters, double *score,
                size_t *in_pts, size_t *in_lines);
+/* Index list r->idx (points then lines) of a mask, with the counts. */
+void tfti_index_of(tfti_ransac *r, const unsigned char *mask, size_t *n_pts,
+                   size_t *n_lines);
 /* Inlier mask and index list (points then lines) of r->err2. */
 void tfti_inliers_of(tfti_ransac *r, unsigned char *mask, size_t *n_pts,
                      size_t *n_lines);

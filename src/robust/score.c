@@ -62,17 +62,23 @@ int tfti_score(tfti_ransac *r, const double P[36], int iters, double *score,
     return TFT_OK;
 }
 
-void tfti_inliers_of(tfti_ransac *r, unsigned char *mask, size_t *n_pts,
-                     size_t *n_lines)
+void tfti_index_of(tfti_ransac *r, const unsigned char *mask, size_t *n_pts,
+                   size_t *n_lines)
 {
     size_t k = 0, a = 0;
-    for (size_t i = 0; i < r->n + r->m; i++) {
-        mask[i] = r->err2[i] < r->thr2;
+    for (size_t i = 0; i < r->n + r->m; i++)
         if (mask[i]) {
             r->idx[k++] = i;
             a += i < r->n;
         }
-    }
     *n_pts = a;
     *n_lines = k - a;
+}
+
+void tfti_inliers_of(tfti_ransac *r, unsigned char *mask, size_t *n_pts,
+                     size_t *n_lines)
+{
+    for (size_t i = 0; i < r->n + r->m; i++)
+        mask[i] = r->err2[i] < r->thr2;
+    tfti_index_of(r, mask, n_pts, n_lines);
 }
