@@ -26,26 +26,50 @@
 #define TRIFOCAL_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#if defined(TFT_BUILDING) && defined(__GNUC__)
+/* Exported symbols. Windows: __declspec(dllexport) while building the DLL,
+ * dllimport when using it, nothing for the static library (define
+ * TFT_STATIC before including this header, as the CMake target
+ * trifocal::trifocal_static and the pkg-config --static flags do).
+ * Elsewhere: default visibility while building (everything else is
+ * hidden), nothing when using. */
+#if defined(_WIN32) || defined(__CYGWIN__)
+#if defined(TFT_STATIC)
+#define TFT_API
+#elif defined(TFT_BUILDING)
+#define TFT_API __declspec(dllexport)
+#else
+#define TFT_API __declspec(dllimport)
+#endif
+#elif defined(TFT_BUILDING) && defined(__GNUC__)
 #define TFT_API __attribute__((visibility("default")))
 #else
 #define TFT_API
 #endif
 
-/* ---- version ---------------------------------------------------------- */
+/* ---- version ---------------------------------------------------------------
+ * The one place the version is written: CMake, the bindings and the
+ * packages read it from these three lines. */
 
-#define TFT_VERSION_MAJOR 0
-#define TFT_VERSION_MINOR 1
+#define TFT_VERSION_MAJOR 1
+#define TFT_VERSION_MINOR 0
 #define TFT_VERSION_PATCH 0
-#define TFT_VERSION_STRING "0.1.0"
+#define TFT_VERSION_STR_(x) #x
+#define TFT_VERSION_STR(x) TFT_VERSION_STR_(x)
+#define TFT_VERSION_STRING                                                  \
+    TFT_VERSION_STR(TFT_VERSION_MAJOR) "." TFT_VERSION_STR(TFT_VERSION_MINOR) \
+    "." TFT_VERSION_STR(TFT_VERSION_PATCH)
 /* M * 1000000 + m * 1000 + p */
-#define TFT_VERSION_NUMBER 1000
-/* ABI major: the SONAME is libtrifocal.so.<TFT_ABI_VERSION>. */
+#define TFT_VERSION_NUMBER                                                  \
+    (TFT_VERSION_MAJOR * 1000000 + TFT_VERSION_MINOR * 1000 +               \
+     TFT_VERSION_PATCH)
+/* ABI major: the SONAME is libtrifocal.so.<TFT_ABI_VERSION>; it changes
+ * only when a function or value changes incompatibly (docs/ABI.md). */
 #define TFT_ABI_VERSION 1
 
 /* Version of the linked library, "M.m.p" (static storage). */
@@ -77,12 +101,22 @@ typedef enum tft_status {
     TFT_ERR_COINCIDENT_CENTRES = 16, /* two camera centres coincide */
     TFT_ERR_BAD_THRESHOLD = 17,   /* robust threshold <= 0, NaN or Inf */
     TFT_ERR_BAD_CONFIDENCE = 18,  /* robust confidence outside (0, 1) */
-    TFT_ERR_NO_GOOD_SAMPLE = 19   /* every robust sample was degenerate,
-                                     or too few inliers for the final solve */
+    TFT_ERR_NO_GOOD_SAMPLE = 19,  /* no robust model: every sample was
+                                     degenerate, or no model reached enough
+                                     inliers for the final solve */
+    TFT_ERR_OUT_OF_RANGE = 20     /* a coordinate beyond +-1e100 pixels */
 } tft_status;
 
 /* English description of a status code (static storage, never NULL). */
 TFT_API const char *tft_strerror(int code);
+
+/* The family of a code. Later codes refine earlier ones, so a caller that
+ * knows only the older codes can still branch on the family:
+ * TFT_ERR_PLANAR, _CONCURRENT, _COINCIDENT_CENTRES and _NO_GOOD_SAMPLE
+ * belong to TFT_ERR_DEGENERATE; TFT_ERR_BAD_THRESHOLD, _BAD_CONFIDENCE
+ * and _OUT_OF_RANGE to TFT_ERR_INVALID_ARGUMENT (bad values passed in).
+ * Every other code is its own family. */
+TFT_API int tft_status_base(int code);
 
 /* ---- the problem handle -------------------------------------------------- */
 
@@ -120,14 +154,17 @@ TFT_API const char *tft_errmsg(const tft_problem *p);
 /* ---- input ---------------------------------------------------------------
  * Input functions validate everything before they change the handle: on any
  * error nothing is added (bulk calls are all-or-nothing). Adding input
- * discards previous results.
+ * discards previous results. Coordinates must be finite and within
+ * +-1e100 pixels (TFT_ERR_OUT_OF_RANGE beyond).
  */
 
 /* One point correspondence: xy = {x1, y1, x2, y2, x3, y3} in pixels.
- * Codes: TFT_OK, INVALID_ARGUMENT, NONFINITE, NOMEM, MISUSE. */
+ * Codes: TFT_OK, INVALID_ARGUMENT, NONFINITE, OUT_OF_RANGE, NOMEM,
+ * MISUSE. */
 TFT_API int tft_add_point(tft_problem *p, const double xy[6]);
 
-/* n point correspondences, an n x 6 row-major array. */
+/* n point correspondences, an n x 6 row-major array (n == 0: nothing to
+ * add, xy may be NULL). */
 TFT_API int tft_add_points(tft_problem *p, const double *xy, size_t n);
 
 /* One line correspondence given as a segment in each view:
@@ -135,26 +172,32 @@ TFT_API int tft_add_points(tft_problem *p, const double *xy, size_t n);
  * Codes: as tft_add_point, plus TFT_ERR_ZERO_LENGTH. */
 TFT_API int tft_add_line(tft_problem *p, const double seg[12]);
 
-/* m line correspondences, an m x 12 row-major array. */
+/* m line correspondences, an m x 12 row-major array (m == 0: nothing to
+ * add, seg may be NULL). */
 TFT_API int tft_add_lines(tft_problem *p, const double *seg, size_t m);
 
 /*
  * One line correspondence given by many points on it in each view (Appendix
- * C): view v has n[v] >= 2 points in pts[v] (n[v] x 2 row-major). Each set is
- * reduced to two weighted points through the smallest root of
- * det(E - xi J) = 0, which preserves the sum of squared distances of the
- * points to any line. The extreme points along the fitted line count as the
- * segment's endpoints for the image normalisation and for tft_get_lines().
- * Codes: as tft_add_line (TFT_ERR_ZERO_LENGTH: all points of a view equal).
+ * C): view v has n[v] >= 2 points; xy holds the n[0] points of view 1, then
+ * the n[1] of view 2, then the n[2] of view 3 ((n[0] + n[1] + n[2]) x 2
+ * row-major). Each set is reduced to two weighted points through the
+ * smallest root of det(E - xi J) = 0, which preserves the sum of squared
+ * distances of the points to any line. The extreme points along the fitted
+ * line count as the segment's endpoints for the image normalisation and for
+ * tft_get_lines(). Codes: as tft_add_line (TFT_ERR_ZERO_LENGTH: all points
+ * of a view equal; the message names the view).
  */
-TFT_API int tft_add_line_points(tft_problem *p, const double *const pts[3],
+TFT_API int tft_add_line_points(tft_problem *p, const double *xy,
                                 const size_t n[3]);
 
 /* Parse correspondence text (DESIGN.md format: "p x1 y1 x2 y2 x3 y3" and
- * "l" + 12 numbers, '#' comments) from a memory buffer of len bytes (need
- * not be NUL-terminated) and add all of it, or nothing on error. On
- * TFT_ERR_PARSE (and on value errors) *err_line (if not NULL) receives the
- * 1-based line number. */
+ * "l" + 12 numbers, '#' comments; lines end with LF, CRLF or CR) from a
+ * memory buffer of len bytes (need not be NUL-terminated) and add all of
+ * it, or nothing on error. Numbers are decimal with '.' whatever the
+ * locale (LC_NUMERIC); hex floats, inf, nan and values that overflow or
+ * underflow a double are refused. On TFT_ERR_PARSE (and on value errors:
+ * OUT_OF_RANGE, ZERO_LENGTH) *err_line (if not NULL) receives the 1-based
+ * line number and tft_errmsg says what is wrong with it. */
 TFT_API int tft_add_text(tft_problem *p, const char *text, size_t len,
                          size_t *err_line);
 
@@ -238,11 +281,47 @@ typedef enum tft_camera_method {
     TFT_CAMERAS_DIRECT = 2       /* Section 5.1, least squares t = H y */
 } tft_camera_method;
 
-/* Set/get an option. Integer options take integral values.
- * Codes: TFT_OK, TFT_ERR_INVALID_ARGUMENT (unknown key or value out of
- * range; the option keeps its value), TFT_ERR_NONFINITE, TFT_ERR_MISUSE. */
+/* Set/get an option. Integer and enum options take integral values.
+ * Codes: TFT_OK, TFT_ERR_INVALID_ARGUMENT (unknown key, a fraction for an
+ * integer option, or a value out of range: the message names the option
+ * and its range; the option keeps its value), TFT_ERR_NONFINITE,
+ * TFT_ERR_MISUSE. */
 TFT_API int tft_set_option(tft_problem *p, int key, double value);
 TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
+
+/* ---- the option table -----------------------------------------------------
+ * Every fact about the options in one table inside the library, for
+ * programs and bindings that offer them by name (the CLI, Python keywords):
+ * keys are 1 .. tft_option_count(); names are the lower-case TFT_OPT_
+ * suffixes ("equations_per_point"); enum values have names too
+ * ("closed-form"). Names match with '-' and '_' alike. */
+typedef enum tft_option_type {
+    TFT_OPTION_INT = 0,  /* an integer */
+    TFT_OPTION_REAL = 1, /* any double in the range */
+    TFT_OPTION_ENUM = 2  /* an integer naming a choice, min .. max */
+} tft_option_type;
+
+typedef enum tft_option_flags {
+    TFT_OPTION_MIN_EXCLUDED = 1 /* the range is (min, max] */
+} tft_option_flags;
+
+/* Number of option keys. */
+TFT_API int tft_option_count(void);
+/* Facts about option key; any output may be NULL. name is static. A
+ * max of HUGE_VAL means no upper bound. Codes: TFT_OK,
+ * TFT_ERR_INVALID_ARGUMENT for an unknown key. */
+TFT_API int tft_option_info(int key, const char **name, int *type,
+                            int *flags, double *min, double *max,
+                            double *default_value);
+/* One line of help for option key (static), NULL for an unknown key. */
+TFT_API const char *tft_option_help(int key);
+/* The key of the option called name. TFT_ERR_INVALID_ARGUMENT if none. */
+TFT_API int tft_option_key(const char *name, int *key);
+/* The name of value of an enum option (static), NULL if it has none. */
+TFT_API const char *tft_option_value_name(int key, int value);
+/* The value of an enum option called name. TFT_ERR_INVALID_ARGUMENT if
+ * key is not an enum option or name is not one of its values. */
+TFT_API int tft_option_value(int key, const char *name, double *value);
 
 /* ---- solving -------------------------------------------------------------- */
 
@@ -272,7 +351,7 @@ TFT_API int tft_solve(tft_problem *p);
  * Starts from the last tft_solve() or from tft_set_cameras(). Afterwards
  * every getter returns the refined solution; the linear residuals stay
  * readable (TFT_RESIDUALS_LINEAR). Reaching the iteration limit is not an
- * error: tft_get_refine_info(TFT_INFO_TERMINATION) tells.
+ * error: tft_get_refine_count(TFT_INFO_TERMINATION) tells.
  * Codes: TFT_OK, NOT_SOLVED, DEGENERATE, NOMEM, LAPACK, MISUSE.
  */
 TFT_API int tft_refine(tft_problem *p);
@@ -294,9 +373,15 @@ typedef enum tft_info {
     TFT_INFO_JACOBIAN_EVALUATIONS = 8
 } tft_info;
 
-/* One figure of the last refinement. TFT_ERR_NOT_SOLVED before one,
- * TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value. */
+/* A cost of the last refinement: TFT_INFO_INITIAL_COST or _FINAL_COST.
+ * TFT_ERR_NOT_SOLVED before one, TFT_ERR_INVALID_ARGUMENT for another key
+ * or a NULL value. */
 TFT_API int tft_get_refine_info(const tft_problem *p, int key, double *value);
+/* An integer figure of the last refinement: TFT_INFO_ITERATIONS,
+ * _SUCCESSFUL_STEPS, _UNSUCCESSFUL_STEPS, _COST_EVALUATIONS,
+ * _JACOBIAN_EVALUATIONS, or _TERMINATION (a tft_termination value).
+ * Codes as tft_get_refine_info. */
+TFT_API int tft_get_refine_count(const tft_problem *p, int key, int *value);
 
 /*
  * Start from caller-supplied cameras (3 x 12, e.g. from a previous frame)
@@ -308,13 +393,16 @@ TFT_API int tft_get_refine_info(const tft_problem *p, int key, double *value);
  * DEGENERATE, TOO_FEW (no correspondences), COINCIDENT, NOMEM.
  */
 TFT_API int tft_set_cameras(tft_problem *p, const double P[36]);
-/* n x 4 homogeneous points (TFT_ERR_NOT_SOLVED without a solution). */
+/* n x 4 homogeneous points (TFT_ERR_NOT_SOLVED without a solution; X may
+ * be NULL when there are no points). */
 TFT_API int tft_set_points_h(tft_problem *p, const double *X);
-/* m x 8: two homogeneous points on each line. */
+/* m x 8: two homogeneous points on each line (L may be NULL when there
+ * are no lines). */
 TFT_API int tft_set_lines_h(tft_problem *p, const double *L);
 
 /* ---- results (all into caller-owned arrays; TFT_ERR_NOT_SOLVED before a
- * successful tft_solve) ------------------------------------------------------ */
+ * successful tft_solve). An output of zero length (the points' when there
+ * are none, the lines' likewise) may be NULL. ------------------------------- */
 
 /* The geometrically valid tensor (T_hat = H y for the recomputation method;
  * for the other methods the tensor of the returned cameras), pixel frame. */
@@ -342,10 +430,11 @@ TFT_API int tft_get_epipoles(const tft_problem *p, double e21[3],
 TFT_API int tft_get_fundamental(const tft_problem *p, double F21[9],
                                 double F31[9]);
 
-/* 3D points, n x 3 Euclidean. finite (n ints, may be NULL) is set to 1 for
- * finite points and 0 for points at infinity, whose row then holds their
- * unit direction. Never NaN. */
-TFT_API int tft_get_points(const tft_problem *p, double *xyz, int *finite);
+/* 3D points, n x 3 Euclidean. finite (n bytes, may be NULL) is set to 1
+ * for finite points and 0 for points at infinity, whose row then holds
+ * their unit direction. Never NaN. */
+TFT_API int tft_get_points(const tft_problem *p, double *xyz,
+                           unsigned char *finite);
 
 /* 3D points, n x 4 homogeneous, unit norm, last coordinate >= 0. */
 TFT_API int tft_get_points_h(const tft_problem *p, double *X);
@@ -427,12 +516,12 @@ TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
  * are computed with its cameras; tft_get_residuals covers the inliers).
  * A later tft_refine(), tft_set_points_h() or tft_set_lines_h() works on
  * every correspondence of the handle and ends the robust result
- * (tft_get_inliers and tft_get_robust_info then give TFT_ERR_NOT_SOLVED).
+ * (tft_get_inliers and the robust figures then give TFT_ERR_NOT_SOLVED).
  * Codes: TFT_OK, BAD_THRESHOLD, BAD_CONFIDENCE, TOO_FEW, NO_GOOD_SAMPLE and
  * those of tft_solve and tft_refine.
  */
 TFT_API int tft_solve_robust(tft_problem *p, double threshold_px,
-                             double confidence, unsigned long long seed);
+                             double confidence, uint64_t seed);
 
 /* Inlier mask of the last tft_solve_robust(): n + m bytes, points first,
  * then lines, 1 = inlier. TFT_ERR_NOT_SOLVED if there was none. */
@@ -448,8 +537,15 @@ typedef enum tft_robust_info {
     TFT_RINFO_REQUIRED_SAMPLES = 7    /* adaptive bound at the end */
 } tft_robust_info;
 
-/* One figure of the last tft_solve_robust(). */
+/* The score of the last tft_solve_robust() (TFT_RINFO_SCORE). Codes:
+ * TFT_ERR_NOT_SOLVED without one, TFT_ERR_INVALID_ARGUMENT for another key
+ * or a NULL value. */
 TFT_API int tft_get_robust_info(const tft_problem *p, int key, double *value);
+/* A count of the last tft_solve_robust(): TFT_RINFO_SAMPLES,
+ * _DEGENERATE_SAMPLES, _MODELS, _INLIER_POINTS, _INLIER_LINES,
+ * _REQUIRED_SAMPLES. Codes as tft_get_robust_info. */
+TFT_API int tft_get_robust_count(const tft_problem *p, int key,
+                                 size_t *value);
 
 /* ---- caller-owned memory --------------------------------------------------
  * For systems without a heap: tft_workspace_size() gives the bytes a handle
@@ -457,14 +553,14 @@ TFT_API int tft_get_robust_info(const tft_problem *p, int key, double *value);
  * top of tft_solve, TFT_WORK_ROBUST for tft_solve_robust, which implies
  * refine). tft_problem_create_in() builds the handle at buf (16-byte
  * aligned), and every later allocation is served from buf: no call reaches
- * malloc. The bound covers input given by tft_add_point(s), tft_add_line(s)
- * and tft_add_line_points before the first solve (or after
- * tft_problem_clear), not tft_add_text, whose temporary copies need more.
- * The buffer must stay valid until tft_problem_destroy(), which hands it
- * back. tft_workspace_size: TFT_ERR_INVALID_ARGUMENT for NULL bytes,
- * unknown flags or a size that overflows. tft_problem_create_in:
- * TFT_ERR_INVALID_ARGUMENT for NULL or misaligned buf or NULL out,
- * TFT_ERR_NOMEM when size cannot hold the handle.
+ * malloc. The bound covers input given by tft_add_point(s),
+ * tft_add_line(s), tft_add_line_points and tft_add_text before the first
+ * solve (or after tft_problem_clear). The buffer must stay valid until
+ * tft_problem_destroy(), which hands it back. tft_workspace_size:
+ * TFT_ERR_INVALID_ARGUMENT for NULL bytes, unknown flags or a size that
+ * overflows size_t. tft_problem_create_in: TFT_ERR_INVALID_ARGUMENT for
+ * NULL or misaligned buf or NULL out, TFT_ERR_NOMEM when size cannot hold
+ * the handle.
  */
 typedef enum tft_work_flags {
     TFT_WORK_SOLVE = 0,
@@ -473,7 +569,7 @@ typedef enum tft_work_flags {
 } tft_work_flags;
 
 TFT_API int tft_workspace_size(size_t n_points, size_t n_lines,
-                               unsigned flags, size_t *bytes);
+                               int flags, size_t *bytes);
 TFT_API int tft_problem_create_in(void *buf, size_t size, tft_problem **out);
 
 /* ---- free functions on raw arrays (no handle; TFT_ERR_INVALID_ARGUMENT for

@@ -1,11 +1,10 @@
-# The core: every .c under api/, geom/, linalg/, lm/, mem/, robust/ (one purpose per file).
-file(GLOB TFT_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/api/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/geom/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/linalg/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/lm/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/mem/*.c
-     ${CMAKE_CURRENT_SOURCE_DIR}/robust/*.c)
+# The core, one folder per layer (src/README.md), one purpose per file.
+set(TFT_LAYERS base mem linalg geom lm pipeline robust api)
+set(TFT_CORE_SOURCES)
+foreach(layer ${TFT_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.c)
+  list(APPEND TFT_CORE_SOURCES ${layer_sources})
+endforeach()
 
 add_library(trifocal_obj OBJECT ${TFT_CORE_SOURCES})
 target_include_directories(trifocal_obj PUBLIC
@@ -36,8 +35,8 @@ target_include_directories(trifocal_static PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(trifocal_static PUBLIC PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
 
-# Internal access (internal.h) for tests and benchmarks: link the static
-# library and add this include directory.
+# Internal access (the layers' headers) for tests and benchmarks: link the
+# static library and add this include directory.
 add_library(trifocal_internal INTERFACE)
 target_include_directories(trifocal_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trifocal_internal INTERFACE trifocal_static)

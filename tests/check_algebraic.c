@@ -17,8 +17,7 @@
 #include "suites.h"
 #include "tgeom.h"
 #include "tscene.h"
-#include "internal.h"
-#include "api/pipeline.h"
+#include "api/handle.h"
 #include "geom/cameras.h"
 
 #define N_CLASSES 5
@@ -50,14 +49,15 @@ static void algebraic_errors(const tfs_scene *s, int eq, int mode,
     tfti_sys sys;
     double t[27], sv[27], a4[3], b4[3];
     ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, eq);
-    ck_assert_int_eq(tfti_make_frames(p, &f), TFT_OK);
-    ck_assert_int_eq(tfti_linear_tensor(p, &f, &sys, mode, t, sv), TFT_OK);
+    ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
+    ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
+                                        mode, &sys, t, sv), TFT_OK);
     ck_assert_int_eq(tfti_epipoles(t, a4, b4), TFT_OK);
-    ck_assert_int_eq(tfti_algebraic_epipoles(p, &f, &sys, a4, b4, err),
+    ck_assert_int_eq(tfti_algebraic_epipoles(&p->ctx, &sys, a4, b4, err),
                      TFT_OK);
     ck_assert_double_le(fabs(tg_norm(a4, 3) - 1.0), 1e-12);
     ck_assert_double_le(fabs(tg_norm(b4, 3) - 1.0), 1e-12);
-    tfti_sys_free(p, &sys);
+    tfti_sys_free(&p->ctx, &sys);
     tft_problem_destroy(p);
 }
 
@@ -146,7 +146,7 @@ static void assert_exact(const tfs_scene *s, const int o[5])
     ts_option(p, TFT_OPT_EPIPOLES, o[0]);
     ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, o[1]);
     ts_option(p, TFT_OPT_POINT_REWEIGHT, o[2]);
-    p->point_weight_kind = o[3];
+    p->job.lin.point_weight_kind = o[3];
     ts_option(p, TFT_OPT_LINE_REWEIGHT, o[4]);
     ts_solve(p);
     ts_true_tensor(s, Tt);
@@ -316,30 +316,34 @@ START_TEST(test_weights_are_distances)
 }
 END_TEST
 
-/* Re-weighted solves agree whether the equations are kept as their normal
- * matrix (Kronecker fast path for per-point weights), folded by QR, or
- * stored whole (tfti_solve_mode 2): the same weights everywhere. */
+/* Re-weighted linear tensors agree whether the equations are kept as
+ * their normal matrix (Kronecker fast path for per-point weights) or
+ * folded by QR: the same weights everywhere. */
 START_TEST(test_paths_agree)
 {
     size_t n = _i < 6 ? 100 : 12; /* normal matrix / QR for tiny inputs */
     int eq = _i % 2 ? 9 : 4, kind = (_i / 2) % 3;
     tfs_scene s;
-    double T[2][27], Tl[2][27];
+    double T[2][27];
     ts_scene(&s, n, n / 4, 300 + (unsigned long)_i);
     tfs_scene_add_noise(&s, 1.0, 301 + (unsigned long)_i);
-    for (int full = 0; full < 2; full++) {
+    for (int qr = 0; qr < 2; qr++) {
         tft_problem *p = ts_problem(&s);
+        tfti_frames f;
+        tfti_sys sys;
+        double sv[27];
         ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, eq);
         ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
         ts_option(p, TFT_OPT_LINE_REWEIGHT, 1);
-        ts_option(p, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER);
-        p->point_weight_kind = kind;
-        ck_assert_int_eq(tfti_solve_mode(p, full ? 2 : 0), TFT_OK);
-        ck_assert_int_eq(tft_get_tensor(p, T[full]), TFT_OK);
-        ck_assert_int_eq(tft_get_tensor_linear(p, Tl[full]), TFT_OK);
+        p->job.lin.point_weight_kind = kind;
+        ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
+        ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f,
+                                            &p->job.lin,
+                                            qr ? TFTI_SYS_QR : TFTI_SYS_GRAM,
+                                            &sys, T[qr], sv), TFT_OK);
+        tfti_sys_free(&p->ctx, &sys);
         tft_problem_destroy(p);
     }
-    ck_assert_double_le(tg_diff_projective(Tl[0], Tl[1], 27), 1e-9);
     ck_assert_double_le(tg_diff_projective(T[0], T[1], 27), 1e-9);
     tfs_scene_free(&s);
 }

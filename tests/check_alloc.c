@@ -33,7 +33,7 @@ static int add_points_line(tft_problem *p, const double seg[12])
         }
         pts[v] = xy[v];
     }
-    return tft_add_line_points(p, pts, n);
+    return ts_add_line_points(p, pts, n);
 }
 
 /* All input steps; stops at the first failure, which must be NOMEM and

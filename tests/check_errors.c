@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 #include "suites.h"
-#include "internal.h"
+#include "api/handle.h"
 #include "tscene.h"
 
 #define EINV TFT_ERR_INVALID_ARGUMENT
@@ -34,7 +34,7 @@ static void assert_failed_with(tft_problem *p, int got, int want)
 static void assert_getters(const tft_problem *p, int code)
 {
     double b[64], c[64];
-    int fin[8];
+    unsigned char fin[8];
     ck_assert_int_eq(tft_get_tensor(p, b), code);
     ck_assert_int_eq(tft_get_tensor_linear(p, b), code);
     ck_assert_int_eq(tft_get_singular_values(p, b), code);
@@ -52,8 +52,7 @@ static void assert_getters(const tft_problem *p, int code)
 /* Input and option entries on p all return code. */
 static void assert_inputs(tft_problem *p, int code)
 {
-    double xy[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}, v;
-    const double *pts[3] = {xy, xy, xy};
+    double xy[18] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}, v;
     const size_t n[3] = {3, 3, 3};
     size_t k, line = 0;
     ck_assert_int_eq(tft_problem_clear(p), code);
@@ -61,7 +60,7 @@ static void assert_inputs(tft_problem *p, int code)
     ck_assert_int_eq(tft_add_points(p, xy, 2), code);
     ck_assert_int_eq(tft_add_line(p, xy), code);
     ck_assert_int_eq(tft_add_lines(p, xy, 1), code);
-    ck_assert_int_eq(tft_add_line_points(p, pts, n), code);
+    ck_assert_int_eq(tft_add_line_points(p, xy, n), code);
     ck_assert_int_eq(tft_add_text(p, "p 1 2 3 4 5 6\n", 14, &line), code);
     ck_assert_int_eq(tft_point_count(p, &k), code);
     ck_assert_int_eq(tft_line_count(p, &k), code);
@@ -101,21 +100,23 @@ END_TEST
 
 START_TEST(test_null_arrays)
 {
-    double xy[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
-    const double *pts[3] = {xy, xy, xy}, *hole[3] = {xy, NULL, xy};
-    const size_t n[3] = {3, 3, 3};
+    double xy[18] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    const size_t n[3] = {3, 3, 3}, one[3] = {3, 1, 3};
     size_t line;
     tft_problem *p;
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     ck_assert_int_eq(tft_add_point(p, NULL), EINV);
     ck_assert_int_eq(tft_add_points(p, NULL, 2), EINV);
-    ck_assert_int_eq(tft_add_points(p, xy, 0), EINV);
     ck_assert_int_eq(tft_add_line(p, NULL), EINV);
     ck_assert_int_eq(tft_add_lines(p, NULL, 1), EINV);
-    ck_assert_int_eq(tft_add_lines(p, xy, 0), EINV);
     ck_assert_int_eq(tft_add_line_points(p, NULL, n), EINV);
-    ck_assert_int_eq(tft_add_line_points(p, pts, NULL), EINV);
-    ck_assert_int_eq(tft_add_line_points(p, hole, n), EINV);
+    ck_assert_int_eq(tft_add_line_points(p, xy, NULL), EINV);
+    ck_assert_int_eq(tft_add_line_points(p, xy, one), EINV);
+    /* empty arrays add nothing and need no pointer */
+    ck_assert_int_eq(tft_add_points(p, xy, 0), TFT_OK);
+    ck_assert_int_eq(tft_add_points(p, NULL, 0), TFT_OK);
+    ck_assert_int_eq(tft_add_lines(p, xy, 0), TFT_OK);
+    ck_assert_int_eq(tft_add_lines(p, NULL, 0), TFT_OK);
     ck_assert_int_eq(tft_add_text(p, NULL, 4, &line), EINV);
     ck_assert_int_eq(tft_point_count(p, NULL), EINV);
     ck_assert_int_eq(tft_line_count(p, NULL), EINV);
@@ -131,7 +132,7 @@ START_TEST(test_null_outputs)
     tfs_scene s;
     tft_problem *p;
     double b[64];
-    int fin[16];
+    unsigned char fin[16];
     ts_scene(&s, 8, 0, 3);
     p = ts_problem(&s);
     ts_solve(p);
@@ -145,13 +146,42 @@ START_TEST(test_null_outputs)
     ck_assert_int_eq(tft_get_fundamental(p, b, NULL), EINV);
     ck_assert_int_eq(tft_get_points(p, NULL, fin), EINV);
     ck_assert_int_eq(tft_get_points_h(p, NULL), EINV);
-    ck_assert_int_eq(tft_get_lines(p, NULL), EINV);
-    ck_assert_int_eq(tft_get_lines_h(p, NULL), EINV);
     ck_assert_int_eq(tft_get_residuals(p, 77, b, b + 1), EINV);
     /* documented as optional */
     ck_assert_int_eq(tft_get_points(p, b, NULL), TFT_OK);
     ck_assert_int_eq(tft_get_feature_residuals(p, NULL, b), TFT_OK);
     ck_assert_int_eq(tft_get_feature_residuals(p, b, NULL), TFT_OK);
+    tft_problem_destroy(p);
+    tfs_scene_free(&s);
+}
+END_TEST
+
+/* An output of zero length may be NULL: the lines' of a points-only
+ * problem, the points' of a lines-only one (bindings pass empty arrays). */
+START_TEST(test_null_empty_outputs)
+{
+    tfs_scene s;
+    tft_problem *p;
+    double b[256];
+    ts_scene(&s, 8, 0, 3);
+    p = ts_problem(&s);
+    ts_solve(p);
+    ck_assert_int_eq(tft_get_lines(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_get_lines_h(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_set_lines_h(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_set_points_h(p, NULL), EINV);
+    tft_problem_destroy(p);
+    tfs_scene_free(&s);
+    ts_scene(&s, 0, 14, 4);
+    p = ts_problem(&s);
+    ts_solve(p);
+    ck_assert_int_eq(tft_get_points(p, NULL, NULL), TFT_OK);
+    ck_assert_int_eq(tft_get_points_h(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_set_points_h(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_get_lines(p, NULL), EINV);
+    ck_assert_int_eq(tft_get_lines_h(p, NULL), EINV);
+    ck_assert_int_eq(tft_set_lines_h(p, NULL), EINV);
+    ck_assert_int_eq(tft_get_lines(p, b), TFT_OK);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
 }
@@ -186,7 +216,7 @@ static void check_nonfinite(int k)
         memcpy(bad, q, sizeof q);
         bad[k % 8] = bad_value(k);
         lq[k % 3] = bad;
-        assert_failed_with(p, tft_add_line_points(p, lq, n),
+        assert_failed_with(p, ts_add_line_points(p, lq, n),
                            TFT_ERR_NONFINITE);
     }
     assert_counts(p, 0, 0);
@@ -221,15 +251,15 @@ START_TEST(test_zero_length)
     assert_failed_with(p, tft_add_line(p, segs + 12), TFT_ERR_ZERO_LENGTH);
     assert_failed_with(p, tft_add_lines(p, segs, 3), TFT_ERR_ZERO_LENGTH);
     lq[v] = q;
-    assert_failed_with(p, tft_add_line_points(p, lq, n), TFT_ERR_ZERO_LENGTH);
+    assert_failed_with(p, ts_add_line_points(p, lq, n), TFT_ERR_ZERO_LENGTH);
     lq[v] = ok;
     n[v] = 1; /* a line needs two points per view */
-    assert_failed_with(p, tft_add_line_points(p, lq, n), EINV);
+    assert_failed_with(p, ts_add_line_points(p, lq, n), EINV);
     assert_counts(p, 0, 0);
     /* the valid ones still go in */
     ck_assert_int_eq(tft_add_line(p, segs), TFT_OK);
     n[v] = 4;
-    ck_assert_int_eq(tft_add_line_points(p, lq, n), TFT_OK);
+    ck_assert_int_eq(ts_add_line_points(p, lq, n), TFT_OK);
     assert_counts(p, 0, 2);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
@@ -402,10 +432,10 @@ END_TEST
 
 START_TEST(test_strerror)
 {
-    const int unknown[] = {-1, 14, 100, -1000};
-    const char *t[14];
+    const int unknown[] = {-1, 21, 100, -1000};
+    const char *t[21];
     int i, j;
-    for (i = 0; i < 14; i++) {
+    for (i = 0; i < 21; i++) {
         t[i] = tft_strerror(i);
         ck_assert_ptr_nonnull(t[i]);
         ck_assert_msg(t[i][0] != '\0', "empty text for code %d", i);
@@ -441,6 +471,7 @@ Suite *errors_suite(void)
     tcase_add_loop_test(tc, test_misuse, 0, 2);
     tcase_add_test(tc, test_null_arrays);
     tcase_add_test(tc, test_null_outputs);
+    tcase_add_test(tc, test_null_empty_outputs);
     tcase_add_loop_test(tc, test_nonfinite, 0, 6);
     tcase_add_loop_test(tc, test_zero_length, 0, 3);
     tcase_add_loop_test(tc, test_too_few, 0, 9);

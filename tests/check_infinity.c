@@ -73,7 +73,7 @@ START_TEST(test_points_at_infinity)
     make_infinite(&s, 4);
     tft_problem *p = ts_problem(&s);
     double xyz[20 * 3], Xh[20 * 4], lines[5 * 6], pr, lr, res[20];
-    int finite[20];
+    unsigned char finite[20];
     ts_solve(p); /* the linear pipeline's own frame: no NaN anywhere */
     ck_assert_int_eq(tft_get_points(p, xyz, finite), TFT_OK);
     ck_assert_int_eq(tft_get_points_h(p, Xh), TFT_OK);

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "suites.h"
-#include "internal.h"
+#include "api/handle.h"
 #include "tgeom.h"
 #include "tscene.h"
 
@@ -46,7 +46,7 @@ static void sample_line(tfs_rng *r, const double seg[12], double sigma,
 static void add_line_pts(tft_problem *p, const line_pts *lp)
 {
     const double *pts[3] = {lp->xy[0], lp->xy[1], lp->xy[2]};
-    ck_assert_int_eq(tft_add_line_points(p, pts, lp->n), TFT_OK);
+    ck_assert_int_eq(ts_add_line_points(p, pts, lp->n), TFT_OK);
 }
 
 /* Appendix C identity, directly on the internal reduction: for random
@@ -166,7 +166,7 @@ START_TEST(test_two_points_equal_segment)
         const double *g = s.segs + 12 * j;
         const double *pts[3] = {g, g + 4, g + 8};
         const size_t n[3] = {2, 2, 2};
-        ck_assert_int_eq(tft_add_line_points(a, pts, n), TFT_OK);
+        ck_assert_int_eq(ts_add_line_points(a, pts, n), TFT_OK);
     }
     b = ts_problem(&s);
     ts_solve(a);

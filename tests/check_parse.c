@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "suites.h"
-#include "internal.h"
+#include "api/handle.h"
 #include "tscene.h"
 
 static tft_problem *fresh(void)

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 #include "suites.h"
-#include "internal.h"
+#include "api/handle.h"
 #include "trefine.h"
 #include "tscene.h"
 
@@ -28,10 +28,13 @@ static tft_problem *noisy_problem(size_t n, size_t m, unsigned long seed)
 static void assert_not_refined(const tft_problem *p, int code)
 {
     double v = 0, a, b;
-    int key;
+    int key, n = 0;
     for (key = TFT_INFO_ITERATIONS; key <= TFT_INFO_JACOBIAN_EVALUATIONS;
          key++)
-        ck_assert_int_eq(tft_get_refine_info(p, key, &v), code);
+        if (key == TFT_INFO_INITIAL_COST || key == TFT_INFO_FINAL_COST)
+            ck_assert_int_eq(tft_get_refine_info(p, key, &v), code);
+        else
+            ck_assert_int_eq(tft_get_refine_count(p, key, &n), code);
     ck_assert_int_eq(tft_get_residuals(p, TFT_RESIDUALS_REFINED, &a, &b),
                      code);
 }
@@ -108,14 +111,22 @@ START_TEST(test_info_keys)
     static const int bad[] = {0, -1, 9, 1000, TFT_OPT_LOSS_SCALE + 100};
     tft_problem *p = noisy_problem(10, 3, 802);
     double v = 7, t;
+    int n = 7;
     size_t k;
     ts_solve(p);
     tr_refine(p);
     for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         ck_assert_int_eq(tft_get_refine_info(p, bad[k], &v), EINV);
+        ck_assert_int_eq(tft_get_refine_count(p, bad[k], &n), EINV);
         ck_assert_double_eq(v, 7);
+        ck_assert_int_eq(n, 7);
     }
+    /* each getter takes its own kind of figure */
+    ck_assert_int_eq(tft_get_refine_info(p, TFT_INFO_ITERATIONS, &v), EINV);
+    ck_assert_int_eq(tft_get_refine_count(p, TFT_INFO_FINAL_COST, &n), EINV);
     ck_assert_int_eq(tft_get_refine_info(p, TFT_INFO_FINAL_COST, NULL), EINV);
+    ck_assert_int_eq(tft_get_refine_count(p, TFT_INFO_ITERATIONS, NULL),
+                     EINV);
     t = tr_info(p, TFT_INFO_TERMINATION);
     ck_assert(t == TFT_TERM_CONVERGENCE || t == TFT_TERM_NO_CONVERGENCE ||
               t == TFT_TERM_FAILURE);
@@ -132,16 +143,21 @@ START_TEST(test_bad_handles)
 {
     struct tft_problem fake;
     double v, P[36] = {0};
+    int n;
     memset(&fake, 0, sizeof fake);
     fake.magic = _i ? TFTI_DEAD : 0u;
     ck_assert_int_eq(tft_refine(&fake), TFT_ERR_MISUSE);
-    ck_assert_int_eq(tft_get_refine_info(&fake, TFT_INFO_ITERATIONS, &v),
+    ck_assert_int_eq(tft_get_refine_info(&fake, TFT_INFO_FINAL_COST, &v),
+                     TFT_ERR_MISUSE);
+    ck_assert_int_eq(tft_get_refine_count(&fake, TFT_INFO_ITERATIONS, &n),
                      TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_set_cameras(&fake, P), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_set_points_h(&fake, P), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_set_lines_h(&fake, P), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_refine(NULL), EINV);
-    ck_assert_int_eq(tft_get_refine_info(NULL, TFT_INFO_ITERATIONS, &v),
+    ck_assert_int_eq(tft_get_refine_info(NULL, TFT_INFO_FINAL_COST, &v),
+                     EINV);
+    ck_assert_int_eq(tft_get_refine_count(NULL, TFT_INFO_ITERATIONS, &n),
                      EINV);
     ck_assert_int_eq(tft_set_cameras(NULL, P), EINV);
     ck_assert_int_eq(tft_set_points_h(NULL, P), EINV);

@@ -82,15 +82,15 @@ static void fd_gn_column(tlm_setup *t, size_t k, double *col)
 {
     tfti_lm_normal a, b;
     size_t r;
-    ck_assert_int_eq(tfti_lm_normal_alloc(t->lp.p, &a), TFT_OK);
-    ck_assert_int_eq(tfti_lm_normal_alloc(t->lp.p, &b), TFT_OK);
+    ck_assert_int_eq(tfti_lm_normal_alloc(t->lp.c, t->lp.in, &a), TFT_OK);
+    ck_assert_int_eq(tfti_lm_normal_alloc(t->lp.c, t->lp.in, &b), TFT_OK);
     tlm_cost_along(t, k, H_STEP, &a);
     tlm_cost_along(t, k, -H_STEP, &b);
     for (r = 0; r < t->nstep; r++)
         col[r] = (tlm_gradient(&a, r) - tlm_gradient(&b, r)) /
                  (2 * H_STEP);
-    tfti_lm_normal_free(t->lp.p, &a);
-    tfti_lm_normal_free(t->lp.p, &b);
+    tfti_lm_normal_free(t->lp.c, t->lp.in, &a);
+    tfti_lm_normal_free(t->lp.c, t->lp.in, &b);
 }
 
 /* Columns: every camera coordinate, then one coordinate of a point and

@@ -63,8 +63,10 @@ static outcome run_case(size_t n, size_t m, double frac, int sampler,
     ck_assert_int_eq(tft_get_inliers(p, mask), TFT_OK);
     ck_assert_int_eq(tft_get_residuals(p, TFT_RESIDUALS_REFINED, &prms, &lrms),
                      TFT_OK);
-    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, &o.samples),
+    size_t samples = 0;
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &samples),
                      TFT_OK);
+    o.samples = (double)samples;
     size_t good = 0, found = 0, bad = 0, taken = 0;
     for (size_t i = 0; i < n + m; i++) {
         good += truth[i];
@@ -169,6 +171,7 @@ START_TEST(test_bad_input)
     tfs_scene s;
     unsigned char mask[40];
     double v;
+    size_t cnt = 0;
     ts_scene(&s, 30, 10, 9);
     tft_problem *p = ts_problem(&s);
     const double bad_thr[] = {0.0, -1.0, NAN, INFINITY};
@@ -182,15 +185,26 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(tft_solve_robust(NULL, 2.0, 0.99, 1),
                      TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_get_inliers(p, mask), TFT_ERR_NOT_SOLVED);
-    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, &v),
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &cnt),
+                     TFT_ERR_NOT_SOLVED);
+    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SCORE, &v),
                      TFT_ERR_NOT_SOLVED);
     ts_solve(p); /* a plain solve has no mask */
     ck_assert_int_eq(tft_get_inliers(p, mask), TFT_ERR_NOT_SOLVED);
     ck_assert_int_eq(tft_solve_robust(p, 2.0, 0.99, 1), TFT_OK);
     ck_assert_int_eq(tft_get_inliers(p, NULL), TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_get_robust_info(p, 99, &v), TFT_ERR_INVALID_ARGUMENT);
-    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, NULL),
+    ck_assert_int_eq(tft_get_robust_count(p, 99, &cnt),
                      TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, NULL),
+                     TFT_ERR_INVALID_ARGUMENT);
+    /* each getter takes its own kind of figure */
+    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, &v),
+                     TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SCORE, &cnt),
+                     TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &cnt), TFT_OK);
+    ck_assert_uint_ge(cnt, 1);
     ck_assert_int_eq(tft_set_option(p, TFT_OPT_RANSAC_SAMPLER, 3),
                      TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_set_option(p, TFT_OPT_RANSAC_MAX_SAMPLES, 0),
@@ -204,7 +218,9 @@ START_TEST(test_bad_input)
     ck_assert_int_eq(tft_get_inliers(p, mask), TFT_OK);
     ck_assert_int_eq(tft_refine(p), TFT_OK);
     ck_assert_int_eq(tft_get_inliers(p, mask), TFT_ERR_NOT_SOLVED);
-    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SAMPLES, &v),
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &cnt),
+                     TFT_ERR_NOT_SOLVED);
+    ck_assert_int_eq(tft_get_robust_info(p, TFT_RINFO_SCORE, &v),
                      TFT_ERR_NOT_SOLVED);
     tft_problem_destroy(p);
     /* fewer correspondences than a minimal sample: 6 points + 0 lines,

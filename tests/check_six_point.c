@@ -14,7 +14,7 @@
 #include "suites.h"
 #include "tgeom.h"
 #include "tscene.h"
-#include "internal.h"
+#include "api/handle.h"
 #include "geom/six_point.h"
 
 typedef struct six_scene {

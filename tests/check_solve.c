@@ -74,7 +74,8 @@ static void assert_points(const tft_problem *p, const tfs_scene *s,
     size_t n = s->n_points, i;
     double *X = malloc((4 * n + 1) * sizeof *X);
     double *E = malloc((3 * n + 1) * sizeof *E);
-    int *fin = malloc((n + 1) * sizeof *fin), v, k;
+    unsigned char *fin = malloc(n + 1);
+    int v, k;
     ck_assert(X && E && fin);
     ck_assert_int_eq(tft_get_points_h(p, X), TFT_OK);
     ck_assert_int_eq(tft_get_points(p, E, fin), TFT_OK);

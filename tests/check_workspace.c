@@ -12,6 +12,7 @@
 #include <string.h>
 #include "suites.h"
 #include "tscene.h"
+#include "api/handle.h"
 #include "mem/arena.h"
 
 /* The grid: the minimum inputs (7 points, 13 lines, 3 + 7, 5 + 3), small,
@@ -82,7 +83,7 @@ static int add_points_line(tft_problem *p, const double seg[12])
         }
         pts[v] = xy[v];
     }
-    return tft_add_line_points(p, pts, n);
+    return ts_add_line_points(p, pts, n);
 }
 
 /* Every kind of input call, interleaved: a bulk third of the points, then
@@ -163,7 +164,7 @@ static void heap_run(const tfs_scene *s, int opts, outcome *o)
 {
     tft_problem *p = NULL;
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
-    ck_assert_uint_eq(tfti_arena_peak(p), 0); /* not an arena handle */
+    ck_assert_uint_eq(tfti_arena_peak(&p->ctx.mem), 0); /* not an arena handle */
     run(p, s, opts, o);
     tft_problem_destroy(p);
 }
@@ -207,7 +208,7 @@ static void check_bulk(const tfs_scene *s, int opts, size_t bytes)
         ck_assert_int_eq(tft_add_lines(p, s->segs, m), TFT_OK);
     if (tft_solve(p) == TFT_OK)
         tft_refine(p);
-    peak = tfti_arena_peak(p);
+    peak = tfti_arena_peak(&p->ctx.mem);
     ck_assert_msg(peak <= tight, "bulk peak %zu > bound %zu less growth %zu",
                   peak, bytes, bytes - tight);
     tft_problem_destroy(p);
@@ -236,7 +237,7 @@ START_TEST(test_exact_size_matches_heap)
     ck_assert_ptr_eq(p, b.buf); /* the handle opens the buffer */
     run(p, &s, opts, &a);
     check_same(&a, &h, "exact size");
-    peak = tfti_arena_peak(p);
+    peak = tfti_arena_peak(&p->ctx.mem);
     ck_assert_uint_le(peak, bytes);
     ck_assert_msg(bytes < 3 * peak, "bound %zu vs peak %zu", bytes, peak);
     check_bulk(&s, opts, bytes);
@@ -268,13 +269,13 @@ static int short_run(const tfs_scene *s, int opts, size_t size,
     rc = add_mixed(p, s);
     if (rc)
         failed = 0;
-    live = tfti_arena_live(p);
+    live = tfti_arena_live(&p->ctx.mem);
     if (!rc && (rc = tft_solve(p)) != TFT_OK) {
         failed = 1;
         ck_assert_int_eq(tft_get_tensor(p, T), TFT_ERR_NOT_SOLVED);
     }
     if (!rc) {
-        live = tfti_arena_live(p);
+        live = tfti_arena_live(&p->ctx.mem);
         if ((rc = tft_refine(p)) != TFT_OK)
             failed = 2;
     }
@@ -282,7 +283,7 @@ static int short_run(const tfs_scene *s, int opts, size_t size,
         ck_assert_msg(rc == TFT_ERR_NOMEM, "step %d: %d (%s)", failed, rc,
                       tft_errmsg(p));
         ck_assert_str_ne(tft_errmsg(p), "");
-        ck_assert_uint_eq(tfti_arena_live(p), live); /* nothing leaked */
+        ck_assert_uint_eq(tfti_arena_live(&p->ctx.mem), live); /* nothing leaked */
         ck_assert_int_eq(tft_point_count(p, &np), TFT_OK); /* usable */
         if (failed == 2) { /* the solution survives a failed refine */
             ck_assert_int_eq(tft_get_tensor(p, T), TFT_OK);
@@ -293,7 +294,7 @@ static int short_run(const tfs_scene *s, int opts, size_t size,
         ck_assert(memcmp(T, h->v, sizeof T) == 0);
     }
     ck_assert_int_eq(tft_problem_clear(p), TFT_OK);
-    ck_assert_uint_eq(tfti_arena_live(p), 0);
+    ck_assert_uint_eq(tfti_arena_live(&p->ctx.mem), 0);
     tft_problem_destroy(p);
     free(b.raw);
     return failed;
@@ -308,7 +309,7 @@ static size_t measured_peak(const tfs_scene *s, int opts)
     abuf_make(&b, bytes);
     ck_assert_int_eq(tft_problem_create_in(b.buf, bytes, &p), TFT_OK);
     run(p, s, opts, &o);
-    peak = tfti_arena_peak(p);
+    peak = tfti_arena_peak(&p->ctx.mem);
     tft_problem_destroy(p);
     free(b.raw);
     free(o.v);
@@ -340,7 +341,7 @@ START_TEST(test_size_sweep)
 {
     tfs_scene s;
     outcome h;
-    size_t lo = tfti_arena_overhead(), peak;
+    size_t lo = tfti_arena_overhead(sizeof(tft_problem)), peak;
     int fails[3] = {0, 0, 0};
     scene_for(&s, 5); /* refine needs more than solve */
     heap_run(&s, 0, &h);
@@ -360,7 +361,7 @@ START_TEST(test_bad_buffers)
 {
     abuf b;
     tft_problem *p = (tft_problem *)&b, *q = NULL;
-    size_t over = tfti_arena_overhead(), np = 0;
+    size_t over = tfti_arena_overhead(sizeof(tft_problem)), np = 0;
     const double xy[6] = {1, 2, 3, 4, 5, 6};
     abuf_make(&b, 4096);
     ck_assert_int_eq(tft_problem_create_in(NULL, 4096, &p),
@@ -434,7 +435,7 @@ START_TEST(test_reuse_buffer)
         ck_assert_int_eq(tft_problem_create_in(b.buf, bytes, &p), TFT_OK);
         run(p, &s, 1, &o[k]);
         ck_assert_int_eq(o[k].rc[2], TFT_OK);
-        peak[k] = tfti_arena_peak(p);
+        peak[k] = tfti_arena_peak(&p->ctx.mem);
         tft_problem_destroy(p);
         ck_assert_int_eq(tft_solve(p), TFT_ERR_MISUSE); /* dead, ours */
     }
@@ -443,11 +444,11 @@ START_TEST(test_reuse_buffer)
     ck_assert_int_eq(tft_problem_create_in(b.buf, bytes, &p), TFT_OK);
     run(p, &s, 1, &o[2]);
     ck_assert_int_eq(tft_problem_clear(p), TFT_OK);
-    ck_assert_uint_eq(tfti_arena_live(p), 0);
+    ck_assert_uint_eq(tfti_arena_live(&p->ctx.mem), 0);
     free(o[2].v);
     run(p, &s, 1, &o[2]); /* clear, then everything again: same layout */
     check_same(&o[2], &o[0], "after clear");
-    ck_assert_uint_eq(tfti_arena_peak(p), peak[0]);
+    ck_assert_uint_eq(tfti_arena_peak(&p->ctx.mem), peak[0]);
     tft_problem_destroy(p);
     for (int k = 0; k < 3; k++)
         free(o[k].v);
@@ -463,12 +464,12 @@ END_TEST
 START_TEST(test_arena_blocks)
 {
     abuf b;
-    size_t region, over = tfti_arena_overhead();
+    size_t region, over = tfti_arena_overhead(sizeof(tft_problem));
     tfti_arena *a;
     unsigned char *x, *y, *z, *w;
     abuf_make(&b, 65536);
     region = b.size - over;
-    a = tfti_arena_init(b.buf, b.size);
+    a = tfti_arena_init(b.buf, b.size, sizeof(tft_problem));
     ck_assert_ptr_nonnull(a);
     ck_assert_ptr_eq(tfti_arena_fn(a, NULL, 0, 8), b.buf); /* the slot */
     x = tfti_arena_fn(a, NULL, 0, 100);
@@ -551,8 +552,8 @@ START_TEST(test_robust_in_buffer)
     robust_run(p, &s, &a);
     check_same(&a, &h, "robust");
     printf("workspace: robust, %zu points %zu lines: bound %zu B, peak %zu B "
-           "(x%.3f)\n", n, m, bytes, tfti_arena_peak(p),
-           (double)bytes / (double)tfti_arena_peak(p));
+           "(x%.3f)\n", n, m, bytes, tfti_arena_peak(&p->ctx.mem),
+           (double)bytes / (double)tfti_arena_peak(&p->ctx.mem));
     fflush(stdout);
     tft_problem_destroy(p);
     free(b.raw);

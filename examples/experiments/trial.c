@@ -45,16 +45,17 @@ static int stage(tft_problem *p, const pg_run *r, int st, pg_trial *t)
 /* The refined cost as the refinement reports it, and the termination. */
 static int refine_info(tft_problem *p, pg_trial *t)
 {
-    double cost, term, it;
+    double cost;
+    int term, it;
     int rc = tft_get_refine_info(p, TFT_INFO_FINAL_COST, &cost);
     if (rc == TFT_OK)
-        rc = tft_get_refine_info(p, TFT_INFO_TERMINATION, &term);
+        rc = tft_get_refine_count(p, TFT_INFO_TERMINATION, &term);
     if (rc == TFT_OK)
-        rc = tft_get_refine_info(p, TFT_INFO_ITERATIONS, &it);
+        rc = tft_get_refine_count(p, TFT_INFO_ITERATIONS, &it);
     if (rc == TFT_OK) {
         t->cost[PG_REFINED] = cost;
-        t->termination = (int)term;
-        t->iterations = (int)it;
+        t->termination = term;
+        t->iterations = it;
     }
     return rc;
 }

@@ -48,16 +48,15 @@ static void get_fit(const vgg_triple *t, tft_problem *p, int kind,
 static void refine(const vgg_triple *t, tft_problem *p, vgg_fit *f,
                    vgg_lm *lm, vgg_result *r)
 {
-    double it = 0, term = 0;
     if (!check(r, p, tft_refine(p), "tft_refine"))
         return;
     get_fit(t, p, TFT_RESIDUALS_REFINED, f, r);
-    check(r, p, tft_get_refine_info(p, TFT_INFO_ITERATIONS, &it), "info");
-    check(r, p, tft_get_refine_info(p, TFT_INFO_TERMINATION, &term), "info");
+    check(r, p, tft_get_refine_count(p, TFT_INFO_ITERATIONS, &lm->iterations),
+          "info");
+    check(r, p, tft_get_refine_count(p, TFT_INFO_TERMINATION,
+                                     &lm->termination), "info");
     check(r, p, tft_get_refine_info(p, TFT_INFO_FINAL_COST, &lm->final_cost),
           "info");
-    lm->iterations = (int)it;
-    lm->termination = (int)term;
 }
 
 /* The library's residuals of the reference cameras and structure, and

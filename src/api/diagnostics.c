@@ -1,6 +1,6 @@
 /* diagnostics.c - tft_get_diagnostic: the degeneracy indicators of the last
- * tft_solve (measured by geom/degeneracy_measure.c, kept in p->diag). */
-#include "internal.h"
+ * tft_solve (measured by geom/degeneracy_measure.c, kept in the job). */
+#include "api/handle.h"
 
 int tft_get_diagnostic(const tft_problem *p, int key, double *value)
 {
@@ -10,8 +10,8 @@ int tft_get_diagnostic(const tft_problem *p, int key, double *value)
     if (!value || key < TFT_DIAG_NULL_GAP ||
         key > TFT_DIAG_IMAGE_COLLINEARITY)
         return TFT_ERR_INVALID_ARGUMENT;
-    if (!p->diag.valid)
+    if (!p->job.diag.valid)
         return TFT_ERR_NOT_SOLVED;
-    *value = p->diag.value[key];
+    *value = p->job.diag.value[key];
     return TFT_OK;
 }

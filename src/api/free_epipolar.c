@@ -1,7 +1,7 @@
 /* free_epipolar.c - epipoles (Proposition 2) and fundamental matrices
  * (eq. 15) of a given tensor. */
 #include <math.h>
-#include "internal.h"
+#include "api/handle.h"
 
 static int check_tensor(const double T[27])
 {

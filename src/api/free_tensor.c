@@ -1,6 +1,6 @@
 /* free_tensor.c - tensor of cameras and change of image coordinates. */
 #include <math.h>
-#include "internal.h"
+#include "api/handle.h"
 
 static double det4(const double r[4][4])
 {

@@ -1,7 +1,7 @@
 /* free_transfer.c - point (eq. 7) and line (eq. 4) transfer. */
 #include <float.h>
 #include <math.h>
-#include "internal.h"
+#include "api/handle.h"
 
 int tft_transfer_point(const double T[27], const double x1[2],
                        const double x2[2], double x3[2])

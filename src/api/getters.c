@@ -1,24 +1,26 @@
-/* getters.c - results into caller-owned arrays. */
+/* getters.c - results into caller-owned arrays. An output of zero length
+ * may be NULL. */
 #include <math.h>
 #include <string.h>
-#include "internal.h"
+#include "api/handle.h"
 
-static int ready(const tft_problem *p, const void *out)
+/* TFT_OK when p is solved and out may be written (count values). */
+static int ready(const tft_problem *p, const void *out, size_t count)
 {
     int rc = tfti_check(p);
     if (rc)
         return rc;
-    if (!out)
+    if (!out && count > 0)
         return TFT_ERR_INVALID_ARGUMENT;
-    return p->solved ? TFT_OK : TFT_ERR_NOT_SOLVED;
+    return p->job.solved ? TFT_OK : TFT_ERR_NOT_SOLVED;
 }
 
 #define COPY_GETTER(name, field, count)                                     \
     int name(const tft_problem *p, double out[count])                       \
     {                                                                       \
-        int rc = ready(p, out);                                             \
+        int rc = ready(p, out, count);                                      \
         if (rc == TFT_OK)                                                   \
-            memcpy(out, p->res.field, (count) * sizeof(double));            \
+            memcpy(out, p->job.res.field, (count) * sizeof(double));        \
         return rc;                                                          \
     }
 
@@ -29,33 +31,34 @@ COPY_GETTER(tft_get_cameras, P, 36)
 
 int tft_get_epipoles(const tft_problem *p, double e21[3], double e31[3])
 {
-    int rc = ready(p, e21);
+    int rc = ready(p, e21, 3);
     if (rc == TFT_OK && !e31)
         rc = TFT_ERR_INVALID_ARGUMENT;
     if (rc == TFT_OK) {
-        memcpy(e21, p->res.e21, 3 * sizeof(double));
-        memcpy(e31, p->res.e31, 3 * sizeof(double));
+        memcpy(e21, p->job.res.e21, 3 * sizeof(double));
+        memcpy(e31, p->job.res.e31, 3 * sizeof(double));
     }
     return rc;
 }
 
 int tft_get_fundamental(const tft_problem *p, double F21[9], double F31[9])
 {
-    int rc = ready(p, F21);
+    int rc = ready(p, F21, 9);
     if (rc == TFT_OK && !F31)
         rc = TFT_ERR_INVALID_ARGUMENT;
     if (rc == TFT_OK) {
-        memcpy(F21, p->res.F21, 9 * sizeof(double));
-        memcpy(F31, p->res.F31, 9 * sizeof(double));
+        memcpy(F21, p->job.res.F21, 9 * sizeof(double));
+        memcpy(F31, p->job.res.F31, 9 * sizeof(double));
     }
     return rc;
 }
 
 int tft_get_points_h(const tft_problem *p, double *X)
 {
-    int rc = ready(p, X);
-    if (rc == TFT_OK && p->n_points)
-        memcpy(X, p->res.X, p->n_points * 4 * sizeof(double));
+    size_t n = p && !tfti_check(p) ? p->job.in.n : 0;
+    int rc = ready(p, X, n);
+    if (rc == TFT_OK && n)
+        memcpy(X, p->job.res.X, n * 4 * sizeof(double));
     return rc;
 }
 
@@ -73,31 +76,34 @@ static int to_euclid(const double X[4], double out[3])
     return 0;
 }
 
-int tft_get_points(const tft_problem *p, double *xyz, int *finite)
+int tft_get_points(const tft_problem *p, double *xyz, unsigned char *finite)
 {
-    int rc = ready(p, xyz);
-    for (size_t i = 0; rc == TFT_OK && i < p->n_points; i++) {
-        int f = to_euclid(p->res.X + 4 * i, xyz + 3 * i);
+    size_t n = p && !tfti_check(p) ? p->job.in.n : 0;
+    int rc = ready(p, xyz, n);
+    for (size_t i = 0; rc == TFT_OK && i < n; i++) {
+        int f = to_euclid(p->job.res.X + 4 * i, xyz + 3 * i);
         if (finite)
-            finite[i] = f;
+            finite[i] = (unsigned char)f;
     }
     return rc;
 }
 
 int tft_get_lines_h(const tft_problem *p, double *seg3d_h)
 {
-    int rc = ready(p, seg3d_h);
-    if (rc == TFT_OK && p->n_lines)
-        memcpy(seg3d_h, p->res.L, p->n_lines * 8 * sizeof(double));
+    size_t m = p && !tfti_check(p) ? p->job.in.m : 0;
+    int rc = ready(p, seg3d_h, m);
+    if (rc == TFT_OK && m)
+        memcpy(seg3d_h, p->job.res.L, m * 8 * sizeof(double));
     return rc;
 }
 
 int tft_get_lines(const tft_problem *p, double *seg3d)
 {
-    int rc = ready(p, seg3d);
-    for (size_t i = 0; rc == TFT_OK && i < p->n_lines; i++) {
-        to_euclid(p->res.L + 8 * i, seg3d + 6 * i);
-        to_euclid(p->res.L + 8 * i + 4, seg3d + 6 * i + 3);
+    size_t m = p && !tfti_check(p) ? p->job.in.m : 0;
+    int rc = ready(p, seg3d, m);
+    for (size_t i = 0; rc == TFT_OK && i < m; i++) {
+        to_euclid(p->job.res.L + 8 * i, seg3d + 6 * i);
+        to_euclid(p->job.res.L + 8 * i + 4, seg3d + 6 * i + 3);
     }
     return rc;
 }
@@ -105,18 +111,19 @@ int tft_get_lines(const tft_problem *p, double *seg3d)
 int tft_get_residuals(const tft_problem *p, int kind, double *points_rms,
                       double *lines_rms)
 {
-    int rc = ready(p, points_rms);
+    int rc = ready(p, points_rms, 1);
     if (rc == TFT_OK && !lines_rms)
         rc = TFT_ERR_INVALID_ARGUMENT;
     if (rc == TFT_OK && kind != TFT_RESIDUALS_LINEAR &&
         kind != TFT_RESIDUALS_REFINED)
         rc = TFT_ERR_INVALID_ARGUMENT;
-    if (rc == TFT_OK && kind == TFT_RESIDUALS_REFINED && !p->res.refined)
+    if (rc == TFT_OK && kind == TFT_RESIDUALS_REFINED && !p->job.res.refined)
         rc = TFT_ERR_NOT_SOLVED;
     if (rc == TFT_OK) {
+        const tfti_result *r = &p->job.res;
         int lin = kind == TFT_RESIDUALS_LINEAR;
-        *points_rms = lin ? p->res.lin_points_rms : p->res.points_rms;
-        *lines_rms = lin ? p->res.lin_lines_rms : p->res.lines_rms;
+        *points_rms = lin ? r->lin_points_rms : r->points_rms;
+        *lines_rms = lin ? r->lin_lines_rms : r->lines_rms;
     }
     return rc;
 }
@@ -127,13 +134,13 @@ int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
     int rc = tfti_check(p);
     if (rc)
         return rc;
-    if (!point_rms && !line_rms)
+    if (!point_rms && !line_rms && p->job.in.n + p->job.in.m > 0)
         return TFT_ERR_INVALID_ARGUMENT;
-    if (!p->solved)
+    if (!p->job.solved)
         return TFT_ERR_NOT_SOLVED;
-    if (point_rms && p->n_points)
-        memcpy(point_rms, p->res.point_res, p->n_points * sizeof(double));
-    if (line_rms && p->n_lines)
-        memcpy(line_rms, p->res.line_res, p->n_lines * sizeof(double));
+    if (point_rms && p->job.in.n)
+        memcpy(point_rms, p->job.res.point_res, p->job.in.n * sizeof(double));
+    if (line_rms && p->job.in.m)
+        memcpy(line_rms, p->job.res.line_res, p->job.in.m * sizeof(double));
     return TFT_OK;
 }

@@ -1,55 +1,108 @@
 /* input.c - adding correspondences: validate everything, then append. */
 #include <math.h>
 #include <string.h>
-#include "internal.h"
+#include "api/handle.h"
 
-static int reserve_points(tft_problem *p, size_t extra)
+/* Coordinates beyond this (pixels) are refused: squares of differences
+ * and their sums over the data must stay finite in every step. */
+#define COORD_MAX 1e100
+
+#define FIRST_CAP 16
+
+/* The next capacity on the way to need (doubling from FIRST_CAP). */
+static size_t grown(size_t cap, size_t need)
 {
-    size_t need = p->n_points + extra;
-    if (need < p->n_points)
-        return TFT_ERR_NOMEM;
-    if (need <= p->cap_points)
-        return TFT_OK;
-    size_t cap = p->cap_points ? p->cap_points : 16;
+    cap = cap ? cap : FIRST_CAP;
     while (cap < need)
         cap = cap > ((size_t)-1) / 2 ? need : cap * 2;
+    return cap;
+}
+
+int tfti_reserve_points(tft_problem *p, size_t extra)
+{
+    size_t need = p->job.in.n + extra;
+    if (need < p->job.in.n)
+        return tfti_api_fail(p, TFT_ERR_NOMEM, "too many points");
+    if (need <= p->cap_points)
+        return TFT_OK;
+    size_t cap = grown(p->cap_points, need);
     size_t old = tfti_mul(p->cap_points, 6 * sizeof(double));
     size_t bytes = tfti_mul(cap, 6 * sizeof(double));
-    double *np = bytes ? tfti_grow(p, p->pts, old, bytes) : NULL;
+    double *np = bytes ? tfti_grow(&p->ctx, p->pts, old, bytes) : NULL;
     if (!np)
-        return tfti_fail(p, TFT_ERR_NOMEM, "growing the point array");
+        return tfti_api_fail(p, TFT_ERR_NOMEM, "growing the point array");
     p->pts = np;
+    p->job.in.pts = np;
     p->cap_points = cap;
     return TFT_OK;
 }
 
-static int reserve_lines(tft_problem *p, size_t extra)
+int tfti_reserve_lines(tft_problem *p, size_t extra)
 {
-    size_t need = p->n_lines + extra;
-    if (need < p->n_lines)
-        return TFT_ERR_NOMEM;
+    size_t need = p->job.in.m + extra;
+    if (need < p->job.in.m)
+        return tfti_api_fail(p, TFT_ERR_NOMEM, "too many lines");
     if (need <= p->cap_lines)
         return TFT_OK;
-    size_t cap = p->cap_lines ? p->cap_lines : 16;
-    while (cap < need)
-        cap = cap > ((size_t)-1) / 2 ? need : cap * 2;
+    size_t cap = grown(p->cap_lines, need);
     size_t old = tfti_mul(p->cap_lines, sizeof(tfti_line));
     size_t bytes = tfti_mul(cap, sizeof(tfti_line));
-    tfti_line *nl = bytes ? tfti_grow(p, p->lines, old, bytes) : NULL;
+    tfti_line *nl = bytes ? tfti_grow(&p->ctx, p->lines, old, bytes) : NULL;
     if (!nl)
-        return tfti_fail(p, TFT_ERR_NOMEM, "growing the line array");
+        return tfti_api_fail(p, TFT_ERR_NOMEM, "growing the line array");
     p->lines = nl;
+    p->job.in.lines = nl;
     p->cap_lines = cap;
     return TFT_OK;
 }
 
-/* Input changes invalidate results (their arrays are sized by counts)
- * and the degeneracy diagnostics (kept apart from results). */
-static void invalidate(tft_problem *p)
+/* Every capacity the arrays pass through on the way to count entries of
+ * elem bytes: a grown array may leave its old block as a hole, so all are
+ * counted (a geometric series: < 2x the final array). */
+static void capacities(tfti_wsum *w, size_t count, size_t elem)
 {
-    if (p->solved || p->res.X || p->res.L)
-        tfti_results_free(p);
-    p->diag.valid = 0;
+    size_t cap = FIRST_CAP;
+    while (count > 0 && !w->overflow) {
+        tfti_wsum_block(w, tfti_wsum_mul(w, cap, elem));
+        if (cap >= count)
+            break;
+        cap = cap > ((size_t)-1) / 2 ? count : cap * 2;
+    }
+}
+
+void tfti_input_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    capacities(w, n, 6 * sizeof(double));
+    capacities(w, m, sizeof(tfti_line));
+}
+
+int tfti_coordinates_ok(const double *x, size_t count)
+{
+    if (!tfti_all_finite(x, count))
+        return TFT_ERR_NONFINITE;
+    for (size_t k = 0; k < count; k++)
+        if (fabs(x[k]) > COORD_MAX)
+            return TFT_ERR_OUT_OF_RANGE;
+    return TFT_OK;
+}
+
+/* tfti_coordinates_ok with a message naming the item and the value. */
+static int coordinates(tft_problem *p, const double *x, size_t count,
+                       const char *noun, size_t index)
+{
+    char what[64];
+    size_t k = 0, at;
+    int rc = tfti_coordinates_ok(x, count);
+    if (rc == TFT_ERR_NONFINITE)
+        return tfti_fail_at(&p->msg, rc, "coordinate", noun, index);
+    if (rc == TFT_OK)
+        return rc;
+    while (fabs(x[k]) <= COORD_MAX)
+        k++;
+    at = tfti_text_put(what, sizeof what, 0, "coordinate ");
+    at = tfti_text_num(what, sizeof what, at, x[k]);
+    tfti_text_put(what, sizeof what, at, " beyond +-1e100 px");
+    return tfti_fail_at(&p->msg, rc, what, noun, index);
 }
 
 int tft_add_points(tft_problem *p, const double *xy, size_t n)
@@ -57,17 +110,18 @@ int tft_add_points(tft_problem *p, const double *xy, size_t n)
     int rc = tfti_check(p);
     if (rc)
         return rc;
-    if (!xy || n == 0)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "points array");
+    if (n == 0)
+        return TFT_OK; /* an empty array: nothing to add */
+    if (!xy)
+        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "points array");
     for (size_t i = 0; i < n; i++)
-        if (!tfti_all_finite(xy + 6 * i, 6))
-            return tfti_fail_at(p, TFT_ERR_NONFINITE, "coordinate", "point",
-                                i);
-    if ((rc = reserve_points(p, n)) != TFT_OK)
+        if ((rc = coordinates(p, xy + 6 * i, 6, "point", i)) != TFT_OK)
+            return rc;
+    if ((rc = tfti_reserve_points(p, n)) != TFT_OK)
         return rc;
-    invalidate(p);
-    memcpy(p->pts + 6 * p->n_points, xy, n * 6 * sizeof(double));
-    p->n_points += n;
+    tfti_input_changed(p);
+    memcpy(p->pts + 6 * p->job.in.n, xy, n * 6 * sizeof(double));
+    p->job.in.n += n;
     return TFT_OK;
 }
 
@@ -76,14 +130,14 @@ int tft_add_point(tft_problem *p, const double xy[6])
     return tft_add_points(p, xy, 1);
 }
 
-static int zero_length(const double *s)
+int tfti_zero_length(const double s[4])
 {
     double d = hypot(s[2] - s[0], s[3] - s[1]);
     double mag = fabs(s[0]) + fabs(s[1]) + fabs(s[2]) + fabs(s[3]);
     return !(d > 1e-13 * mag);
 }
 
-static void line_from_segment(const double seg[12], tfti_line *l)
+void tfti_line_from_segment(const double seg[12], tfti_line *l)
 {
     memset(l, 0, sizeof *l);
     for (int v = 0; v < 3; v++) {
@@ -104,22 +158,24 @@ int tft_add_lines(tft_problem *p, const double *seg, size_t m)
     int rc = tfti_check(p);
     if (rc)
         return rc;
-    if (!seg || m == 0)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "segments array");
+    if (m == 0)
+        return TFT_OK; /* an empty array: nothing to add */
+    if (!seg)
+        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "segments array");
     for (size_t i = 0; i < m; i++) {
-        if (!tfti_all_finite(seg + 12 * i, 12))
-            return tfti_fail_at(p, TFT_ERR_NONFINITE, "coordinate", "line", i);
+        if ((rc = coordinates(p, seg + 12 * i, 12, "line", i)) != TFT_OK)
+            return rc;
         for (int v = 0; v < 3; v++)
-            if (zero_length(seg + 12 * i + 4 * v))
-                return tfti_fail_at(p, TFT_ERR_ZERO_LENGTH, "segment", "line",
-                                    i);
+            if (tfti_zero_length(seg + 12 * i + 4 * v))
+                return tfti_fail_at(&p->msg, TFT_ERR_ZERO_LENGTH, "segment",
+                                    "line", i);
     }
-    if ((rc = reserve_lines(p, m)) != TFT_OK)
+    if ((rc = tfti_reserve_lines(p, m)) != TFT_OK)
         return rc;
-    invalidate(p);
+    tfti_input_changed(p);
     for (size_t i = 0; i < m; i++)
-        line_from_segment(seg + 12 * i, &p->lines[p->n_lines + i]);
-    p->n_lines += m;
+        tfti_line_from_segment(seg + 12 * i, &p->lines[p->job.in.m + i]);
+    p->job.in.m += m;
     return TFT_OK;
 }
 
@@ -128,37 +184,48 @@ int tft_add_line(tft_problem *p, const double seg[12])
     return tft_add_lines(p, seg, 1);
 }
 
-int tft_add_line_points(tft_problem *p, const double *const pts[3],
-                        const size_t n[3])
+/* View v's points (Appendix C) into l; a status with the view. */
+static int line_view(tft_problem *p, const double *xy, size_t n, int v,
+                     tfti_line *l)
+{
+    int rc;
+    if (n < 2)
+        return tfti_fail_at(&p->msg, TFT_ERR_INVALID_ARGUMENT,
+                            "need >= 2 points", "view", (size_t)v + 1);
+    if ((rc = coordinates(p, xy, 2 * n, "view", (size_t)v + 1)) != TFT_OK)
+        return rc;
+    rc = tfti_line_view_from_points(xy, n, l->q[v], &l->xi0[v], l->ends[v]);
+    if (rc == TFT_ERR_NONFINITE)
+        return tfti_fail_at(&p->msg, rc, "coordinates overflow", "view",
+                            (size_t)v + 1);
+    if (rc != TFT_OK)
+        return tfti_fail_at(&p->msg, TFT_ERR_ZERO_LENGTH, "points coincide",
+                            "view", (size_t)v + 1);
+    l->count[v] = (double)n;
+    return TFT_OK;
+}
+
+int tft_add_line_points(tft_problem *p, const double *xy, const size_t n[3])
 {
     int rc = tfti_check(p);
     tfti_line l;
     if (rc)
         return rc;
-    if (!pts || !n)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "point sets");
+    if (!xy || !n)
+        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "point sets");
+    if (n[0] > ((size_t)-1) / 4 || n[1] > ((size_t)-1) / 4 ||
+        n[2] > ((size_t)-1) / 4)
+        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "point counts");
     memset(&l, 0, sizeof l);
     for (int v = 0; v < 3; v++) {
-        if (!pts[v] || n[v] < 2)
-            return tfti_fail_at(p, TFT_ERR_INVALID_ARGUMENT,
-                                "need >= 2 points", "view", (size_t)v + 1);
-        if (!tfti_all_finite(pts[v], 2 * n[v]))
-            return tfti_fail_at(p, TFT_ERR_NONFINITE, "coordinate", "view",
-                                (size_t)v + 1);
-        rc = tfti_line_view_from_points(pts[v], n[v], l.q[v], &l.xi0[v],
-                                        l.ends[v]);
-        if (rc == TFT_ERR_NONFINITE)
-            return tfti_fail_at(p, rc, "coordinates overflow", "view",
-                                (size_t)v + 1);
-        if (rc != TFT_OK)
-            return tfti_fail_at(p, TFT_ERR_ZERO_LENGTH, "points coincide",
-                                "view", (size_t)v + 1);
-        l.count[v] = (double)n[v];
+        if ((rc = line_view(p, xy, n[v], v, &l)) != TFT_OK)
+            return rc;
+        xy += 2 * n[v];
     }
-    if ((rc = reserve_lines(p, 1)) != TFT_OK)
+    if ((rc = tfti_reserve_lines(p, 1)) != TFT_OK)
         return rc;
-    invalidate(p);
-    p->lines[p->n_lines++] = l;
+    tfti_input_changed(p);
+    p->lines[p->job.in.m++] = l;
     return TFT_OK;
 }
 
@@ -169,7 +236,7 @@ int tft_point_count(const tft_problem *p, size_t *n)
         return rc;
     if (!n)
         return TFT_ERR_INVALID_ARGUMENT;
-    *n = p->n_points;
+    *n = p->job.in.n;
     return TFT_OK;
 }
 
@@ -180,6 +247,6 @@ int tft_line_count(const tft_problem *p, size_t *m)
         return rc;
     if (!m)
         return TFT_ERR_INVALID_ARGUMENT;
-    *m = p->n_lines;
+    *m = p->job.in.m;
     return TFT_OK;
 }

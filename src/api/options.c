@@ -1,123 +1,191 @@
-/* options.c - options by enum key; bad values leave the option unchanged. */
+/* options.c - options by key, and the option table's public face. A bad
+ * value leaves the option unchanged and the message names the option and
+ * what is wrong with the value. */
 #include <math.h>
-#include "internal.h"
+#include <string.h>
+#include "api/option_table.h"
 
-static int as_int(double v, int lo, int hi, int *out)
+typedef struct text {
+    char buf[TFTI_MSG_SIZE];
+    size_t at;
+} text;
+
+static void put(text *t, const char *s)
 {
-    if (v != floor(v) || v < lo || v > hi)
+    t->at = tfti_text_put(t->buf, sizeof t->buf, t->at, s);
+}
+
+static void num(text *t, double v)
+{
+    t->at = tfti_text_g(t->buf, sizeof t->buf, t->at, v);
+}
+
+/* "[min, max]", "(min, max]" or "one of 4, 9" / "0 (none), 1 (huber)". */
+static void allowed(text *t, const tfti_option_def *d)
+{
+    if (d->only) {
+        put(t, "one of ");
+        num(t, d->only[0]);
+        put(t, ", ");
+        num(t, d->only[1]);
+        return;
+    }
+    if (d->values) {
+        put(t, "one of ");
+        for (int v = (int)d->min; v <= (int)d->max; v++) {
+            num(t, v);
+            put(t, " (");
+            put(t, d->values[v - (int)d->min]);
+            put(t, v < (int)d->max ? "), " : ")");
+        }
+        return;
+    }
+    put(t, d->flags & TFT_OPTION_MIN_EXCLUDED ? "(" : "[");
+    num(t, d->min);
+    put(t, ", ");
+    num(t, d->max);
+    put(t, isinf(d->max) ? ")" : "]");
+}
+
+/* TFT_OK, or the failure naming d and value (problem: what is wrong). */
+static int refuse(tft_problem *p, const tfti_option_def *d, double value,
+                  const char *problem)
+{
+    text t = {{0}, 0};
+    put(&t, "option ");
+    put(&t, d->name);
+    put(&t, ": ");
+    num(&t, value);
+    put(&t, problem);
+    if (!strcmp(problem, " is out of range: ")) {
+        put(&t, "it takes ");
+        allowed(&t, d);
+    }
+    return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, t.buf);
+}
+
+static int in_range(const tfti_option_def *d, double v)
+{
+    if (d->only)
+        return v == d->only[0] || v == d->only[1];
+    if (d->flags & TFT_OPTION_MIN_EXCLUDED ? !(v > d->min) : !(v >= d->min))
         return 0;
-    *out = (int)v;
-    return 1;
-}
-
-/* Pointer to a positive real refinement option, or NULL. */
-static double *lm_real(tft_problem *p, int key)
-{
-    switch (key) {
-    case TFT_OPT_FUNCTION_TOLERANCE: return &p->lm.ftol;
-    case TFT_OPT_PARAMETER_TOLERANCE: return &p->lm.ptol;
-    case TFT_OPT_GRADIENT_TOLERANCE: return &p->lm.gtol;
-    case TFT_OPT_INITIAL_DAMPING: return &p->lm.damping;
-    case TFT_OPT_LOSS_SCALE: return &p->lm.loss_scale;
-    default: return NULL;
-    }
-}
-
-static int set_lm_option(tft_problem *p, int key, double value)
-{
-    double *real = lm_real(p, key);
-    int v = 0;
-    if (real) {
-        if (!(value > 0.0) && !(value == 0.0 && key != TFT_OPT_LOSS_SCALE &&
-                                key != TFT_OPT_INITIAL_DAMPING))
-            return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT,
-                             "option value out of range");
-        *real = value;
-        return TFT_OK;
-    }
-    if (key == TFT_OPT_MAX_ITERATIONS && as_int(value, 0, 1000000, &v)) {
-        p->lm.max_iterations = v;
-        return TFT_OK;
-    }
-    if (key == TFT_OPT_LOSS && as_int(value, 0, 2, &v)) {
-        p->lm.loss = v;
-        return TFT_OK;
-    }
-    if (key == TFT_OPT_MAX_ITERATIONS || key == TFT_OPT_LOSS)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT,
-                         "option value out of range");
-    if ((v = tfti_set_robust_option(p, key, value)) >= 0)
-        return v ? tfti_fail(p, v, "option value out of range") : TFT_OK;
-    return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "unknown option key");
+    return v <= d->max;
 }
 
 int tft_set_option(tft_problem *p, int key, double value)
 {
-    int rc = tfti_check(p), v = 0;
+    int rc = tfti_check(p);
+    const tfti_option_def *d = tfti_option_find(key);
     if (rc)
         return rc;
-    if (!isfinite(value))
-        return tfti_fail(p, TFT_ERR_NONFINITE, "option value");
-    switch (key) {
-    case TFT_OPT_EQUATIONS_PER_POINT:
-        if (value != 4.0 && value != 9.0)
-            break;
-        p->eq_per_point = (int)value;
-        return TFT_OK;
-    case TFT_OPT_CAMERA_METHOD:
-        if (!as_int(value, 0, 2, &v))
-            break;
-        p->camera_method = v;
-        return TFT_OK;
-    case TFT_OPT_LINE_REWEIGHT:
-        if (!as_int(value, 0, 100, &v))
-            break;
-        p->line_reweight = v;
-        return TFT_OK;
-    case TFT_OPT_TRIANGULATION_ITERATIONS:
-        if (!as_int(value, 0, 1000, &v))
-            break;
-        p->tri_iters = v;
-        return TFT_OK;
-    case TFT_OPT_EPIPOLES:
-        if (!as_int(value, TFT_EPIPOLES_PAPER, TFT_EPIPOLES_ALGEBRAIC, &v))
-            break;
-        p->epipole_method = v;
-        return TFT_OK;
-    case TFT_OPT_POINT_REWEIGHT:
-        if (!as_int(value, 0, 100, &v))
-            break;
-        p->point_reweight = v;
-        return TFT_OK;
-    default:
-        return set_lm_option(p, key, value);
+    if (!d) {
+        text t = {{0}, 0};
+        put(&t, "unknown option key ");
+        num(&t, key);
+        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, t.buf);
     }
-    return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "option value out of range");
+    if (!isfinite(value)) {
+        text t = {{0}, 0};
+        put(&t, "option ");
+        put(&t, d->name);
+        return tfti_api_fail(p, TFT_ERR_NONFINITE, t.buf);
+    }
+    if (d->type != TFT_OPTION_REAL && value != floor(value))
+        return refuse(p, d, value, " is not an integer");
+    if (!in_range(d, value))
+        return refuse(p, d, value, " is out of range: ");
+    unsigned char *at = (unsigned char *)p + d->offset;
+    if (d->type == TFT_OPTION_REAL)
+        *(double *)(void *)at = value;
+    else
+        *(int *)(void *)at = (int)value;
+    return TFT_OK;
 }
 
 int tft_get_option(const tft_problem *p, int key, double *value)
 {
     int rc = tfti_check(p);
+    const tfti_option_def *d = tfti_option_find(key);
     if (rc)
         return rc;
-    if (!value)
+    if (!value || !d)
         return TFT_ERR_INVALID_ARGUMENT;
-    switch (key) {
-    case TFT_OPT_EQUATIONS_PER_POINT: *value = p->eq_per_point; break;
-    case TFT_OPT_CAMERA_METHOD: *value = p->camera_method; break;
-    case TFT_OPT_LINE_REWEIGHT: *value = p->line_reweight; break;
-    case TFT_OPT_TRIANGULATION_ITERATIONS: *value = p->tri_iters; break;
-    case TFT_OPT_EPIPOLES: *value = p->epipole_method; break;
-    case TFT_OPT_POINT_REWEIGHT: *value = p->point_reweight; break;
-    case TFT_OPT_MAX_ITERATIONS: *value = p->lm.max_iterations; break;
-    case TFT_OPT_LOSS: *value = p->lm.loss; break;
-    default: {
-        const double *real = lm_real((tft_problem *)p, key);
-        if (!real)
-            return tfti_get_robust_option(p, key, value) == TFT_OK
-                       ? TFT_OK : TFT_ERR_INVALID_ARGUMENT;
-        *value = *real;
-    }
-    }
+    const unsigned char *at = (const unsigned char *)p + d->offset;
+    *value = d->type == TFT_OPTION_REAL ? *(const double *)(const void *)at
+                                        : *(const int *)(const void *)at;
     return TFT_OK;
+}
+
+int tft_option_count(void) { return tfti_option_count(); }
+
+int tft_option_info(int key, const char **name, int *type, int *flags,
+                    double *min, double *max, double *default_value)
+{
+    const tfti_option_def *d = tfti_option_find(key);
+    if (!d)
+        return TFT_ERR_INVALID_ARGUMENT;
+    if (name)
+        *name = d->name;
+    if (type)
+        *type = d->type;
+    if (flags)
+        *flags = d->flags;
+    if (min)
+        *min = d->only ? d->only[0] : d->min;
+    if (max)
+        *max = d->only ? d->only[1] : d->max;
+    if (default_value)
+        *default_value = d->def;
+    return TFT_OK;
+}
+
+const char *tft_option_help(int key)
+{
+    const tfti_option_def *d = tfti_option_find(key);
+    return d ? d->help : NULL;
+}
+
+/* Equal names, '-' and '_' alike. */
+static int same_name(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++) {
+        char x = *a == '-' ? '_' : *a, y = *b == '-' ? '_' : *b;
+        if (x != y)
+            return 0;
+    }
+    return *a == *b;
+}
+
+int tft_option_key(const char *name, int *key)
+{
+    if (!name || !key)
+        return TFT_ERR_INVALID_ARGUMENT;
+    for (int k = 1; k <= tfti_option_count(); k++)
+        if (same_name(name, tfti_option_find(k)->name)) {
+            *key = k;
+            return TFT_OK;
+        }
+    return TFT_ERR_INVALID_ARGUMENT;
+}
+
+const char *tft_option_value_name(int key, int value)
+{
+    const tfti_option_def *d = tfti_option_find(key);
+    if (!d || !d->values || value < (int)d->min || value > (int)d->max)
+        return NULL;
+    return d->values[value - (int)d->min];
+}
+
+int tft_option_value(int key, const char *name, double *value)
+{
+    const tfti_option_def *d = tfti_option_find(key);
+    if (!d || !d->values || !name || !value)
+        return TFT_ERR_INVALID_ARGUMENT;
+    for (int v = (int)d->min; v <= (int)d->max; v++)
+        if (same_name(name, d->values[v - (int)d->min])) {
+            *value = v;
+            return TFT_OK;
+        }
+    return TFT_ERR_INVALID_ARGUMENT;
 }

@@ -1,5 +1,5 @@
 /* version.c - lets callers check that header and library match. */
-#include "internal.h"
+#include "api/handle.h"
 
 const char *tft_version(void) { return TFT_VERSION_STRING; }
 

@@ -1,6 +1,6 @@
 # tft: the command-line program, the project's only place with I/O.
 add_executable(tft
-  main.c args.c solve_opts.c linear_opts.c refine_opts.c read_file.c status.c result.c
+  main.c args.c options.c usage.c read_file.c status.c result.c
   output.c json_out.c json_result.c ply_out.c cmd_solve.c
   demo.c demo_args.c demo_print.c demo_truth.c dump.c robust_opts.c
   json_robust.c)

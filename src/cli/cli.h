@@ -20,27 +20,29 @@ enum cli_exit {
     CLI_USAGE = 64      /* bad command line (EX_USAGE) */
 };
 
-/* Options shared by solve and demo; negative = keep the library default. */
+/* Options shared by solve and demo: library options by key, in the order
+ * given (options.c), and the program's own. */
+#define CLI_MAX_SETTINGS 64
+typedef struct cli_setting {
+    int key;
+    double value;
+    char flag[48]; /* as the user's messages name it, "--equations" */
+} cli_setting;
+
 typedef struct cli_opts {
-    int equations;     /* 4 or 9 */
-    int cameras;       /* tft_camera_method */
-    int line_reweight; /* iterations */
-    int epipoles;      /* tft_epipole_method */
-    int point_reweight; /* iterations */
-    int paper;          /* 1 after --paper: the paper's exact method */
-    int refine;         /* 0 after --no-refine */
-    int max_iterations; /* refinement iteration limit */
-    int loss;           /* tft_loss */
-    double loss_scale;  /* robust loss scale, pixels */
-    const char *ply;    /* PLY output path or NULL */
+    cli_setting set[CLI_MAX_SETTINGS];
+    int n_set;
+    int paper;       /* 1 after --paper: the paper's exact method */
+    int refine;      /* 0 after --no-refine */
+    const char *ply; /* PLY output path or NULL */
 } cli_opts;
 
-/* tft_get_refine_info figures of the refinement (TFT_INFO_* order). */
+/* The integer figures of tft_get_refine_count and the costs. */
 typedef struct cli_refinement {
-    double iterations, successful, unsuccessful;
+    int iterations, successful, unsuccessful;
     double initial_cost, final_cost;
     int termination; /* tft_termination */
-    double cost_evaluations, jacobian_evaluations;
+    int cost_evaluations, jacobian_evaluations;
 } cli_refinement;
 
 /* Everything the library returns after a solve, in caller-owned memory. */
@@ -49,7 +51,8 @@ typedef struct cli_result {
     double T[27], T_linear[27], sv[27], P[36];
     double e21[3], e31[3], F21[9], F31[9];
     double *points; /* n x 3 */
-    int *finite;    /* n flags, 0 = point at infinity (row = direction) */
+    unsigned char *finite; /* n flags, 0 = point at infinity (row =
+                              direction) */
     double *lines;  /* m x 6 */
     double linear_points_rms, linear_lines_rms;
     /* Set after tft_refine (everything above is then the refined
@@ -58,25 +61,32 @@ typedef struct cli_result {
     double refined_points_rms, refined_lines_rms;
     cli_refinement refinement;
     /* Set after a robust solve (tft solve --ransac): the inlier mask
-     * (n + m, points first) and TFT_RINFO_* figures 1 .. 7. */
+     * (n + m, points first), the counts (samples, degenerate samples,
+     * models, inlier points, inlier lines, required samples) and the
+     * score. */
     unsigned char *inliers;
-    double robust[7];
+    size_t robust_counts[6];
+    double robust_score;
     double threshold, confidence;
-    unsigned long long seed;
+    uint64_t seed;
 } cli_result;
 
 /* robust_opts.c: tft solve --ransac [--threshold PX] [--confidence C]
- * [--seed N] [--sampler linear|six-point|auto]. */
+ * [--seed N]. */
 typedef struct cli_robust {
     int on;
     double threshold, confidence;
-    unsigned long long seed;
-    int sampler; /* tft_sampler, -1 = the library default */
+    uint64_t seed;
+    const char *given; /* one of the three flags, if given */
 } cli_robust;
 
 void cli_robust_init(cli_robust *o);
 /* Same returns as cli_opts_parse. */
 int cli_robust_parse(cli_robust *o, int argc, char **argv, int *i,
+                     const char *usage);
+/* A usage error (exit code) when a robust-only flag or option was given
+ * without --ransac, else 0. */
+int cli_robust_check(const cli_robust *o, const cli_opts *opts,
                      const char *usage);
 /* tft_solve_robust (which refines the inliers unless refine is 0) and
  * the results with the inlier mask; reports failures like
@@ -99,34 +109,20 @@ int cli_arg_value(int argc, char **argv, int *i, const char *name,
 int cli_parse_long(const char *s, long lo, long hi, long *out);
 int cli_parse_double(const char *s, double *out);
 
-/* solve_opts.c */
+/* options.c */
 void cli_opts_init(cli_opts *o);
 /* 1: argv[*i] was a solve option, 0: it was not, -1: usage error (reported,
  * with usage as the usage line). */
 int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
                    const char *usage);
 int cli_opts_apply(const cli_opts *o, tft_problem *p);
+/* The flag of the first robust-only library option given, or NULL. */
+const char *cli_opts_robust_only(const cli_opts *o);
+/* The command-line flag of option key ("--equations", "--loss-scale"). */
+const char *cli_option_flag(int key, char *buf, size_t size);
 
-/* linear_opts.c: --epipoles, --point-reweight, --paper (then the
- * refinement options); same returns as cli_opts_parse. cli_paper_apply
- * sets the paper's method if --paper was given; cli_linear_opts_apply
- * the two options if given. */
-int cli_linear_opts_parse(cli_opts *o, int argc, char **argv, int *i,
-                          const char *usage);
-int cli_paper_apply(const cli_opts *o, tft_problem *p);
-int cli_linear_opts_apply(const cli_opts *o, tft_problem *p);
-/* "paper", "algebraic" (the --epipoles values). */
-const char *cli_epipoles_name(int method);
-
-/* refine_opts.c: --max-iterations, --loss, --loss-scale; same returns as
- * cli_opts_parse. */
-int cli_refine_opts_parse(cli_opts *o, int argc, char **argv, int *i,
-                          const char *usage);
-int cli_refine_opts_apply(const cli_opts *o, tft_problem *p);
-/* "recompute", "closed-form", "direct" (the --cameras values). */
-const char *cli_camera_name(int method);
-/* "none", "huber", "cauchy" (the --loss values). */
-const char *cli_loss_name(int loss);
+/* usage.c: one line per library option (robust: the ransac_* ones). */
+void cli_print_options(FILE *f, int robust);
 /* "convergence", "no_convergence", "failure". */
 const char *cli_termination_name(int termination);
 

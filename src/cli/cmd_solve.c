@@ -43,6 +43,8 @@ static int parse_args(int argc, char **argv, cli_opts *o, cli_robust *ro,
     }
     if (!*file)
         return cli_usage_error(cli_solve_usage, "%s", "missing FILE");
+    if (cli_robust_check(ro, o, cli_solve_usage))
+        return CLI_USAGE;
     return -1;
 }
 

@@ -25,13 +25,10 @@ static int make_scene(tfs_scene *s, const demo_opts *o)
     return CLI_OK;
 }
 
-/* Counts of zero are skipped: the bulk adders reject n == 0. */
 static int add_scene(tft_problem *p, const tfs_scene *s)
 {
-    int st = TFT_OK;
-    if (s->n_points)
-        st = tft_add_points(p, s->pts, s->n_points);
-    if (st == TFT_OK && s->n_lines)
+    int st = tft_add_points(p, s->pts, s->n_points);
+    if (st == TFT_OK)
         st = tft_add_lines(p, s->segs, s->n_lines);
     return st == TFT_OK ? CLI_OK : cli_report(p, "demo", st);
 }

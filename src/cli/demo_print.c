@@ -73,7 +73,7 @@ static void print_refinement(FILE *f, const cli_result *r)
         fputs("refinement: skipped (--no-refine)\n", f);
         return;
     }
-    fprintf(f, "refinement: %g iterations (%g successful), cost %.6g -> "
+    fprintf(f, "refinement: %d iterations (%d successful), cost %.6g -> "
             "%.6g px^2, %s\n", s->iterations, s->successful,
             s->initial_cost, s->final_cost,
             cli_termination_name(s->termination));
@@ -96,7 +96,7 @@ void demo_print(FILE *f, const tft_problem *p, const tfs_scene *s,
     tft_get_option(p, TFT_OPT_CAMERA_METHOD, &cam);
     fprintf(f, "libtrifocal %s %s\n", tft_version(), desc);
     fprintf(f, "(images about 600 x 600 px; %g equations per point, "
-            "cameras by %s)\n\n", eq, cli_camera_name((int)cam));
+            "cameras by %s)\n\n", eq, tft_option_value_name(TFT_OPT_CAMERA_METHOD, (int)cam));
     print_tensor(f, r->T);
     fputc('\n', f);
     print_cameras(f, r->P);

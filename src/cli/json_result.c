@@ -5,37 +5,24 @@
 #include <stdio.h>
 #include "cli.h"
 
-/* ", "key": value" of one numeric option as the library holds it. */
-static void write_option(FILE *f, const tft_problem *p, const char *key,
-                         int option)
-{
-    double v = 0;
-    tft_get_option(p, option, &v);
-    fprintf(f, ", \"%s\": ", key);
-    json_number(f, v);
-}
-
-/* Echo the options as the library holds them, defaults included. */
+/* Every library option as the library holds it (defaults included),
+ * named as in its table, enum values by name. */
 static void write_options(FILE *f, const tft_problem *p, const cli_opts *o)
 {
-    double cam = 0, loss = 0, epi = 0;
-    tft_get_option(p, TFT_OPT_CAMERA_METHOD, &cam);
-    tft_get_option(p, TFT_OPT_LOSS, &loss);
-    fputs("  \"options\": {\"cameras\": ", f);
-    json_string(f, cli_camera_name((int)cam));
-    write_option(f, p, "equations", TFT_OPT_EQUATIONS_PER_POINT);
-    write_option(f, p, "line_reweight", TFT_OPT_LINE_REWEIGHT);
-    write_option(f, p, "point_reweight", TFT_OPT_POINT_REWEIGHT);
-    tft_get_option(p, TFT_OPT_EPIPOLES, &epi);
-    fputs(", \"epipoles\": ", f);
-    json_string(f, cli_epipoles_name((int)epi));
-    write_option(f, p, "triangulation_iterations",
-                 TFT_OPT_TRIANGULATION_ITERATIONS);
+    fputs("  \"options\": {", f);
+    for (int key = 1; key <= tft_option_count(); key++) {
+        const char *name = NULL;
+        int type = 0;
+        double v = 0;
+        tft_option_info(key, &name, &type, NULL, NULL, NULL, NULL);
+        tft_get_option(p, key, &v);
+        fprintf(f, "%s\"%s\": ", key > 1 ? ", " : "", name);
+        if (type == TFT_OPTION_ENUM)
+            json_string(f, tft_option_value_name(key, (int)v));
+        else
+            json_number(f, v);
+    }
     fprintf(f, ", \"refine\": %s", o->refine ? "true" : "false");
-    write_option(f, p, "max_iterations", TFT_OPT_MAX_ITERATIONS);
-    fputs(", \"loss\": ", f);
-    json_string(f, cli_loss_name((int)loss));
-    write_option(f, p, "loss_scale", TFT_OPT_LOSS_SCALE);
     fputs(", \"ply\": ", f);
     if (o->ply)
         json_string(f, o->ply);
@@ -110,14 +97,19 @@ static void write_residuals(FILE *f, const cli_result *r)
     fputs("},\n", f);
 }
 
-static void write_count(FILE *f, const char *key, double v, int last)
+static void write_cost(FILE *f, const char *key, double v)
 {
     fprintf(f, "\"%s\": ", key);
     json_number(f, v);
-    fputs(last ? "" : ", ", f);
+    fputs(", ", f);
 }
 
-/* The tft_get_refine_info summary, or null after --no-refine. */
+static void write_count(FILE *f, const char *key, int v, int last)
+{
+    fprintf(f, "\"%s\": %d%s", key, v, last ? "" : ", ");
+}
+
+/* The refinement's report, or null after --no-refine. */
 static void write_refinement(FILE *f, const cli_result *r)
 {
     const cli_refinement *s = &r->refinement;
@@ -129,8 +121,8 @@ static void write_refinement(FILE *f, const cli_result *r)
     write_count(f, "iterations", s->iterations, 0);
     write_count(f, "successful_steps", s->successful, 0);
     write_count(f, "unsuccessful_steps", s->unsuccessful, 0);
-    write_count(f, "initial_cost", s->initial_cost, 0);
-    write_count(f, "final_cost", s->final_cost, 0);
+    write_cost(f, "initial_cost", s->initial_cost);
+    write_cost(f, "final_cost", s->final_cost);
     fputs("\"termination\": ", f);
     json_string(f, cli_termination_name(s->termination));
     fputs(", ", f);

@@ -7,9 +7,9 @@
 
 void cli_json_robust(FILE *f, const cli_result *r)
 {
-    static const char *const keys[] = {
+    static const char *const keys[6] = {
         "samples", "degenerate_samples", "models", "inlier_points",
-        "inlier_lines", "score", "required_samples"};
+        "inlier_lines", "required_samples"};
     if (!r->inliers)
         return;
     fputs("  \"inliers\": [", f);
@@ -19,10 +19,10 @@ void cli_json_robust(FILE *f, const cli_result *r)
     json_number(f, r->threshold);
     fputs(", \"confidence\": ", f);
     json_number(f, r->confidence);
-    fprintf(f, ", \"seed\": %llu", r->seed);
-    for (int k = 0; k < 7; k++) {
-        fprintf(f, ", \"%s\": ", keys[k]);
-        json_number(f, r->robust[k]);
-    }
+    fprintf(f, ", \"seed\": %llu", (unsigned long long)r->seed);
+    for (int k = 0; k < 6; k++)
+        fprintf(f, ", \"%s\": %zu", keys[k], r->robust_counts[k]);
+    fputs(", \"score\": ", f);
+    json_number(f, r->robust_score);
     fputs("},\n", f);
 }

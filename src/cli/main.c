@@ -6,20 +6,14 @@
 #include "cli.h"
 
 const char cli_solve_usage[] =
-    "usage: tft solve [--equations 4|9] [--cameras recompute|closed-form|"
-    "direct]\n                 [--epipoles paper|algebraic] "
-    "[--point-reweight N] [--paper]\n"
-    "                 [--line-reweight N] [--no-refine] "
-    "[--max-iterations N]\n                 [--loss none|huber|cauchy] "
-    "[--loss-scale PX]\n                 [--ransac [--threshold PX] "
-    "[--confidence C] [--seed N]\n                 [--sampler linear|"
-    "six-point|auto]] [--ply OUT.ply] FILE\n";
+    "usage: tft solve [solve options] [--ransac [robust options]] FILE\n"
+    "       (tft help lists the options)\n";
 
 const char cli_demo_usage[] =
     "usage: tft demo [--seed N] [--points N] [--lines M] [--noise SIGMA]\n"
     "                [--house] [--json] [--dump FILE] [solve options]\n";
 
-static const char help_text[] =
+static const char help_head[] =
     "tft - trifocal tensor from points and lines in three views\n"
     "      (Hartley, IJCV 1997)\n\n"
     "commands:\n"
@@ -29,33 +23,25 @@ static const char help_text[] =
     "  tft demo [options]         solve the built-in synthetic scene\n"
     "  tft version                print the library version\n"
     "  tft help                   print this text\n\n"
-    "solve options:\n"
-    "  --equations 4|9            equations per point (default 4, eq. 11)\n"
-    "  --cameras METHOD           recompute (default), closed-form, direct\n"
-    "  --epipoles paper|algebraic Proposition 2, or minimise the algebraic\n"
-    "                             error over them (default algebraic)\n"
-    "  --line-reweight N          line re-weighting iterations (default 0)\n"
-    "  --point-reweight N         point re-weighting iterations (default 0)\n"
+    "solve options (values as NAME VALUE or NAME=VALUE):\n"
     "  --paper                    the paper's method: 9 equations, paper\n"
     "                             epipoles, no re-weighting (the options\n"
     "                             given with it override it)\n"
     "  --no-refine                report the linear solution, unrefined\n"
-    "  --max-iterations N         refinement iteration limit (default 500)\n"
-    "  --loss none|huber|cauchy   robust loss of the refinement (default\n"
-    "                             none: least squares)\n"
-    "  --loss-scale PX            scale of the robust loss in pixels\n"
-    "                             (default 1)\n"
-    "  --ply OUT.ply              write 3D points and lines as ASCII PLY\n"
-    "  --ransac                   robust estimation (RANSAC/MSAC, local\n"
-    "                             optimisation, refinement of the inliers);\n"
-    "                             the JSON gains \"inliers\" (points, then\n"
-    "                             lines) and \"robust\"\n"
+    "  --ply OUT.ply              write 3D points and lines as ASCII PLY\n";
+
+static const char help_robust[] =
+    "\nrobust estimation:\n"
+    "  --ransac                   RANSAC/MSAC, local optimisation, refinement\n"
+    "                             of the inliers; the JSON gains \"inliers\"\n"
+    "                             (points, then lines) and \"robust\"\n"
     "  --threshold PX             inlier bound on a correspondence's RMS\n"
     "                             reprojection error (default 2)\n"
     "  --confidence C             stopping confidence (default 0.999)\n"
-    "  --seed N                   sampler seed (default 1)\n"
-    "  --sampler NAME             linear, six-point or auto (default)\n\n"
-    "demo options (plus the solve options):\n"
+    "  --seed N                   sampler seed (default 1)\n";
+
+static const char help_tail[] =
+    "\ndemo options (plus the solve options):\n"
     "  --seed N                   scene seed (default 1)\n"
     "  --points N --lines M       scene size (default 30 and 15)\n"
     "  --noise SIGMA              image noise in pixels (default 0.5)\n"
@@ -68,6 +54,16 @@ static const char help_text[] =
     "  l x1a y1a x1b y1b x2a y2a x2b y2b x3a y3a x3b y3b\n\n"
     "exit codes: 0 ok, 1 failure, 2 unreadable or malformed input,\n"
     "  3 too few correspondences, 4 degenerate configuration, 64 usage\n";
+
+/* The whole help, the library options' lines from the library's table. */
+static void print_help_text(FILE *f)
+{
+    fputs(help_head, f);
+    cli_print_options(f, 0);
+    fputs(help_robust, f);
+    cli_print_options(f, 1);
+    fputs(help_tail, f);
+}
 
 /* Print "tft: <fmt with arg>" and the usage line; returns CLI_USAGE. */
 int cli_usage_error(const char *usage, const char *fmt, const char *arg)
@@ -91,7 +87,7 @@ static int print_version(int argc)
 
 static int print_help(void)
 {
-    fputs(help_text, stdout);
+    print_help_text(stdout);
     fputs("\n", stdout);
     fputs(cli_solve_usage, stdout);
     fputs(cli_demo_usage, stdout);
@@ -107,7 +103,7 @@ int main(int argc, char **argv)
 {
     const char *cmd = argc > 1 ? argv[1] : NULL;
     if (!cmd) {
-        fputs(help_text, stderr);
+        print_help_text(stderr);
         return CLI_USAGE;
     }
     if (is_help(cmd))

@@ -40,37 +40,48 @@ static int get_structure(const tft_problem *p, cli_result *r)
     r->lines = alloc_array(r->m, 6 * sizeof *r->lines);
     if (!r->points || !r->finite || !r->lines)
         return TFT_ERR_NOMEM;
-    if (r->n)
-        st = tft_get_points(p, r->points, r->finite);
-    if (st == TFT_OK && r->m)
+    st = tft_get_points(p, r->points, r->finite);
+    if (st == TFT_OK)
         st = tft_get_lines(p, r->lines);
     return st;
 }
 
-/* The refined residuals and the summary, when there was a refinement. */
+/* The refined residuals and the report, when there was a refinement. */
 static int get_refinement(const tft_problem *p, cli_result *r)
 {
     cli_refinement *f = &r->refinement;
-    double v[8];
-    int k, st = tft_get_residuals(p, TFT_RESIDUALS_REFINED,
-                                  &r->refined_points_rms,
-                                  &r->refined_lines_rms);
+    int *counts[6] = {&f->iterations, &f->successful, &f->unsuccessful,
+                      &f->termination, &f->cost_evaluations,
+                      &f->jacobian_evaluations};
+    static const int keys[6] = {
+        TFT_INFO_ITERATIONS, TFT_INFO_SUCCESSFUL_STEPS,
+        TFT_INFO_UNSUCCESSFUL_STEPS, TFT_INFO_TERMINATION,
+        TFT_INFO_COST_EVALUATIONS, TFT_INFO_JACOBIAN_EVALUATIONS};
+    int st = tft_get_residuals(p, TFT_RESIDUALS_REFINED,
+                               &r->refined_points_rms, &r->refined_lines_rms);
     if (st == TFT_ERR_NOT_SOLVED)
         return TFT_OK; /* not refined (--no-refine) */
-    for (k = 0; st == TFT_OK && k < 8; k++) /* TFT_INFO_* are 1 .. 8 */
-        st = tft_get_refine_info(p, TFT_INFO_ITERATIONS + k, &v[k]);
-    if (st != TFT_OK)
-        return st;
-    f->iterations = v[0];
-    f->successful = v[1];
-    f->unsuccessful = v[2];
-    f->initial_cost = v[3];
-    f->final_cost = v[4];
-    f->termination = (int)v[5];
-    f->cost_evaluations = v[6];
-    f->jacobian_evaluations = v[7];
-    r->has_refined = 1;
-    return TFT_OK;
+    for (int k = 0; st == TFT_OK && k < 6; k++)
+        st = tft_get_refine_count(p, keys[k], counts[k]);
+    if (st == TFT_OK)
+        st = tft_get_refine_info(p, TFT_INFO_INITIAL_COST, &f->initial_cost);
+    if (st == TFT_OK)
+        st = tft_get_refine_info(p, TFT_INFO_FINAL_COST, &f->final_cost);
+    if (st == TFT_OK)
+        r->has_refined = 1;
+    return st;
+}
+
+const char *cli_termination_name(int termination)
+{
+    switch (termination) {
+    case TFT_TERM_CONVERGENCE:
+        return "convergence";
+    case TFT_TERM_NO_CONVERGENCE:
+        return "no_convergence";
+    default:
+        return "failure";
+    }
 }
 
 int cli_result_get(const tft_problem *p, cli_result *r)

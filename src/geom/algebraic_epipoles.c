@@ -21,40 +21,10 @@
 #define XTOL 1e-10     /* or moves the epipoles by less */
 
 typedef struct alg_ctx {
-    tft_problem *p;
-    const tfti_frames *f;
+    const tfti_ctx *c;
     const tfti_sys *s;  /* the system as built */
     double R[27 * 27];  /* its triangle (column-major) */
 } alg_ctx;
-
-/* R of a whole stored A (the benchmark's baselines), by QR updates. */
-static int fold_full(alg_ctx *c)
-{
-    size_t ld = 0, h = tfti_sys_height(c->s);
-    const double *A = tfti_sys_matrix(c->s, &ld);
-    size_t bytes = TFTI_BLOCK_ROWS * 27 * sizeof(double);
-    double *blk = tfti_alloc(c->p, bytes), work[216];
-    int rc = blk ? TFT_OK : TFT_ERR_NOMEM;
-    memset(c->R, 0, sizeof c->R);
-    for (size_t r0 = 0; !rc && r0 < h; r0 += TFTI_BLOCK_ROWS) {
-        int b = (int)(h - r0 < TFTI_BLOCK_ROWS ? h - r0 : TFTI_BLOCK_ROWS);
-        for (int k = 0; k < 27; k++)
-            for (int i = 0; i < b; i++)
-                blk[i + TFTI_BLOCK_ROWS * k] = A[r0 + (size_t)i + ld * k];
-        rc = tfti_qr_update(27, b, TFTI_BLOCK_ROWS, c->R, blk, work);
-    }
-    tfti_free(c->p, blk, bytes);
-    return rc;
-}
-
-static int load_triangle(alg_ctx *c)
-{
-    size_t ld = 0;
-    if (c->s->full)
-        return fold_full(c);
-    memcpy(c->R, tfti_sys_matrix(c->s, &ld), sizeof c->R);
-    return TFT_OK;
-}
 
 /* r = R t; returns |r|^2. */
 static double apply(const alg_ctx *c, const double t[27], double r[27])
@@ -92,12 +62,12 @@ static int residual(const alg_ctx *c, const double e[6], const double *ref,
 static int exact_error(alg_ctx *c, const double e[6], double *err)
 {
     double P2[12], P3[12], t[27], r[27];
-    int rc = tfti_cameras_recompute(c->p, c->f, c->s, e, e + 3, P2, P3);
+    int rc = tfti_cameras_recompute(c->c, c->s, e, e + 3, P2, P3);
     if (rc)
         return rc;
     tfti_tensor_of_cameras_I(P2, P3, t);
     if (c->s->mode == TFTI_SYS_GRAM)
-        *err = sqrt(tfti_normal_apply(c->p, c->f, c->s, t, r));
+        *err = sqrt(tfti_normal_apply(c->s, t, r));
     else
         *err = sqrt(apply(c, t, r));
     return TFT_OK;
@@ -213,11 +183,10 @@ static double scale_of(const alg_ctx *c)
     return tfti_norm(c->R, 27 * 27);
 }
 
-int tfti_algebraic_epipoles(tft_problem *p, const tfti_frames *f,
-                            const tfti_sys *s, double a4[3], double b4[3],
-                            double err[2])
+int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
+                            double a4[3], double b4[3], double err[2])
 {
-    alg_ctx c = {p, f, s, {0.0}};
+    alg_ctx c = {ctx, s, {0.0}};
     double e0[6], e[6], before = 0.0, after = 0.0;
     for (int i = 0; i < 3; i++) {
         e0[i] = a4[i];
@@ -226,9 +195,8 @@ int tfti_algebraic_epipoles(tft_problem *p, const tfti_frames *f,
     tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
     tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
     memcpy(e, e0, sizeof e);
-    int rc = load_triangle(&c);
-    if (!rc)
-        rc = exact_error(&c, e0, &before);
+    memcpy(c.R, tfti_sys_matrix(s), sizeof c.R);
+    int rc = exact_error(&c, e0, &before);
     after = before;
     /* exact data (error at rounding level): nothing to gain */
     if (!rc && before > 1e-12 * scale_of(&c) && !(rc = minimise(&c, e)))

@@ -16,9 +16,14 @@ void tfti_cameras_from_y(const double a4[3], const double b4[3],
 /* V' (18 x 15, column-major): basis of {y : sum_j a_i^j a_4^j = 0}. */
 int tfti_constraint_basis(const double a4[3], double Vp[18 * 15]);
 
-int tfti_cameras_recompute(tft_problem *p, const tfti_frames *f,
-                           const tfti_sys *s, const double a4[3],
-                           const double b4[3], double P2[12], double P3[12]);
+/* Section 5.2 on the system s (its triangle R, refined against the
+ * equations when s holds the normal matrix): cameras of the valid tensor
+ * nearest the equations for the epipoles a4, b4. */
+int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
+                           const double a4[3], const double b4[3],
+                           double P2[12], double P3[12]);
+/* Bytes tfti_cameras_recompute holds. */
+void tfti_recompute_workspace(tfti_wsum *w);
 /* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|), stack only:
  * the unit valid tensor t(a4, b4) minimising |R t| (unit epipoles); ref
  * (may be NULL), a unit tensor near the answer, speeds it up. */
@@ -29,9 +34,8 @@ int tfti_recompute_small(const double R[27 * 27], const double a4[3],
  * replaced by the epipoles minimising the algebraic error |A t| of the
  * tensor t recomputed from them (Section 5.2) over the system s. The
  * error never increases; err (may be NULL) gets |A t| before and after. */
-int tfti_algebraic_epipoles(tft_problem *p, const tfti_frames *f,
-                            const tfti_sys *s, double a4[3], double b4[3],
-                            double err[2]);
+int tfti_algebraic_epipoles(const tfti_ctx *c, const tfti_sys *s,
+                            double a4[3], double b4[3], double err[2]);
 int tfti_cameras_closed_form(const double t[27], const double a4[3],
                              const double b4[3], double P2[12],
                              double P3[12]);

@@ -33,7 +33,6 @@
  */
 #include <math.h>
 #include "geom/degeneracy.h"
-#include "geom/degeneracy_text.h"
 
 #define GAP_EXACT 1e-9
 #define GAP_GATE 1e-6
@@ -136,7 +135,10 @@ static void explain(text *t, const tfti_diag *d, verdict r)
     const double *v = d->value;
     switch (r.code) {
     case TFT_ERR_COLLINEAR:
-        put(t, "one image's points and lines lie on one line (RMS ");
+        put(t, "view ");
+        t->at = tfti_text_uint(t->buf, sizeof t->buf, t->at,
+                               (size_t)d->collinear_view + 1);
+        put(t, " (RMS ");
         num(t, v[TFT_DIAG_IMAGE_COLLINEARITY]);
         break;
     case TFT_ERR_PLANAR:
@@ -173,35 +175,38 @@ static void explain(text *t, const tfti_diag *d, verdict r)
     put(t, ")");
 }
 
-static int fail_with(tft_problem *p, verdict r, const char *what)
+static int fail_with(const tfti_ctx *c, const tfti_diag *d, verdict r,
+                     const char *what)
 {
     text t = {{0}, 0};
+    if (!c->msg)
+        return r.code;
     if (what) {
         put(&t, what);
         put(&t, ": ");
     }
-    explain(&t, &p->diag, r);
-    return tfti_fail(p, r.code, t.buf);
+    explain(&t, d, r);
+    return tfti_fail(c->msg, r.code, t.buf);
 }
 
-int tfti_degeneracy_check(tft_problem *p, const tfti_frames *f,
-                          const double t[27], const double sv[27])
+int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
+                          const tfti_frames *f, const double t[27],
+                          const double sv[27], tfti_diag *d)
 {
-    if (p->minimal) /* a RANSAC sample: its cause does not matter */
-        return sv[25] > 1e-9 * sv[0] ? TFT_OK : TFT_ERR_DEGENERATE;
-    int rc = tfti_diag_measure(p, f, t, sv);
+    int rc = tfti_diag_measure(in, f, t, sv, d);
     if (rc)
-        return tfti_fail(p, rc, "degeneracy indicators");
-    verdict r = judge(&p->diag, p->n_points, p->n_lines);
-    return r.code == TFT_OK ? TFT_OK : fail_with(p, r, NULL);
+        return tfti_fail(c->msg, rc, "degeneracy indicators");
+    verdict r = judge(d, in->n, in->m);
+    return r.code == TFT_OK ? TFT_OK : fail_with(c, d, r, NULL);
 }
 
-int tfti_degeneracy_camera(tft_problem *p, int rc, const char *what)
+int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
+                           const tfti_diag *d, int rc, const char *what)
 {
     verdict r = {TFT_OK, 0, 0.0};
-    if (rc == TFT_ERR_DEGENERATE && p->diag.valid)
-        r = cause(&p->diag, p->n_points, p->n_lines, noise_tol(&p->diag));
+    if (rc == TFT_ERR_DEGENERATE && d->valid)
+        r = cause(d, in->n, in->m, noise_tol(d));
     if (r.code == TFT_OK)
-        return tfti_fail(p, rc, what);
-    return fail_with(p, r, what);
+        return tfti_fail(c->msg, rc, what);
+    return fail_with(c, d, r, what);
 }

@@ -1,12 +1,26 @@
 /*
  * degeneracy.h - is the tensor determined, and if not, why? Indicators
- * (p->diag, tft_get_diagnostic) are measured in O(n) after the linear
+ * (tfti_diag, tft_get_diagnostic) are measured in O(n) after the linear
  * solve; the decision and its policy are in degeneracy.c.
  */
 #ifndef TFT_GEOM_DEGENERACY_H
 #define TFT_GEOM_DEGENERACY_H
 
 #include "geom/system.h"
+
+/* Degeneracy indicators of one solve, kept apart from its results so
+ * that a solve failing with a degeneracy code reports them too. value[]
+ * is indexed by tft_diagnostic; noise is the image noise (pixels) that
+ * the linear tensor's residuals imply, spread[v] the mean distance of
+ * view v's features from their centroid (pixels): the scales of the
+ * tolerances; collinear_view the view (0-2) of the smallest
+ * TFT_DIAG_IMAGE_COLLINEARITY. */
+typedef struct tfti_diag {
+    int valid;
+    double value[8];
+    double noise, spread[3];
+    int collinear_view;
+} tfti_diag;
 
 /* Stand-in distance (pixels) of a point a homography sends to infinity. */
 #define TFTI_FAR 1e6
@@ -59,18 +73,21 @@ double tfti_hist_median(const tfti_hist *h);
 double tfti_sampson_sq(const double F[9], const double xa[2],
                        const double xb[2]);
 
-/* degeneracy_measure.c: every indicator of p->diag from the normalised
- * frames f, the normalised linear tensor t and the singular values sv. */
-int tfti_diag_measure(tft_problem *p, const tfti_frames *f,
-                      const double t[27], const double sv[27]);
+/* degeneracy_measure.c: every indicator of d from the normalised frames
+ * f, the normalised linear tensor t and the singular values sv. */
+int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
+                      const double t[27], const double sv[27], tfti_diag *d);
 
-/* degeneracy.c: measure, then TFT_OK if the tensor is determined, or fail
- * p with the code of the cause (COLLINEAR, PLANAR, COINCIDENT_CENTRES,
- * CONCURRENT, else DEGENERATE) and a message naming the indicator. */
-int tfti_degeneracy_check(tft_problem *p, const tfti_frames *f,
-                          const double t[27], const double sv[27]);
-/* The epipole or camera step failed with rc: fail p with rc, or with the
- * cause the indicators name when rc is TFT_ERR_DEGENERATE. */
-int tfti_degeneracy_camera(tft_problem *p, int rc, const char *what);
+/* degeneracy.c: measure into d, then TFT_OK if the tensor is determined,
+ * or fail with the code of the cause (COLLINEAR, PLANAR,
+ * COINCIDENT_CENTRES, CONCURRENT, else DEGENERATE) and a message naming
+ * the indicator. */
+int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
+                          const tfti_frames *f, const double t[27],
+                          const double sv[27], tfti_diag *d);
+/* The epipole or camera step failed with rc: fail with rc, or with the
+ * cause the indicators d name when rc is TFT_ERR_DEGENERATE. */
+int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
+                           const tfti_diag *d, int rc, const char *what);
 
 #endif

@@ -66,22 +66,22 @@ static void line_view_first(fits *w, const tfti_frames *f, int v,
             w->C[v][3 * r + c] += l[r] * l[c] * s;
 }
 
-static void first_pass(const tft_problem *p, const tfti_frames *f, fits *w)
+static void first_pass(const tfti_input *in, const tfti_frames *f, fits *w)
 {
-    for (size_t i = 0; i < p->n_points; i++) {
+    for (size_t i = 0; i < in->n; i++) {
         double u[3][3];
         for (int v = 0; v < 3; v++) {
-            tfti_norm_point(p, f, i, v, u[v]);
+            tfti_norm_point(in, f, i, v, u[v]);
             scatter_add(w->S[v], u[v]);
         }
         for (int k = 0; k < 3; k++)
             tfti_hfit_point(&w->G[k], u[pair_of[k][0]], u[pair_of[k][1]]);
     }
-    for (size_t i = 0; i < p->n_lines; i++) {
+    for (size_t i = 0; i < in->m; i++) {
         double q[3][2][3], l[3][3];
         for (int v = 0; v < 3; v++) {
-            tfti_norm_line(p, f, i, v, q[v], l[v]);
-            line_view_first(w, f, v, p->lines[i].ends[v], l[v]);
+            tfti_norm_line(in, f, i, v, q[v], l[v]);
+            line_view_first(w, f, v, in->lines[i].ends[v], l[v]);
         }
         for (int k = 0; k < 3; k++)
             tfti_hfit_line(&w->G[k], q[pair_of[k][0]], l[pair_of[k][1]]);
@@ -153,15 +153,15 @@ static int epipolar_pair(const tfti_frames *f, const double t[27],
 }
 
 /* Point i in the second pass: errors of the fits, noise of the tensor. */
-static void point_second(const tft_problem *p, const tfti_frames *f,
+static void point_second(const tfti_input *in, const tfti_frames *f,
                          const double t[27], size_t i, fits *w)
 {
-    const double *xy = p->pts + 6 * i;
+    const double *xy = in->pts + 6 * i;
     double u[3][3], u3[3];
     for (int k = 0; k < 3; k++)
         w->hsq[k] += hom_point_sq(w, k, xy);
     for (int v = 0; v < 3; v++) {
-        tfti_norm_point(p, f, i, v, u[v]);
+        tfti_norm_point(in, f, i, v, u[v]);
         w->lsq[v] += tfti_tls_sq(w->n[v], u[v]);
     }
     if (w->epipolar) {
@@ -174,10 +174,10 @@ static void point_second(const tft_problem *p, const tfti_frames *f,
 }
 
 /* Line i in the second pass. */
-static void line_second(const tft_problem *p, const tfti_frames *f,
+static void line_second(const tfti_input *in, const tfti_frames *f,
                         const double t[27], size_t i, fits *w)
 {
-    const tfti_line *ln = &p->lines[i];
+    const tfti_line *ln = &in->lines[i];
     double q[2][3], l[3][3], l1[3];
     for (int k = 0; k < 3; k++)
         w->hsq[k] += hom_line_sq(w, k, ln);
@@ -185,7 +185,7 @@ static void line_second(const tft_problem *p, const tfti_frames *f,
         const double *e = ln->ends[v];
         double a[3], b[3];
         w->csq[v] += tfti_pencil_sq(w->x[v], e);
-        tfti_norm_line(p, f, i, v, q, l[v]);
+        tfti_norm_line(in, f, i, v, q, l[v]);
         to_norm(f, v, e, a);
         to_norm(f, v, e + 2, b);
         w->lsq[v] += tfti_tls_sq(w->n[v], a) + tfti_tls_sq(w->n[v], b);
@@ -197,21 +197,20 @@ static void line_second(const tft_problem *p, const tfti_frames *f,
 }
 
 /* Noise sigma (pixels) implied by the linear tensor (see the top). */
-static double noise_of(const tft_problem *p, const fits *w)
+static double noise_of(const tfti_input *in, const fits *w)
 {
-    double terms = (double)p->n_points + 2.0 * (double)p->n_lines;
-    double eqs = 4.0 * (double)p->n_points + 2.0 * (double)p->n_lines;
+    double terms = (double)in->n + 2.0 * (double)in->m;
+    double eqs = 4.0 * (double)in->n + 2.0 * (double)in->m;
     double s = w->epipolar /* median Sampson^2 = 0.455 sigma^2 (chi^2_1) */
                    ? sqrt(tfti_hist_median(&w->esq) / 0.455)
                    : sqrt(w->tsq / terms); /* per point or endpoint */
     return s * sqrt(eqs / fmax(eqs - 26.0, 0.5));
 }
 
-static void store(tft_problem *p, const tfti_frames *f, const fits *w,
-                  const double sv[27])
+static void store(const tfti_input *in, const tfti_frames *f, const fits *w,
+                  const double sv[27], tfti_diag *d)
 {
-    tfti_diag *d = &p->diag;
-    double terms = (double)p->n_points + 2.0 * (double)p->n_lines;
+    double terms = (double)in->n + 2.0 * (double)in->m;
     memset(d, 0, sizeof *d);
     d->value[TFT_DIAG_NULL_GAP] = sv[0] > 0.0 ? sv[25] / sv[0] : 0.0;
     d->value[TFT_DIAG_SV_RATIO] = sv[25] > 0.0 ? sv[26] / sv[25] : 1.0;
@@ -221,28 +220,30 @@ static void store(tft_problem *p, const tfti_frames *f, const fits *w,
     d->value[TFT_DIAG_IMAGE_COLLINEARITY] = HUGE_VAL;
     for (int v = 0; v < 3; v++) {
         double c = sqrt(w->lsq[v] / terms) / f->N[v][0];
-        if (c < d->value[TFT_DIAG_IMAGE_COLLINEARITY])
+        if (c < d->value[TFT_DIAG_IMAGE_COLLINEARITY]) {
             d->value[TFT_DIAG_IMAGE_COLLINEARITY] = c;
-        if (p->n_lines > 0)
+            d->collinear_view = v;
+        }
+        if (in->m > 0)
             d->value[TFT_DIAG_LINE_CONCURRENCY] =
                 fmax(d->value[TFT_DIAG_LINE_CONCURRENCY],
-                     sqrt(w->csq[v] / (2.0 * (double)p->n_lines)));
+                     sqrt(w->csq[v] / (2.0 * (double)in->m)));
         d->spread[v] = sqrt(2.0) / f->N[v][0];
     }
-    d->noise = noise_of(p, w);
+    d->noise = noise_of(in, w);
     for (int k = 1; k < 8; k++) /* overflow (huge coordinates): say so */
         if (isnan(d->value[k]))
             d->value[k] = HUGE_VAL;
     d->valid = 1;
 }
 
-int tfti_diag_measure(tft_problem *p, const tfti_frames *f,
-                      const double t[27], const double sv[27])
+int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
+                      const double t[27], const double sv[27], tfti_diag *d)
 {
     fits w;
     memset(&w, 0, sizeof w);
-    p->diag.valid = 0;
-    first_pass(p, f, &w);
+    d->valid = 0;
+    first_pass(in, f, &w);
     for (int k = 0; k < 3; k++) {
         int a = pair_of[k][0], b = pair_of[k][1];
         if (tfti_hfit_solve(&w.G[k], f->N[a], f->Ninv[b], w.H[k]) != TFT_OK)
@@ -254,11 +255,11 @@ int tfti_diag_measure(tft_problem *p, const tfti_frames *f,
             return TFT_ERR_LAPACK;
         tfti_tls_normal(w.S[v], w.n[v]);
     }
-    w.epipolar = p->n_points >= 8 && epipolar_pair(f, t, w.F);
-    for (size_t i = 0; i < p->n_points; i++)
-        point_second(p, f, t, i, &w);
-    for (size_t i = 0; i < p->n_lines; i++)
-        line_second(p, f, t, i, &w);
-    store(p, f, &w, sv);
+    w.epipolar = in->n >= 8 && epipolar_pair(f, t, w.F);
+    for (size_t i = 0; i < in->n; i++)
+        point_second(in, f, t, i, &w);
+    for (size_t i = 0; i < in->m; i++)
+        line_second(in, f, t, i, &w);
+    store(in, f, &w, sv, d);
     return TFT_OK;
 }

@@ -4,7 +4,7 @@
  * G = diag(N_1, 1), so that P_1 = [I | 0] in pixels; points become
  * X = G^-1 X^.
  */
-#include "geom/system.h"
+#include "geom/geom.h"
 
 void tfti_denormalize_camera(const tfti_frames *f, int v, const double Pn[12],
                              double P[12])

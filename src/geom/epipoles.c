@@ -4,7 +4,7 @@
  * vectors e31.
  */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 /* Null vectors of T_i (3x3, rows j, columns k) by SVD. */
 static int null_vectors(const double T[27], double left[9], double right[9])

@@ -3,7 +3,7 @@
  * t[9i + 3j + k] = T_i^{jk}.
  */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 /* Eq. (9): row (p, q) is u1^k [u2]_x[p][j] [u3]_x[q][m] on T_k^{jm}, i.e.
  * the 9 rows are u1^T (x) [u2]_x (x) [u3]_x. */

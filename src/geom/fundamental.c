@@ -1,6 +1,6 @@
 /* fundamental.c - eq. (15): F21 = [a4 x T_i b4]_i, F31 = -[b4 x T_i^T a4]_i
  * (columns i), with a4 = e21 and b4 = e31; x2^T F21 x1 = 0. */
-#include "internal.h"
+#include "geom/geom.h"
 
 void tfti_fundamental(const double T[27], const double e21[3],
                       const double e31[3], double F21[9], double F31[9])

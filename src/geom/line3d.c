@@ -7,14 +7,14 @@
 #include <math.h>
 #include "geom/reconstruct.h"
 
-static int intersect_planes(const tft_problem *p, const tfti_frames *f,
+static int intersect_planes(const tfti_input *in, const tfti_frames *f,
                             const tfti_views *vw, size_t i, double A[4],
                             double B[4])
 {
     double G[16] = {0.0}, V[16], w[4];
     for (int v = 0; v < 3; v++) {
         double q[2][3], l[3], pi[4];
-        tfti_norm_line(p, f, i, v, q, l);
+        tfti_norm_line(in, f, i, v, q, l);
         for (int c = 0; c < 4; c++)
             pi[c] = vw->P[v][c] * l[0] + vw->P[v][4 + c] * l[1] +
                     vw->P[v][8 + c] * l[2];
@@ -76,12 +76,12 @@ static void point_near(const double A[4], const double B[4],
     tfti_scale(X, 4, 1.0 / tfti_norm(X, 4));
 }
 
-void tfti_line_points_near(const tft_problem *p, const tfti_frames *f,
+void tfti_line_points_near(const tfti_input *in, const tfti_frames *f,
                            size_t i, const double A[4], const double B[4],
                            double X[8])
 {
     double ua[3], ub[3];
-    const double *e = p->lines[i].ends[0];
+    const double *e = in->lines[i].ends[0];
     double pa[3] = {e[0], e[1], 1.0}, pb[3] = {e[2], e[3], 1.0};
     tfti_mat3_vec(f->N[0], pa, ua);
     tfti_mat3_vec(f->N[0], pb, ub);
@@ -89,13 +89,13 @@ void tfti_line_points_near(const tft_problem *p, const tfti_frames *f,
     point_near(A, B, ub, X + 4);
 }
 
-int tfti_line3d(const tft_problem *p, const tfti_frames *f,
+int tfti_line3d(const tfti_input *in, const tfti_frames *f,
                 const tfti_views *vw, size_t i, double X[8])
 {
     double A[4], B[4];
-    int rc = intersect_planes(p, f, vw, i, A, B);
+    int rc = intersect_planes(in, f, vw, i, A, B);
     if (rc)
         return rc;
-    tfti_line_points_near(p, f, i, A, B, X);
+    tfti_line_points_near(in, f, i, A, B, X);
     return TFT_OK;
 }

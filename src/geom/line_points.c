@@ -6,7 +6,7 @@
  *   sum (u_i . l)^2 = xi0 + (sqrt(r) v1 . l)^2 + (sqrt(s) v2 . l)^2.
  */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 typedef struct scatter {
     double cx, cy, E[9]; /* E in coordinates centred at (cx, cy) */

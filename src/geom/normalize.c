@@ -8,7 +8,7 @@
  * (degeneracy.c, TFT_ERR_COLLINEAR).
  */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 typedef struct moments {
     double n, sx, sy;
@@ -22,13 +22,13 @@ static void add_pt(moments *m, double x, double y)
 }
 
 /* Calls fn on every point and endpoint of view v. */
-static void each_point(const tft_problem *p, int v,
+static void each_point(const tfti_input *in, int v,
                        void (*fn)(void *, double, double), void *ctx)
 {
-    for (size_t i = 0; i < p->n_points; i++)
-        fn(ctx, p->pts[6 * i + 2 * v], p->pts[6 * i + 2 * v + 1]);
-    for (size_t i = 0; i < p->n_lines; i++) {
-        const double *e = p->lines[i].ends[v];
+    for (size_t i = 0; i < in->n; i++)
+        fn(ctx, in->pts[6 * i + 2 * v], in->pts[6 * i + 2 * v + 1]);
+    for (size_t i = 0; i < in->m; i++) {
+        const double *e = in->lines[i].ends[v];
         fn(ctx, e[0], e[1]);
         fn(ctx, e[2], e[3]);
     }
@@ -50,12 +50,12 @@ static void spread_fn(void *ctx, double x, double y)
     s->dist += sqrt(dx * dx + dy * dy);
 }
 
-int tfti_normalization(const tft_problem *p, int v, double N[9])
+int tfti_normalization(const tfti_input *in, int v, double N[9])
 {
     moments m = {0.0, 0.0, 0.0};
-    each_point(p, v, centroid_fn, &m);
+    each_point(in, v, centroid_fn, &m);
     spread s = {m.sx / m.n, m.sy / m.n, 0.0};
-    each_point(p, v, spread_fn, &s);
+    each_point(in, v, spread_fn, &s);
     double mean = s.dist / m.n;
     double mag = fabs(s.cx) + fabs(s.cy) + mean;
     if (!(mean > 1e-12 * mag))
@@ -65,4 +65,17 @@ int tfti_normalization(const tft_problem *p, int v, double N[9])
     N[3] = 0.0; N[4] = k;   N[5] = -k * s.cy;
     N[6] = 0.0; N[7] = 0.0; N[8] = 1.0;
     return TFT_OK;
+}
+
+/* N = [k 0 -k cx; 0 k -k cy; 0 0 1] has the exact inverse [1/k 0 cx;
+ * 0 1/k cy; 0 0 1]. tfti_inv3's relative test would call N singular for
+ * a tiny k (an image with a far-away point) and leave Ninv unset. */
+void tfti_normalization_inverse(const double N[9], double Ninv[9])
+{
+    for (int k = 0; k < 9; k++)
+        Ninv[k] = 0.0;
+    Ninv[0] = Ninv[4] = 1.0 / N[0];
+    Ninv[2] = -N[2] / N[0];
+    Ninv[5] = -N[5] / N[4];
+    Ninv[8] = 1.0;
 }

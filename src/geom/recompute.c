@@ -6,13 +6,15 @@
  */
 #include "geom/cameras.h"
 
-/* (M H V')(:, c) for the h x 27 column-major M (R or A). */
+#define R_ROWS 27 /* rows of R */
+
+/* (R H V')(:, c) for the 27 x 27 column-major triangle R. */
 static void form_mhv(const tfti_sys *s, const double a4[3],
                      const double b4[3], const double *Vp, double *mhv,
                      double *mh)
 {
-    size_t h = tfti_sys_height(s), ld = 0;
-    const double *M = tfti_sys_matrix(s, &ld);
+    const size_t h = R_ROWS, ld = 27;
+    const double *M = tfti_sys_matrix(s);
     for (size_t r = 0; r < h; r++) {
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) {
@@ -68,15 +70,14 @@ static void project_back(const double a4[3], const double b4[3],
  * refine_null.c. H V' is an isometry (unit epipoles, columns of P2
  * orthogonal to e21), so R H V' has the eigenvalues of (A H V')^T A H V'
  * plus the same shift. */
-static void refine_yp(const tft_problem *p, const tfti_frames *f,
-                      const tfti_sys *s, const double a4[3],
+static void refine_yp(const tfti_sys *s, const double a4[3],
                       const double b4[3], const double *Vp, const double sv[15],
                       const double Wt[15 * 15], double yp[15])
 {
     for (int pass = 0; pass < 2; pass++) {
         double y[18], t[27], g[27], q[15], d[15] = {0.0};
         expand(a4, b4, Vp, yp, y, t);
-        double lambda = tfti_normal_apply(p, f, s, t, g);
+        double lambda = tfti_normal_apply(s, t, g);
         project_back(a4, b4, Vp, g, q);
         for (int k = 0; k < 14; k++) {
             double wr = 0.0, gap = sv[k] * sv[k] - s->shift - lambda;
@@ -92,29 +93,35 @@ static void refine_yp(const tft_problem *p, const tfti_frames *f,
     }
 }
 
-int tfti_cameras_recompute(tft_problem *p, const tfti_frames *f,
-                           const tfti_sys *s, const double a4[3],
-                           const double b4[3], double P2[12], double P3[12])
+int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
+                           const double a4[3], const double b4[3],
+                           double P2[12], double P3[12])
 {
     double Vp[18 * 15], sv[15], Wt[15 * 15], yp[15], y[18], t[27];
-    size_t h = tfti_sys_height(s);
+    size_t h = R_ROWS;
     int rc = tfti_constraint_basis(a4, Vp);
     if (rc)
         return rc;
     size_t bytes = tfti_mul(h, 33 * sizeof(double));
-    double *buf = tfti_alloc(p, bytes);
+    double *buf = tfti_alloc(c, bytes);
     if (!buf)
         return TFT_ERR_NOMEM;
     form_mhv(s, a4, b4, Vp, buf, buf + 15 * h);
-    rc = tfti_svd_vt(p, (int)h, 15, buf, sv, Wt); /* step 6, jobu = 'N' */
-    tfti_free(p, buf, bytes);
+    rc = tfti_svd_vt(c, (int)h, 15, buf, sv, Wt); /* step 6, jobu = 'N' */
+    tfti_free(c, buf, bytes);
     if (rc)
         return rc;
-    for (int c = 0; c < 15; c++)
-        yp[c] = Wt[14 + 15 * c];
+    for (int k = 0; k < 15; k++)
+        yp[k] = Wt[14 + 15 * k];
     if (s->mode == TFTI_SYS_GRAM)
-        refine_yp(p, f, s, a4, b4, Vp, sv, Wt, yp);
+        refine_yp(s, a4, b4, Vp, sv, Wt, yp);
     expand(a4, b4, Vp, yp, y, t); /* step 7: y = V' y' */
     tfti_cameras_from_y(a4, b4, y, P2, P3);
     return TFT_OK;
+}
+
+void tfti_recompute_workspace(tfti_wsum *w)
+{
+    tfti_wsum_doubles(w, (size_t)R_ROWS * 33);
+    tfti_wsum_doubles(w, tfti_svd_vt_lwork(R_ROWS, 15));
 }

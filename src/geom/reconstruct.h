@@ -14,16 +14,16 @@ typedef struct tfti_views {
 
 /* Linear triangulation of point i, then iters Gauss-Newton/LM steps on its
  * reprojection error in pixels. X: unit homogeneous 4-vector. */
-int tfti_triangulate(const tft_problem *p, const tfti_frames *f,
+int tfti_triangulate(const tfti_input *in, const tfti_frames *f,
                      const tfti_views *vw, size_t i, int iters, double X[4]);
 /* Line i by least-squares intersection of its three back-projected planes;
  * two points on it nearest view 1's endpoints. */
-int tfti_line3d(const tft_problem *p, const tfti_frames *f,
+int tfti_line3d(const tfti_input *in, const tfti_frames *f,
                 const tfti_views *vw, size_t i, double X[8]);
 
 /* The points of the line span(A, B) (normalised frame) that project
  * nearest line i's endpoints in view 1. */
-void tfti_line_points_near(const tft_problem *p, const tfti_frames *f,
+void tfti_line_points_near(const tfti_input *in, const tfti_frames *f,
                            size_t i, const double A[4], const double B[4],
                            double X[8]);
 

@@ -15,13 +15,12 @@
 /* sv, Vt: the SVD of R (R^T R = G + shift I: eigenvalues sv^2 - shift,
  * eigenvectors the rows of Vt). t is corrected in place; resid2 gets
  * |A t|^2 of the result. */
-void tfti_refine_null(const tft_problem *p, const tfti_frames *f,
-                      const tfti_sys *s, const double sv[27],
+void tfti_refine_null(const tfti_sys *s, const double sv[27],
                       const double Vt[27 * 27], double t[27], double *resid2)
 {
     double g[27];
     for (int pass = 0; pass < PASSES; pass++) {
-        double lambda = tfti_normal_apply(p, f, s, t, g), d[27] = {0.0};
+        double lambda = tfti_normal_apply(s, t, g), d[27] = {0.0};
         for (int k = 0; k < 26; k++) {
             double vr = 0.0, gap = sv[k] * sv[k] - s->shift - lambda;
             for (int c = 0; c < 27; c++)
@@ -34,5 +33,5 @@ void tfti_refine_null(const tft_problem *p, const tfti_frames *f,
             t[c] += d[c];
         tfti_scale(t, 27, 1.0 / tfti_norm(t, 27));
     }
-    *resid2 = tfti_normal_apply(p, f, s, t, g);
+    *resid2 = tfti_normal_apply(s, t, g);
 }

@@ -4,7 +4,7 @@
  * each measured endpoint to the reprojected line.
  */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 static void project(const double P[12], const double X[4], double x[3])
 {
@@ -47,24 +47,24 @@ double tfti_line_sq(const double P[36], const tfti_line *ln, const double X[8])
     return sum;
 }
 
-void tfti_residuals(tft_problem *p, const double P[36], const double *X,
-                    const double *L, double *point_res, double *line_res,
-                    double *points_rms, double *lines_rms)
+void tfti_residuals(const tfti_input *in, const double P[36],
+                    const double *X, const double *L, double *point_res,
+                    double *line_res, double *points_rms, double *lines_rms)
 {
     double sp = 0.0, sl = 0.0, nl = 0.0;
-    for (size_t i = 0; i < p->n_points; i++) {
-        double s = tfti_point_sq(P, p->pts + 6 * i, X + 4 * i);
+    for (size_t i = 0; i < in->n; i++) {
+        double s = tfti_point_sq(P, in->pts + 6 * i, X + 4 * i);
         point_res[i] = sqrt(s / 3.0);
         sp += s;
     }
-    for (size_t i = 0; i < p->n_lines; i++) {
-        const tfti_line *ln = &p->lines[i];
+    for (size_t i = 0; i < in->m; i++) {
+        const tfti_line *ln = &in->lines[i];
         double s = tfti_line_sq(P, ln, L + 8 * i);
         double cnt = ln->count[0] + ln->count[1] + ln->count[2];
         line_res[i] = sqrt(s / cnt);
         sl += s;
         nl += cnt;
     }
-    *points_rms = p->n_points ? sqrt(sp / (3.0 * (double)p->n_points)) : 0.0;
-    *lines_rms = p->n_lines ? sqrt(sl / nl) : 0.0;
+    *points_rms = in->n ? sqrt(sp / (3.0 * (double)in->n)) : 0.0;
+    *lines_rms = in->m ? sqrt(sl / nl) : 0.0;
 }

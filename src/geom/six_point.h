@@ -16,7 +16,7 @@
 #ifndef TFT_GEOM_SIX_POINT_H
 #define TFT_GEOM_SIX_POINT_H
 
-#include "internal.h"
+#include "geom/geom.h"
 
 /* Up to 3 solutions from 6 point correspondences xy[6][6] =
  * {x1,y1,x2,y2,x3,y3} (pixels). For each solution s < *count: cameras

@@ -1,38 +1,66 @@
-/* system.c - storage of A t = 0 (see system.h for the three modes). */
+/* system.c - storage of A t = 0 (see system.h for the two modes). */
 #include <math.h>
 #include <string.h>
 #include "geom/system.h"
 
-int tfti_sys_init(tft_problem *p, tfti_sys *s, int mode, size_t total_rows)
+#define TRIANGLE_BYTES (27 * 27 * sizeof(double))
+
+/* Rows of the QR block: the input's own count when smaller, so that a
+ * minimal problem does not hold a 110 KB block. */
+static size_t block_rows(size_t total_rows)
+{
+    if (total_rows < 1)
+        return 1;
+    return total_rows < TFTI_BLOCK_ROWS ? total_rows : TFTI_BLOCK_ROWS;
+}
+
+static size_t block_bytes(size_t rows) { return rows * 27 * sizeof(double); }
+
+static size_t work_bytes(size_t rows)
+{
+    return tfti_qr_work_size(27, (int)rows) * sizeof(double);
+}
+
+int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
+                  const tfti_frames *f, const tfti_linear_opts *o, int mode,
+                  size_t total_rows)
 {
     memset(s, 0, sizeof *s);
+    s->in = in;
+    s->f = f;
+    s->eq = o->eq_per_point;
+    s->pw_kind = o->point_weight_kind;
     s->mode = mode;
-    s->full = mode == TFTI_SYS_FULL_A || mode == TFTI_SYS_FULL_N;
-    s->ld = s->full ? (total_rows > 27 ? total_rows : 27) : 27;
-    s->cap = tfti_mul(tfti_mul(s->ld, 27), sizeof(double));
-    s->M = s->cap ? tfti_alloc(p, s->cap) : NULL;
+    s->M = tfti_alloc(c, TRIANGLE_BYTES);
     if (!s->M)
         return TFT_ERR_NOMEM;
-    memset(s->M, 0, s->cap);
+    memset(s->M, 0, TRIANGLE_BYTES);
     if (mode != TFTI_SYS_QR)
         return TFT_OK;
-    s->blk = tfti_alloc(p, TFTI_BLOCK_ROWS * 27 * sizeof(double));
-    s->work = tfti_alloc(p, tfti_qr_work_size(27, TFTI_BLOCK_ROWS) *
-                                sizeof(double));
+    s->blk_rows = block_rows(total_rows);
+    s->blk = tfti_alloc(c, block_bytes(s->blk_rows));
+    s->work = tfti_alloc(c, work_bytes(s->blk_rows));
     if (!s->blk || !s->work) {
-        tfti_sys_free(p, s);
+        tfti_sys_free(c, s);
         return TFT_ERR_NOMEM;
     }
     return TFT_OK;
 }
 
-void tfti_sys_free(tft_problem *p, tfti_sys *s)
+void tfti_sys_free(const tfti_ctx *c, tfti_sys *s)
 {
-    tfti_free(p, s->M, s->cap);
-    tfti_free(p, s->blk, TFTI_BLOCK_ROWS * 27 * sizeof(double));
-    tfti_free(p, s->work,
-              tfti_qr_work_size(27, TFTI_BLOCK_ROWS) * sizeof(double));
+    tfti_free(c, s->M, TRIANGLE_BYTES);
+    tfti_free(c, s->blk, block_bytes(s->blk_rows));
+    tfti_free(c, s->work, work_bytes(s->blk_rows));
     s->M = s->blk = s->work = NULL;
+}
+
+void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
+{
+    size_t b = block_rows(total_rows);
+    tfti_wsum_block(w, TRIANGLE_BYTES);
+    tfti_wsum_block(w, block_bytes(b)); /* QR holds more than GRAM */
+    tfti_wsum_block(w, work_bytes(b));
 }
 
 /* GRAM: symmetrise G from its lower triangle, then R = chol(G + shift I).
@@ -65,8 +93,8 @@ int tfti_sys_flush(tfti_sys *s)
     int rc = TFT_OK;
     if (s->mode == TFTI_SYS_GRAM)
         return factor_gram(s);
-    if (s->mode == TFTI_SYS_QR && s->blk_used > 0) {
-        rc = tfti_qr_update(27, (int)s->blk_used, TFTI_BLOCK_ROWS, s->M,
+    if (s->blk_used > 0) {
+        rc = tfti_qr_update(27, (int)s->blk_used, (int)s->blk_rows, s->M,
                             s->blk, s->work);
         s->blk_used = 0;
     }
@@ -81,48 +109,32 @@ int tfti_sys_add(tfti_sys *s, const double *rows, int nrows)
         return TFT_OK;
     }
     for (int r = 0; r < nrows; r++, s->rows++) {
-        double *dst;
-        size_t ld;
-        if (s->full) {
-            dst = s->M + s->rows;
-            ld = s->ld;
-        } else {
-            if (s->blk_used == TFTI_BLOCK_ROWS) {
-                int rc = tfti_sys_flush(s);
-                if (rc)
-                    return rc;
-            }
-            dst = s->blk + s->blk_used++;
-            ld = TFTI_BLOCK_ROWS;
+        if (s->blk_used == s->blk_rows) {
+            int rc = tfti_sys_flush(s);
+            if (rc)
+                return rc;
         }
+        double *dst = s->blk + s->blk_used++;
         for (int c = 0; c < 27; c++)
-            dst[ld * (size_t)c] = rows[27 * r + c];
+            dst[s->blk_rows * (size_t)c] = rows[27 * r + c];
     }
     return TFT_OK;
 }
 
 void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows)
 {
-    if (!s->full)
-        memcpy(saved, s->M, 27 * 27 * sizeof(double));
+    memcpy(saved, s->M, TRIANGLE_BYTES);
     *saved_rows = s->rows;
 }
 
 void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows)
 {
-    if (!s->full)
-        memcpy(s->M, saved, 27 * 27 * sizeof(double));
+    memcpy(s->M, saved, TRIANGLE_BYTES);
     s->rows = saved_rows;
     s->blk_used = 0;
 }
 
-size_t tfti_sys_height(const tfti_sys *s)
+const double *tfti_sys_matrix(const tfti_sys *s)
 {
-    return s->full ? s->rows : 27;
-}
-
-const double *tfti_sys_matrix(const tfti_sys *s, size_t *ld)
-{
-    *ld = s->full ? s->ld : 27;
     return s->mode == TFTI_SYS_GRAM ? s->R : s->M;
 }

@@ -2,35 +2,47 @@
 #ifndef TFT_GEOM_SYSTEM_H
 #define TFT_GEOM_SYSTEM_H
 
-#include "internal.h"
+#include "geom/geom.h"
 
-/* Normalisations N_v (pixels -> normalised) and their inverses. */
-typedef struct tfti_frames {
-    double N[3][9], Ninv[3][9];
-} tfti_frames;
+/* Settings of the linear pipeline (Sections 4-6; the public options). */
+typedef struct tfti_linear_opts {
+    int eq_per_point;      /* 9 (eq. 8/9) or 4 (eq. 11) */
+    int camera_method;     /* tft_camera_method */
+    int line_reweight;     /* Section 4 passes, 0 = off */
+    int tri_iters;         /* per-point triangulation refinement steps */
+    int epipole_method;    /* tft_epipole_method */
+    int point_reweight;    /* passes, 0 = off */
+    int point_weight_kind; /* TFTI_PW_*, the variant of point_reweight */
+} tfti_linear_opts;
+
+/* Variants of the point re-weighting (point_weights.c): one weight per
+ * point (keeps the Kronecker form of the normal matrix), one per
+ * equation, or the point's equations whitened by (J J^T)^(-1/2). */
+enum { TFTI_PW_POINT = 0, TFTI_PW_ROW = 1, TFTI_PW_SAMPSON = 2 };
 
 /*
- * Storage of the equations, column-major:
+ * The equations of one solve, column-major, in one of two storages:
  *  - TFTI_SYS_GRAM: their normal matrix G = A^T A (27 x 27) and its Cholesky
  *    factor R, the 27 x 27 triangle with R^T R = A^T A that the solves use;
  *  - TFTI_SYS_QR: row blocks folded into R by Householder updates (dtpqrt),
- *    eps * cond(A) accurate where G would give eps * cond(A)^2;
- *  - TFTI_SYS_FULL_A / _FULL_N: the whole A (the benchmark's baselines,
- *    solved by dgesvd with jobu = 'A' / 'N').
- * The first two use memory independent of the input size.
+ *    eps * cond(A) accurate where G would give eps * cond(A)^2.
+ * Both use memory independent of the input size. The system remembers
+ * which input, frames, row count and weights built it, so that exact
+ * products A^T A t can be formed from the equations again.
  */
-enum { TFTI_SYS_GRAM = 0, TFTI_SYS_FULL_A = 1, TFTI_SYS_FULL_N = 2,
-       TFTI_SYS_QR = 3 };
-#define TFTI_BLOCK_ROWS 512
+enum { TFTI_SYS_GRAM = 0, TFTI_SYS_QR = 1 };
+#define TFTI_BLOCK_ROWS 512 /* rows folded per QR update, at most */
 
 typedef struct tfti_sys {
+    const tfti_input *in;
+    const tfti_frames *f;
+    int eq;             /* rows per point: 4 or 9 */
+    int pw_kind;        /* TFTI_PW_* of weighted point rows */
     int mode;
-    int full;         /* mode is FULL_A or FULL_N */
-    double *M;        /* G, R (QR) or A (ld = cap rows) */
-    size_t ld, rows;  /* rows of A stored, folded or added */
-    size_t cap;       /* bytes of M */
+    double *M;          /* G, or R (QR) */
+    size_t rows;        /* rows of A folded or added */
     double *blk, *work; /* QR: the block being filled, dtpqrt workspace */
-    size_t blk_used;
+    size_t blk_rows, blk_used;
     double R[27 * 27];  /* GRAM: R^T R = G + shift I */
     double shift;       /* keeps R defined when G is singular (exact data) */
     const double *tw;   /* tensor weighting the line rows, or NULL */
@@ -39,30 +51,28 @@ typedef struct tfti_sys {
     double pwbuf[27];
 } tfti_sys;
 
-int tfti_sys_init(tft_problem *p, tfti_sys *s, int mode, size_t total_rows);
-void tfti_sys_free(tft_problem *p, tfti_sys *s);
+/* Set up s for the input in (frames f, o's rows per point and weighting
+ * kind) in the given mode; total_rows sizes the QR block. */
+int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
+                  const tfti_frames *f, const tfti_linear_opts *o, int mode,
+                  size_t total_rows);
+void tfti_sys_free(const tfti_ctx *c, tfti_sys *s);
+/* Bytes tfti_sys_init holds, the larger of the two modes, for total_rows
+ * (tfti_linear_tensor may set up one after the other). */
+void tfti_sys_workspace(tfti_wsum *w, size_t total_rows);
 /* Append nrows row-major rows of 27. */
 int tfti_sys_add(tfti_sys *s, const double *rows, int nrows);
 /* Complete G and factor it (normal-matrix mode). */
 int tfti_sys_flush(tfti_sys *s);
-/* The matrix the solves use in place of A: R (27 rows) or A itself. */
-const double *tfti_sys_matrix(const tfti_sys *s, size_t *ld);
-/* Save/restore the state after the point rows (line re-weighting). */
+/* The 27 x 27 triangle R (|R t| = |A t|) the solves use in place of A. */
+const double *tfti_sys_matrix(const tfti_sys *s);
+/* Save/restore the state after the point rows (re-weighting). */
 void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows);
 void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows);
-/* Number of rows M holds (27 for R, rows for A). */
-size_t tfti_sys_height(const tfti_sys *s);
-
-/* Normalised view-v coordinates of point i / the two points of line i. */
-void tfti_norm_point(const tft_problem *p, const tfti_frames *f, size_t i,
-                     int v, double u[3]);
-void tfti_norm_line(const tft_problem *p, const tfti_frames *f, size_t i,
-                    int v, double q[2][3], double l[3]);
 
 /* Point rows; t (normalised tensor) non-NULL re-weights them as
- * p->point_weight_kind says (point_weights.c), else weight 1. */
-int tfti_add_point_rows(const tft_problem *p, const tfti_frames *f,
-                        const double *t, tfti_sys *s);
+ * s->pw_kind says (point_weights.c), else weight 1. */
+int tfti_add_point_rows(tfti_sys *s, const double *t);
 
 /* point_weights.c, u = (u1, u2, u3) normalised with u[v][2] = 1, t the
  * tensor the weights are evaluated at. The weight of TFTI_PW_POINT
@@ -76,8 +86,7 @@ int tfti_point_rows_weighted(int eq, int kind, const double u[3][3],
 void tfti_perp_basis(const double u[3], double U[2][3]);
 /* Line rows; t (normalised tensor) non-NULL gives the Section 4 weights
  * (l1^2 + l2^2)^(-1/2) of the transferred line, else weight 1. */
-int tfti_add_line_rows(const tft_problem *p, const tfti_frames *f,
-                       const double *t, tfti_sys *s);
+int tfti_add_line_rows(tfti_sys *s, const double *t);
 
 /* gram.c: G += the normal matrix of the point's 9 (eq. 9) or 4 (eq. 11)
  * rows / rows^T rows (lower triangle); g += A_i^T A_i t, returning
@@ -97,23 +106,23 @@ double tfti_normal_rows(const double *rows, int n, const double t[27],
                         double g[27]);
 /* g = A^T A t over all correspondences, exactly as the equations are
  * built (point weights s->pw, line weights s->tw); returns |A t|^2. */
-double tfti_normal_apply(const tft_problem *p, const tfti_frames *f,
-                         const tfti_sys *s, const double t[27], double g[27]);
+double tfti_normal_apply(const tfti_sys *s, const double t[27],
+                         double g[27]);
 /* refine_null.c: corrects an eigenvector of the factored G with exact
  * products A^T A t (inverse iteration with the residual computed from the
  * equations), restoring the accuracy that forming G loses. */
-void tfti_refine_null(const tft_problem *p, const tfti_frames *f,
-                      const tfti_sys *s, const double sv[27],
+void tfti_refine_null(const tfti_sys *s, const double sv[27],
                       const double Vt[27 * 27], double t[27], double *resid2);
 
-/* Section 4 solve (linear_tensor.c) into the storage s (its mode decides
- * the method); sets s up itself, free it with tfti_sys_free. */
-int tfti_linear_tensor(tft_problem *p, const tfti_frames *f, tfti_sys *s,
-                       int mode, double t[27], double sv[27]);
-/* Section 6 step 6 (denormalize.c). */
-void tfti_denormalize_camera(const tfti_frames *f, int v, const double Pn[12],
-                             double P[12]);
-void tfti_denormalize_point(const tfti_frames *f, const double Xn[4],
-                            double X[4]);
+/* Section 4 solve (linear_tensor.c) into the storage s: mode
+ * TFTI_SYS_GRAM is the normal matrix, falling back to QR when it is too
+ * ill-conditioned (and QR for tiny inputs); TFTI_SYS_QR is QR always (the
+ * tests compare the two). Sets s up itself; free it with tfti_sys_free. */
+int tfti_linear_tensor(const tfti_ctx *c, const tfti_input *in,
+                       const tfti_frames *f, const tfti_linear_opts *o,
+                       int mode, tfti_sys *s, double t[27], double sv[27]);
+/* Bytes tfti_linear_tensor holds at most beyond tfti_sys_workspace (its
+ * temporaries, all freed before it returns). */
+void tfti_linear_tensor_workspace(tfti_wsum *w);
 
 #endif

@@ -1,7 +1,7 @@
 /* tangent.c - local coordinates of a unit 4-vector (a homogeneous point)
  * and of a 3D line, shared by triangulation and the LM. */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 /* Orthonormal basis (4 x 3, row-major) of the complement of unit X, from
  * a Householder reflection (deterministic, so Jacobian and update agree). */

@@ -1,6 +1,6 @@
 /* tensor_ops.c - tensor of cameras (eq. 3) and change of coordinates
  * (eq. 12). */
-#include "internal.h"
+#include "geom/geom.h"
 
 /* Eq. (3): T_i^{jk} = a_i^j b_4^k - a_4^j b_i^k with P1 = [I | 0],
  * a_i^j = P2[j][i], b_i^k = P3[k][i]. */

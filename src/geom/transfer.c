@@ -1,6 +1,6 @@
 /* transfer.c - line transfer (eq. 4) and point transfer (eq. 7). */
 #include <math.h>
-#include "internal.h"
+#include "geom/geom.h"
 
 void tfti_transfer_line_raw(const double T[27], const double l2[3],
                             const double l3[3], double l1[3])

@@ -8,11 +8,11 @@
 #include <math.h>
 #include "geom/reconstruct.h"
 
-static void measured(const tft_problem *p, const tfti_frames *f, size_t i,
+static void measured(const tfti_input *in, const tfti_frames *f, size_t i,
                      double u[3][3])
 {
     for (int v = 0; v < 3; v++)
-        tfti_norm_point(p, f, i, v, u[v]);
+        tfti_norm_point(in, f, i, v, u[v]);
 }
 
 /* Cholesky factor L (row-major lower) of the 4x4 SPD G, with the
@@ -224,11 +224,11 @@ static void refine_point(const tfti_views *vw, const double u[3][3],
         X[i] = cur.X[i];
 }
 
-int tfti_triangulate(const tft_problem *p, const tfti_frames *f,
+int tfti_triangulate(const tfti_input *in, const tfti_frames *f,
                      const tfti_views *vw, size_t i, int iters, double X[4])
 {
     double u[3][3];
-    measured(p, f, i, u);
+    measured(in, f, i, u);
     int rc = dlt(vw, u, X);
     if (rc == TFT_OK && iters > 0)
         refine_point(vw, u, iters, X);

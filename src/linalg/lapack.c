@@ -5,7 +5,7 @@
  * prints; any info != 0 becomes TFT_ERR_LAPACK.
  */
 #include <lapacke.h>
-#include "internal.h"
+#include "linalg/linalg.h"
 
 /* Stack work of the small calls (7 KiB, inside the stack-frame bound of
  * .ci/footprint.sh): at least the optimal lwork of every size the core
@@ -20,7 +20,7 @@ static int finite_matrix(int m, int n, const double *A)
 }
 
 /* jobu = 'N' (U is never formed, Section 4 / Table 1), jobvt = 'A'. */
-int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
+int tfti_svd_vt(const tfti_ctx *c, int m, int n, double *A, double *s,
                 double *Vt)
 {
     double q = 0.0, dummy = 0.0;
@@ -31,12 +31,12 @@ int tfti_svd_vt(tft_problem *p, int m, int n, double *A, double *s,
     if (info != 0)
         return TFT_ERR_LAPACK;
     size_t lwork = (size_t)q;
-    double *work = tfti_alloc(p, lwork * sizeof(double));
+    double *work = tfti_alloc(c, lwork * sizeof(double));
     if (!work)
         return TFT_ERR_NOMEM;
     info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', m, n, A, m, s,
                                &dummy, 1, Vt, n, work, (lapack_int)lwork);
-    tfti_free(p, work, lwork * sizeof(double));
+    tfti_free(c, work, lwork * sizeof(double));
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 
@@ -86,28 +86,6 @@ int tfti_lstsq_small(int m, int n, double *A, double *b, double *x)
     for (int i = 0; i < n; i++)
         x[i] = b[i];
     return TFT_OK;
-}
-
-/* Benchmark baseline only: dgesvd with jobu = 'A', the m x m U formed. */
-int tfti_svd_full_u(tft_problem *p, int m, int n, double *A, double *s,
-                    double *Vt)
-{
-    size_t ubytes = tfti_mul(tfti_mul((size_t)m, (size_t)m), sizeof(double));
-    double q = 0.0, *U = ubytes ? tfti_alloc(p, ubytes) : NULL;
-    if (!U)
-        return TFT_ERR_NOMEM;
-    lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', m, n,
-                                          A, m, s, U, m, Vt, n, &q, -1);
-    size_t lwork = (size_t)q;
-    double *work = info == 0 ? tfti_alloc(p, lwork * sizeof(double)) : NULL;
-    if (work)
-        info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', m, n, A, m, s,
-                                   U, m, Vt, n, work, (lapack_int)lwork);
-    tfti_free(p, work, lwork * sizeof(double));
-    tfti_free(p, U, ubytes);
-    if (!work && info == 0)
-        return TFT_ERR_NOMEM;
-    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 
 /* Solve the n x n SPD system A x = b (A destroyed, b <- x) by Cholesky;

@@ -1,7 +1,7 @@
 /* small.c - 3-vectors and 3x3 matrices (row-major) used all over geom/. */
 #include <float.h>
 #include <math.h>
-#include "internal.h"
+#include "linalg/linalg.h"
 
 void tfti_cross(const double a[3], const double b[3], double c[3])
 {

@@ -3,35 +3,37 @@
 #include <string.h>
 #include "lm/lm.h"
 
-size_t tfti_lm_feature_dim(const tft_problem *p, size_t i)
+size_t tfti_lm_feature_dim(const tfti_input *in, size_t i)
 {
-    return i < p->n_points ? 3 : 4;
+    return i < in->n ? 3 : 4;
 }
 
-size_t tfti_lm_w_offset(const tft_problem *p, size_t i)
+size_t tfti_lm_w_offset(const tfti_input *in, size_t i)
 {
-    return i < p->n_points ? 54 * i
-                           : 54 * p->n_points + 72 * (i - p->n_points);
+    return i < in->n ? 54 * i : 54 * in->n + 72 * (i - in->n);
 }
 
-size_t tfti_lm_v_offset(const tft_problem *p, size_t i)
+size_t tfti_lm_v_offset(const tfti_input *in, size_t i)
 {
-    return i < p->n_points ? 9 * i : 9 * p->n_points + 16 * (i - p->n_points);
+    return i < in->n ? 9 * i : 9 * in->n + 16 * (i - in->n);
 }
 
-size_t tfti_lm_g_offset(const tft_problem *p, size_t i)
+size_t tfti_lm_g_offset(const tfti_input *in, size_t i)
 {
-    return i < p->n_points ? 3 * i : 3 * p->n_points + 4 * (i - p->n_points);
+    return i < in->n ? 3 * i : 3 * in->n + 4 * (i - in->n);
 }
 
 /* W (18 x k, already gauge-free), V and g into the packed arrays. */
-static void store_feature(const tft_problem *p, tfti_lm_normal *nrm,
+static void store_feature(const tfti_input *in, tfti_lm_normal *nrm,
                           size_t i, const tfti_lm_block *b)
 {
     int k = b->k;
-    memcpy(nrm->W + tfti_lm_w_offset(p, i), b->W, (size_t)(18 * k) * sizeof(double));
-    memcpy(nrm->V + tfti_lm_v_offset(p, i), b->V, (size_t)(k * k) * sizeof(double));
-    memcpy(nrm->g + tfti_lm_g_offset(p, i), b->g, (size_t)k * sizeof(double));
+    memcpy(nrm->W + tfti_lm_w_offset(in, i), b->W,
+           (size_t)(18 * k) * sizeof(double));
+    memcpy(nrm->V + tfti_lm_v_offset(in, i), b->V,
+           (size_t)(k * k) * sizeof(double));
+    memcpy(nrm->g + tfti_lm_g_offset(in, i), b->g,
+           (size_t)k * sizeof(double));
 }
 
 /* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24. */
@@ -63,18 +65,17 @@ static void project_cameras(tfti_lm_normal *nrm, const double *U24,
 double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         tfti_lm_normal *nrm)
 {
-    const tft_problem *p = lp->p;
+    const tfti_input *in = lp->in;
     double cost = 0.0, U24[24 * 24] = {0.0}, g24[24] = {0.0};
     tfti_lm_block blk, *b = nrm ? &blk : NULL;
     blk.U = U24;
     blk.gc = g24;
     blk.Bc = nrm ? nrm->Bc : NULL;
-    for (size_t i = 0; i < p->n_points + p->n_lines; i++) {
-        cost += i < p->n_points
-                    ? tfti_lm_point_terms(lp, s, i, b)
-                    : tfti_lm_line_terms(lp, s, i - p->n_points, b);
+    for (size_t i = 0; i < in->n + in->m; i++) {
+        cost += i < in->n ? tfti_lm_point_terms(lp, s, i, b)
+                          : tfti_lm_line_terms(lp, s, i - in->n, b);
         if (b)
-            store_feature(p, nrm, i, b);
+            store_feature(in, nrm, i, b);
     }
     if (nrm)
         project_cameras(nrm, U24, g24);

@@ -38,7 +38,7 @@ double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                           size_t i, tfti_lm_block *b)
 {
     const double *L = s->L + 8 * i;
-    const tfti_line *ln = &lp->p->lines[i];
+    const tfti_line *ln = &lp->in->lines[i];
     double N[8], cost = 0.0;
     if (b) {
         tfti_lm_block_reset(b, 4);

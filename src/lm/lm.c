@@ -14,33 +14,33 @@ typedef struct lm_work {
     size_t nstep;
 } lm_work;
 
-static void work_free(tft_problem *p, lm_work *w)
+static void work_free(const tfti_lm_problem *lp, lm_work *w)
 {
-    tfti_lm_normal_free(p, &w->nrm);
-    tfti_lm_state_free(p, &w->trial);
-    tfti_free(p, w->step, w->nstep * sizeof(double));
+    tfti_lm_normal_free(lp->c, lp->in, &w->nrm);
+    tfti_lm_state_free(lp->c, lp->in, &w->trial);
+    tfti_free(lp->c, w->step, w->nstep * sizeof(double));
     w->step = NULL; /* work_free runs again on the way out */
 }
 
-static int work_alloc(tft_problem *p, lm_work *w)
+static int work_alloc(const tfti_lm_problem *lp, lm_work *w)
 {
     memset(w, 0, sizeof *w);
-    w->nstep = 18 + 3 * p->n_points + 4 * p->n_lines;
-    w->step = tfti_alloc(p, w->nstep * sizeof(double));
+    w->nstep = 18 + 3 * lp->in->n + 4 * lp->in->m;
+    w->step = tfti_alloc(lp->c, w->nstep * sizeof(double));
     int rc = w->step ? TFT_OK : TFT_ERR_NOMEM;
     if (!rc)
-        rc = tfti_lm_normal_alloc(p, &w->nrm);
+        rc = tfti_lm_normal_alloc(lp->c, lp->in, &w->nrm);
     if (!rc)
-        rc = tfti_lm_state_alloc(p, &w->trial);
+        rc = tfti_lm_state_alloc(lp->c, lp->in, &w->trial);
     if (rc)
-        work_free(p, w);
+        work_free(lp, w);
     return rc;
 }
 
-static double max_gradient(const tft_problem *p, const tfti_lm_normal *n)
+static double max_gradient(const tfti_input *in, const tfti_lm_normal *n)
 {
     double g = 0.0;
-    size_t ng = 3 * p->n_points + 4 * p->n_lines;
+    size_t ng = 3 * in->n + 4 * in->m;
     for (int i = 0; i < 18; i++)
         g = fmax(g, fabs(n->gc[i]));
     for (size_t i = 0; i < ng; i++)
@@ -49,9 +49,9 @@ static double max_gradient(const tft_problem *p, const tfti_lm_normal *n)
 }
 
 /* |x| of the parameters: unit cameras, points and line bases. */
-static double param_norm(const tft_problem *p)
+static double param_norm(const tfti_input *in)
 {
-    return sqrt(3.0 + (double)p->n_points + 2.0 * (double)p->n_lines);
+    return sqrt(3.0 + (double)in->n + 2.0 * (double)in->m);
 }
 
 static int relinearise(const tfti_lm_problem *lp, const tfti_lm_state *s,
@@ -86,7 +86,7 @@ static int try_step(const tfti_lm_problem *lp, tfti_lm_state *s, lm_work *w,
         return 0;
     }
     *rel = (*cost - tc) / *cost;
-    tfti_lm_state_copy(lp->p, &w->trial, s);
+    tfti_lm_state_copy(lp->in, &w->trial, s);
     *cost = tc;
     return 1;
 }
@@ -97,7 +97,7 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
     const tfti_lm_options *o = &lp->opt;
     lm_work w;
     double cost = 0.0, lambda = o->damping, rel = 0.0, dn = 0.0;
-    int rc = work_alloc(lp->p, &w);
+    int rc = work_alloc(lp, &w);
     memset(sum, 0, sizeof *sum);
     sum->termination = TFT_TERM_NO_CONVERGENCE;
     if (!rc)
@@ -106,7 +106,7 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
         rc = TFT_ERR_DEGENERATE; /* view: no decrease can be measured */
     sum->initial_cost = cost;
     while (!rc && sum->iterations < o->max_iterations) {
-        if (max_gradient(lp->p, &w.nrm) <= o->gtol || cost <= 1e-28) {
+        if (max_gradient(lp->in, &w.nrm) <= o->gtol || cost <= 1e-28) {
             sum->termination = TFT_TERM_CONVERGENCE;
             break;
         }
@@ -128,7 +128,7 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
         }
         sum->successful++;
         lambda = fmax(lambda / 10.0, 1e-15);
-        if (rel <= o->ftol || dn <= o->ptol * (param_norm(lp->p) + o->ptol)) {
+        if (rel <= o->ftol || dn <= o->ptol * (param_norm(lp->in) + o->ptol)) {
             sum->termination = TFT_TERM_CONVERGENCE;
             break;
         }
@@ -137,6 +137,6 @@ int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,
         rc = relinearise(lp, s, &w, &cost, sum);
     }
     sum->final_cost = cost;
-    work_free(lp->p, &w);
+    work_free(lp, &w);
     return rc;
 }

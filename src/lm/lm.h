@@ -8,7 +8,21 @@
 #ifndef TFT_LM_H
 #define TFT_LM_H
 
-#include "geom/system.h"
+#include "geom/geom.h"
+
+/* Refinement settings (the public options) and report. */
+typedef struct tfti_lm_options {
+    int max_iterations;
+    double ftol, ptol, gtol, damping;
+    int loss;          /* TFT_LOSS_* */
+    double loss_scale; /* pixels */
+} tfti_lm_options;
+
+typedef struct tfti_lm_summary {
+    int iterations, successful, unsuccessful, f_evals, j_evals;
+    int termination; /* TFT_TERM_* */
+    double initial_cost, final_cost;
+} tfti_lm_summary;
 
 /* Parameters: P1 = [I | 0] is fixed; P2, P3 have unit norm; each X is a
  * unit 4-vector; each line an orthonormal pair (A, B) of 4-vectors. */
@@ -38,7 +52,8 @@ typedef int (*tfti_lm_step_fn)(const tfti_lm_problem *lp,
                                double *step);
 
 struct tfti_lm_problem {
-    tft_problem *p;
+    const tfti_ctx *c;
+    const tfti_input *in;
     const tfti_frames *f;
     double scale[3]; /* normalised units per pixel, per view */
     tfti_lm_options opt;
@@ -47,10 +62,10 @@ struct tfti_lm_problem {
 };
 
 /* Offsets of feature i's blocks in the packed arrays. */
-size_t tfti_lm_w_offset(const tft_problem *p, size_t feature);
-size_t tfti_lm_v_offset(const tft_problem *p, size_t feature);
-size_t tfti_lm_g_offset(const tft_problem *p, size_t feature);
-size_t tfti_lm_feature_dim(const tft_problem *p, size_t feature);
+size_t tfti_lm_w_offset(const tfti_input *in, size_t feature);
+size_t tfti_lm_v_offset(const tfti_input *in, size_t feature);
+size_t tfti_lm_g_offset(const tfti_input *in, size_t feature);
+size_t tfti_lm_feature_dim(const tfti_input *in, size_t feature);
 
 /* Robust loss: rho(s) and rho'(s) of a squared residual s (pixels^2). */
 void tfti_loss(const tfti_lm_options *o, double s, double *rho, double *w);
@@ -94,18 +109,25 @@ void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
                    const tfti_lm_normal *nrm, const double *step,
                    tfti_lm_state *out);
 
-int tfti_lm_state_alloc(tft_problem *p, tfti_lm_state *s);
-void tfti_lm_state_free(tft_problem *p, tfti_lm_state *s);
-void tfti_lm_state_copy(const tft_problem *p, const tfti_lm_state *src,
+int tfti_lm_state_alloc(const tfti_ctx *c, const tfti_input *in,
+                        tfti_lm_state *s);
+void tfti_lm_state_free(const tfti_ctx *c, const tfti_input *in,
+                        tfti_lm_state *s);
+void tfti_lm_state_copy(const tfti_input *in, const tfti_lm_state *src,
                         tfti_lm_state *dst);
-int tfti_lm_normal_alloc(tft_problem *p, tfti_lm_normal *n);
-void tfti_lm_normal_free(tft_problem *p, tfti_lm_normal *n);
+int tfti_lm_normal_alloc(const tfti_ctx *c, const tfti_input *in,
+                         tfti_lm_normal *n);
+void tfti_lm_normal_free(const tfti_ctx *c, const tfti_input *in,
+                         tfti_lm_normal *n);
 
-/* lp for the solved handle p and the frames f (options from p, Schur
- * step), and the allocated state s loaded from p's current solution.
- * TFT_ERR_DEGENERATE (with a message) for a line given by one point. */
-int tfti_lm_setup(tft_problem *p, const tfti_frames *f, tfti_lm_problem *lp,
-                  tfti_lm_state *s);
+/* lp for the input in, frames f and options o (the Schur step). */
+void tfti_lm_problem_init(tfti_lm_problem *lp, const tfti_ctx *c,
+                          const tfti_input *in, const tfti_frames *f,
+                          const tfti_lm_options *o);
+/* Bytes of one state (tfti_lm_state_alloc) and of the loop's work on top
+ * of the caller's state (tfti_lm_run), for n points and m lines. */
+void tfti_lm_state_workspace(tfti_wsum *w, size_t n, size_t m);
+void tfti_lm_run_workspace(tfti_wsum *w, size_t n, size_t m);
 
 /* The LM loop. */
 int tfti_lm_run(const tfti_lm_problem *lp, tfti_lm_state *s,

@@ -74,7 +74,7 @@ double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
     for (int v = 0; v < 3; v++) {
         const double *P = s->P[v];
         double u[3], x[3], rho, w;
-        tfti_norm_point(lp->p, lp->f, i, v, u);
+        tfti_norm_point(lp->in, lp->f, i, v, u);
         for (int r = 0; r < 3; r++)
             x[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] +
                    P[4 * r + 2] * X[2] + P[4 * r + 3] * X[3];

@@ -118,8 +118,8 @@ static void back_k(const double *W, const double *vi, const double *g, int k,
 int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
                        double lambda, double *step)
 {
-    const tft_problem *p = lp->p;
-    size_t nf = p->n_points + p->n_lines;
+    const tfti_input *in = lp->in;
+    size_t nf = in->n + in->m;
     double S[18 * 18], *Vi = nrm->Vi;
     for (int r = 0; r < 18; r++) {
         step[r] = -nrm->gc[r];
@@ -128,11 +128,11 @@ int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
                                    : nrm->U[18 * r + c];
     }
     for (size_t i = 0; i < nf; i++) {
-        int k = (int)tfti_lm_feature_dim(p, i);
-        double *vi = Vi + tfti_lm_v_offset(p, i);
-        if (!elim_k(nrm->V + tfti_lm_v_offset(p, i),
-                    nrm->W + tfti_lm_w_offset(p, i),
-                    nrm->g + tfti_lm_g_offset(p, i), k, lambda, vi, S, step))
+        int k = (int)tfti_lm_feature_dim(in, i);
+        double *vi = Vi + tfti_lm_v_offset(in, i);
+        if (!elim_k(nrm->V + tfti_lm_v_offset(in, i),
+                    nrm->W + tfti_lm_w_offset(in, i),
+                    nrm->g + tfti_lm_g_offset(in, i), k, lambda, vi, S, step))
             return TFT_ERR_DEGENERATE;
     }
     int rc = tfti_spd_solve(18, S, step);
@@ -140,9 +140,9 @@ int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
         return rc;
     double *d = step + 18;
     for (size_t i = 0; i < nf; i++) {
-        int k = (int)tfti_lm_feature_dim(p, i);
-        back_k(nrm->W + tfti_lm_w_offset(p, i), Vi + tfti_lm_v_offset(p, i),
-               nrm->g + tfti_lm_g_offset(p, i), k, step, d);
+        int k = (int)tfti_lm_feature_dim(in, i);
+        back_k(nrm->W + tfti_lm_w_offset(in, i), Vi + tfti_lm_v_offset(in, i),
+               nrm->g + tfti_lm_g_offset(in, i), k, step, d);
         d += k;
     }
     return TFT_OK;

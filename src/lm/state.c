@@ -1,61 +1,84 @@
-/* state.c - storage of the LM's parameters and normal equations. */
+/* state.c - storage of the LM's parameters and normal equations, and the
+ * bytes they take (the workspace bound). */
 #include <string.h>
 #include "lm/lm.h"
 
-int tfti_lm_state_alloc(tft_problem *p, tfti_lm_state *s)
+int tfti_lm_state_alloc(const tfti_ctx *c, const tfti_input *in,
+                        tfti_lm_state *s)
 {
     memset(s, 0, sizeof *s);
-    s->X = tfti_alloc(p, tfti_mul(p->n_points, 4 * sizeof(double)));
-    s->L = tfti_alloc(p, tfti_mul(p->n_lines, 8 * sizeof(double)));
-    if ((p->n_points && !s->X) || (p->n_lines && !s->L)) {
-        tfti_lm_state_free(p, s);
+    s->X = tfti_alloc(c, tfti_mul(in->n, 4 * sizeof(double)));
+    s->L = tfti_alloc(c, tfti_mul(in->m, 8 * sizeof(double)));
+    if ((in->n && !s->X) || (in->m && !s->L)) {
+        tfti_lm_state_free(c, in, s);
         return TFT_ERR_NOMEM;
     }
     return TFT_OK;
 }
 
-void tfti_lm_state_free(tft_problem *p, tfti_lm_state *s)
+void tfti_lm_state_free(const tfti_ctx *c, const tfti_input *in,
+                        tfti_lm_state *s)
 {
-    tfti_free(p, s->X, p->n_points * 4 * sizeof(double));
-    tfti_free(p, s->L, p->n_lines * 8 * sizeof(double));
+    tfti_free(c, s->X, in->n * 4 * sizeof(double));
+    tfti_free(c, s->L, in->m * 8 * sizeof(double));
     s->X = s->L = NULL;
 }
 
-void tfti_lm_state_copy(const tft_problem *p, const tfti_lm_state *src,
+void tfti_lm_state_copy(const tfti_input *in, const tfti_lm_state *src,
                         tfti_lm_state *dst)
 {
     memcpy(dst->P, src->P, sizeof dst->P);
-    if (p->n_points)
-        memcpy(dst->X, src->X, p->n_points * 4 * sizeof(double));
-    if (p->n_lines)
-        memcpy(dst->L, src->L, p->n_lines * 8 * sizeof(double));
+    if (in->n)
+        memcpy(dst->X, src->X, in->n * 4 * sizeof(double));
+    if (in->m)
+        memcpy(dst->L, src->L, in->m * 8 * sizeof(double));
 }
 
-static size_t feature_doubles(const tft_problem *p, size_t per_point,
+static size_t feature_doubles(const tfti_input *in, size_t per_point,
                               size_t per_line)
 {
-    return p->n_points * per_point + p->n_lines * per_line;
+    return in->n * per_point + in->m * per_line;
 }
 
-int tfti_lm_normal_alloc(tft_problem *p, tfti_lm_normal *n)
+int tfti_lm_normal_alloc(const tfti_ctx *c, const tfti_input *in,
+                         tfti_lm_normal *n)
 {
     memset(n, 0, sizeof *n);
-    n->W = tfti_alloc(p, feature_doubles(p, 54, 72) * sizeof(double));
-    n->V = tfti_alloc(p, feature_doubles(p, 9, 16) * sizeof(double));
-    n->g = tfti_alloc(p, feature_doubles(p, 3, 4) * sizeof(double));
-    n->Vi = tfti_alloc(p, feature_doubles(p, 9, 16) * sizeof(double));
+    n->W = tfti_alloc(c, feature_doubles(in, 54, 72) * sizeof(double));
+    n->V = tfti_alloc(c, feature_doubles(in, 9, 16) * sizeof(double));
+    n->g = tfti_alloc(c, feature_doubles(in, 3, 4) * sizeof(double));
+    n->Vi = tfti_alloc(c, feature_doubles(in, 9, 16) * sizeof(double));
     if (!n->W || !n->V || !n->g || !n->Vi) {
-        tfti_lm_normal_free(p, n);
+        tfti_lm_normal_free(c, in, n);
         return TFT_ERR_NOMEM;
     }
     return TFT_OK;
 }
 
-void tfti_lm_normal_free(tft_problem *p, tfti_lm_normal *n)
+void tfti_lm_normal_free(const tfti_ctx *c, const tfti_input *in,
+                         tfti_lm_normal *n)
 {
-    tfti_free(p, n->W, feature_doubles(p, 54, 72) * sizeof(double));
-    tfti_free(p, n->V, feature_doubles(p, 9, 16) * sizeof(double));
-    tfti_free(p, n->g, feature_doubles(p, 3, 4) * sizeof(double));
-    tfti_free(p, n->Vi, feature_doubles(p, 9, 16) * sizeof(double));
+    tfti_free(c, n->W, feature_doubles(in, 54, 72) * sizeof(double));
+    tfti_free(c, n->V, feature_doubles(in, 9, 16) * sizeof(double));
+    tfti_free(c, n->g, feature_doubles(in, 3, 4) * sizeof(double));
+    tfti_free(c, n->Vi, feature_doubles(in, 9, 16) * sizeof(double));
     n->W = n->V = n->g = n->Vi = NULL;
+}
+
+void tfti_lm_state_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    tfti_wsum_features(w, 0, n, 4, m, 0);
+    tfti_wsum_features(w, 0, n, 0, m, 8);
+}
+
+/* lm.c's work: the step, W, V, g, Vi and the trial state, all allocated
+ * before any is freed. */
+void tfti_lm_run_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    tfti_wsum_features(w, 18, n, 3, m, 4); /* step */
+    tfti_wsum_features(w, 0, n, 54, m, 72); /* W */
+    tfti_wsum_features(w, 0, n, 9, m, 16);  /* V */
+    tfti_wsum_features(w, 0, n, 3, m, 4);   /* g */
+    tfti_wsum_features(w, 0, n, 9, m, 16);  /* Vi */
+    tfti_lm_state_workspace(w, n, m);       /* trial */
 }

@@ -57,11 +57,11 @@ void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
                    const tfti_lm_normal *nrm, const double *step,
                    tfti_lm_state *out)
 {
-    const tft_problem *p = lp->p;
+    const tfti_input *in = lp->in;
     const double *d = step + 18;
     move_cameras(nrm->Bc, step, s, out);
-    for (size_t i = 0; i < p->n_points; i++, d += 3)
+    for (size_t i = 0; i < in->n; i++, d += 3)
         move_point(s->X + 4 * i, d, out->X + 4 * i);
-    for (size_t i = 0; i < p->n_lines; i++, d += 4)
+    for (size_t i = 0; i < in->m; i++, d += 4)
         move_line(s->L + 8 * i, d, out->L + 8 * i);
 }

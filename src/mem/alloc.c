@@ -1,7 +1,7 @@
 /* alloc.c - every allocation of the core goes through the handle's hook. */
-#include <stdlib.h>
 #include <stdint.h>
-#include "internal.h"
+#include <stdlib.h>
+#include "mem/mem.h"
 
 /* Default hook over the C library (lua_Alloc style). */
 void *tfti_default_alloc(void *ud, void *ptr, size_t old_size,
@@ -16,22 +16,23 @@ void *tfti_default_alloc(void *ud, void *ptr, size_t old_size,
     return realloc(ptr, new_size);
 }
 
-void *tfti_alloc(tft_problem *p, size_t size)
+void *tfti_alloc(const tfti_ctx *c, size_t size)
 {
     if (size == 0)
         return NULL;
-    return p->alloc(p->ud, NULL, 0, size);
+    return c->mem.fn(c->mem.ud, NULL, 0, size);
 }
 
-void *tfti_grow(tft_problem *p, void *ptr, size_t old_size, size_t new_size)
+void *tfti_grow(const tfti_ctx *c, void *ptr, size_t old_size,
+                size_t new_size)
 {
-    return p->alloc(p->ud, ptr, old_size, new_size);
+    return c->mem.fn(c->mem.ud, ptr, old_size, new_size);
 }
 
-void tfti_free(tft_problem *p, void *ptr, size_t size)
+void tfti_free(const tfti_ctx *c, void *ptr, size_t size)
 {
     if (ptr)
-        p->alloc(p->ud, ptr, size, 0);
+        c->mem.fn(c->mem.ud, ptr, size, 0);
 }
 
 size_t tfti_mul(size_t n, size_t size)

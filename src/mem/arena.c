@@ -23,6 +23,7 @@ struct tfti_arena {
     unsigned char *buf;     /* the caller's buffer; its start is the slot */
     unsigned char *lo, *hi; /* the blocks cover [lo, hi) */
     size_t peak;            /* high-water mark, bytes from buf */
+    size_t slot;            /* bytes of the slot */
     int slot_used;
 };
 
@@ -34,11 +35,9 @@ static size_t round_up(size_t n)
     return (n + (TFTI_ARENA_ALIGN - 1)) & ~(size_t)(TFTI_ARENA_ALIGN - 1);
 }
 
-static size_t slot_bytes(void) { return round_up(sizeof(tft_problem)); }
-
-size_t tfti_arena_overhead(void)
+size_t tfti_arena_overhead(size_t slot)
 {
-    return slot_bytes() + round_up(sizeof(tfti_arena));
+    return round_up(slot) + round_up(sizeof(tfti_arena));
 }
 
 size_t tfti_arena_block(size_t size)
@@ -169,28 +168,29 @@ void *tfti_arena_fn(void *ud, void *ptr, size_t old_size, size_t new_size)
     }
     if (ptr)
         return resize(a, ptr, old_size, new_size);
-    if (!a->slot_used && new_size <= slot_bytes()) {
+    if (!a->slot_used && new_size <= a->slot) {
         a->slot_used = 1;
         return a->buf;
     }
     return obtain(a, new_size);
 }
 
-tfti_arena *tfti_arena_init(void *buf, size_t size)
+tfti_arena *tfti_arena_init(void *buf, size_t size, size_t slot)
 {
     unsigned char *base = buf;
-    size_t over = tfti_arena_overhead(), region;
+    size_t over = tfti_arena_overhead(slot), region;
     tfti_arena *a;
     if (size < over)
         return NULL;
     region = (size - over) & ~(size_t)(TFTI_ARENA_ALIGN - 1);
     if (region < MIN_BLOCK)
         region = 0;
-    a = (tfti_arena *)(void *)(base + slot_bytes());
+    a = (tfti_arena *)(void *)(base + round_up(slot));
     a->buf = base;
     a->lo = base + over;
     a->hi = a->lo + region;
     a->peak = over;
+    a->slot = round_up(slot);
     a->slot_used = 0;
     if (region) {
         ablk *f = (ablk *)(void *)a->lo;
@@ -200,20 +200,20 @@ tfti_arena *tfti_arena_init(void *buf, size_t size)
     return a;
 }
 
-static const tfti_arena *arena_of(const tft_problem *p)
+static const tfti_arena *arena_of(const tfti_mem *m)
 {
-    return p && p->alloc == tfti_arena_fn ? p->ud : NULL;
+    return m && m->fn == tfti_arena_fn ? m->ud : NULL;
 }
 
-size_t tfti_arena_peak(const tft_problem *p)
+size_t tfti_arena_peak(const tfti_mem *m)
 {
-    const tfti_arena *a = arena_of(p);
+    const tfti_arena *a = arena_of(m);
     return a ? a->peak : 0;
 }
 
-size_t tfti_arena_live(const tft_problem *p)
+size_t tfti_arena_live(const tfti_mem *m)
 {
-    const tfti_arena *a = arena_of(p);
+    const tfti_arena *a = arena_of(m);
     size_t live = 0;
     ablk *b = a && a->lo < a->hi ? (ablk *)(void *)a->lo : NULL;
     for (; b; b = next_of(a, b))

@@ -1,78 +1,82 @@
 /* final.c - the inliers of the best model go through the whole pipeline
- * (tft_solve, tft_refine); the refined cameras re-classify every
- * correspondence, and the solve is repeated while the inlier set changes
- * (at most TFTI_FINAL_ROUNDS times). */
+ * (solve, refine); the refined cameras re-classify every correspondence,
+ * and the solve is repeated while the inlier set changes (at most
+ * TFTI_FINAL_ROUNDS times). */
 #include <string.h>
 #include "robust/robust.h"
 
 #define TFTI_FINAL_ROUNDS 3
 
 /* Solve and refine the inliers in r->mask into sub. */
-static int solve_inliers(tfti_ransac *r, tft_problem *sub)
+static int solve_inliers(tfti_ransac *r, tfti_job *sub)
 {
     size_t a, b;
     tfti_index_of(r, r->mask, &a, &b);
     if (4 * a + 2 * b < 26)
-        return tfti_fail(r->p, TFT_ERR_NO_GOOD_SAMPLE,
+        return tfti_fail(r->j->c->msg, TFT_ERR_NO_GOOD_SAMPLE,
                          "too few inliers for the final solve");
-    tfti_sub_problem(r, a, b, sub);
-    int rc = tft_solve(sub);
+    tfti_sub_problem(r, a, b, 0, sub);
+    int rc = tfti_job_solve(sub);
     if (!rc && sub->lm.max_iterations > 0)
-        rc = tft_refine(sub);
-    if (rc) {
-        memcpy(r->p->msg, sub->msg, sizeof r->p->msg);
+        rc = tfti_job_refine(sub);
+    if (rc)
         tfti_results_free(sub);
-    }
     return rc;
+}
+
+/* An outlier's structure under the final cameras (views vw). */
+static void outlier_structure(tfti_ransac *r, const tfti_views *vw,
+                              size_t i, double *dst)
+{
+    const tfti_input *in = &r->j->in;
+    double Xn[8];
+    if (i < r->n) {
+        if (tfti_triangulate(in, &r->f, vw, i, r->j->lin.tri_iters, Xn))
+            memset(Xn, 0, sizeof Xn), Xn[3] = 1.0;
+        tfti_denormalize_point(&r->f, Xn, dst);
+        return;
+    }
+    if (tfti_line3d(in, &r->f, vw, i - r->n, Xn))
+        memset(Xn, 0, sizeof Xn), Xn[3] = Xn[7] = 1.0, Xn[4] = 1.0;
+    tfti_denormalize_point(&r->f, Xn, dst);
+    tfti_denormalize_point(&r->f, Xn + 4, dst + 4);
 }
 
 /* Every correspondence's structure under the final cameras: inliers from
  * the refinement, the others triangulated. */
-static void structure(tfti_ransac *r, const tft_problem *sub)
+static void structure(tfti_ransac *r, const tfti_job *sub)
 {
-    tft_problem *p = r->p;
+    tfti_result *d = &r->j->res;
     tfti_views vw;
     double Pn[3][12];
-    size_t j = 0;
+    size_t k = 0;
     for (int v = 0; v < 3; v++)
         tfti_camera_to_normalised(&r->f, v, sub->res.P + 12 * v, Pn[v]);
     tfti_views_of(&r->f, Pn, &vw);
     for (size_t i = 0; i < r->n + r->m; i++) {
         int line = i >= r->n;
         size_t q = line ? i - r->n : i, w = line ? 8 : 4;
-        double *dst = (line ? p->res.L : p->res.X) + w * q, Xn[8];
-        if (r->mask[i]) {
-            size_t s = line ? j - sub->n_points : j;
-            memcpy(dst, (line ? sub->res.L : sub->res.X) + w * s,
-                   w * sizeof(double));
-            j++;
+        double *dst = (line ? d->L : d->X) + w * q;
+        if (!r->mask[i]) {
+            outlier_structure(r, &vw, i, dst);
             continue;
         }
-        if (!line) {
-            if (tfti_triangulate(p, &r->f, &vw, q, p->tri_iters, Xn))
-                memset(Xn, 0, sizeof Xn), Xn[3] = 1.0;
-            tfti_denormalize_point(&r->f, Xn, dst);
-        } else {
-            if (tfti_line3d(p, &r->f, &vw, q, Xn))
-                memset(Xn, 0, sizeof Xn), Xn[3] = Xn[7] = 1.0, Xn[4] = 1.0;
-            tfti_denormalize_point(&r->f, Xn, dst);
-            tfti_denormalize_point(&r->f, Xn + 4, dst + 4);
-        }
+        size_t s = line ? k - sub->in.n : k;
+        memcpy(dst, (line ? sub->res.L : sub->res.X) + w * s,
+               w * sizeof(double));
+        k++;
     }
 }
 
-/* sub's solution becomes p's, for every correspondence. */
-static int store(tfti_ransac *r, tft_problem *sub)
+/* sub's solution becomes j's, for every correspondence. */
+static int store(tfti_ransac *r, const tfti_job *sub)
 {
-    tft_problem *p = r->p;
-    tfti_result *d = &p->res;
+    tfti_job *j = r->j;
+    tfti_result *d = &j->res;
     const tfti_result *s = &sub->res;
-    int rc = tfti_alloc_results(p);
-    d->inliers = rc ? NULL : tfti_alloc(p, r->n + r->m);
-    if (!rc && !d->inliers)
-        rc = tfti_fail(p, TFT_ERR_NOMEM, "inlier mask");
+    int rc = tfti_results_alloc(j);
     if (rc) {
-        tfti_results_free(p);
+        tfti_results_free(j);
         return rc;
     }
     memcpy(d->T, s->T, sizeof d->T);
@@ -84,33 +88,31 @@ static int store(tfti_ransac *r, tft_problem *sub)
     memcpy(d->F21, s->F21, sizeof d->F21);
     memcpy(d->F31, s->F31, sizeof d->F31);
     structure(r, sub);
-    tfti_residuals(p, d->P, d->X, d->L, d->point_res, d->line_res,
-                   &d->points_rms, &d->lines_rms);
+    tfti_job_residuals(j);
     d->points_rms = s->points_rms; /* the summaries cover the inliers */
     d->lines_rms = s->lines_rms;
     d->lin_points_rms = s->lin_points_rms;
     d->lin_lines_rms = s->lin_lines_rms;
     d->refined = s->refined;
     d->summary = s->summary;
-    memcpy(d->inliers, r->mask, r->n + r->m);
-    p->diag = sub->diag; /* measured on the inliers' final solve */
-    d->robust = r->sum;
-    d->robust.inlier_points = sub->n_points;
-    d->robust.inlier_lines = sub->n_lines;
-    p->solved = 1;
+    memcpy(r->out, r->mask, r->n + r->m);
+    j->diag = sub->diag; /* measured on the inliers' final solve */
+    r->sum.inlier_points = sub->in.n;
+    r->sum.inlier_lines = sub->in.m;
+    j->solved = 1;
     return TFT_OK;
 }
 
 int tfti_ransac_finish(tfti_ransac *r)
 {
-    tft_problem sub;
+    tfti_job sub;
     int rc;
     for (int round = 0;; round++) {
         if ((rc = solve_inliers(r, &sub)) != TFT_OK)
             return rc;
         double score;
         size_t a, b, changed = 0;
-        tfti_score(r, sub.res.P, r->p->tri_iters, &score, &a, &b);
+        tfti_score(r, sub.res.P, r->j->lin.tri_iters, &score, &a, &b);
         for (size_t i = 0; i < r->n + r->m; i++)
             changed += (r->err2[i] < r->thr2) != r->mask[i];
         if (!changed || round + 1 == TFTI_FINAL_ROUNDS || 4 * a + 2 * b < 26)

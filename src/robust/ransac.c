@@ -37,8 +37,8 @@ static double consider(tfti_ransac *r, const double P[36])
 static int local_optimise(tfti_ransac *r, double score)
 {
     unsigned char *scratch = r->mask + r->n + r->m;
-    for (int k = 0; k < r->p->ransac.local_rounds; k++) {
-        tft_problem sub;
+    for (int k = 0; k < r->opt->local_rounds; k++) {
+        tfti_job sub;
         double P[36], thr2 = r->thr2;
         size_t a, b;
         if (k == 0)
@@ -47,7 +47,7 @@ static int local_optimise(tfti_ransac *r, double score)
         r->thr2 = thr2;
         if (4 * a + 2 * b < 26)
             return TFT_OK;
-        tfti_sub_problem(r, a, b, &sub);
+        tfti_sub_problem(r, a, b, 1, &sub);
         int rc = tfti_sub_model(&sub, 0, P);
         if (rc == TFT_ERR_NOMEM)
             return rc;
@@ -69,8 +69,8 @@ static int sample_models(tfti_ransac *r, tfti_mix mix, double P[3][36])
     if (r->sampler == TFT_SAMPLER_SIX_POINT) {
         rc = tfti_six_point_models(r, P, &count);
     } else {
-        tft_problem sub;
-        tfti_sub_problem(r, (size_t)mix.points, (size_t)mix.lines, &sub);
+        tfti_job sub;
+        tfti_sub_problem(r, (size_t)mix.points, (size_t)mix.lines, 1, &sub);
         rc = tfti_sub_model(&sub, 1, P[0]);
         count = 1;
     }
@@ -81,7 +81,7 @@ static int sample_models(tfti_ransac *r, tfti_mix mix, double P[3][36])
 
 int tfti_ransac_run(tfti_ransac *r)
 {
-    long cap = r->p->ransac.max_samples;
+    long cap = r->opt->max_samples;
     double best_sample = HUGE_VAL; /* of the samples' own models */
     r->best_score = HUGE_VAL;
     for (long k = 0; k < cap; k++) {
@@ -98,7 +98,7 @@ int tfti_ransac_run(tfti_ransac *r)
         r->sum.samples++;
         int count = sample_models(r, mix, P);
         if (count < 0)
-            return tfti_fail(r->p, TFT_ERR_NOMEM, "robust sample");
+            return tfti_fail(r->j->c->msg, TFT_ERR_NOMEM, "robust sample");
         r->sum.degenerate += count == 0;
         for (int s = 0; s < count; s++) {
             double score = consider(r, P[s]);
@@ -106,11 +106,12 @@ int tfti_ransac_run(tfti_ransac *r)
                 continue; /* LO only from the best sample model so far */
             best_sample = score;
             if (local_optimise(r, score) == TFT_ERR_NOMEM)
-                return tfti_fail(r->p, TFT_ERR_NOMEM, "local optimisation");
+                return tfti_fail(r->j->c->msg, TFT_ERR_NOMEM,
+                                 "local optimisation");
         }
     }
     if (!(r->best_score < HUGE_VAL))
-        return tfti_fail(r->p, TFT_ERR_NO_GOOD_SAMPLE,
+        return tfti_fail(r->j->c->msg, TFT_ERR_NO_GOOD_SAMPLE,
                          "every sample was degenerate");
     r->sum.score = r->best_score;
     return TFT_OK;

@@ -3,7 +3,31 @@
 #define TFT_ROBUST_H
 
 #include <stdint.h>
-#include "api/pipeline.h"
+#include "pipeline/pipeline.h"
+
+/* Settings (the public options 12-14) and report. */
+typedef struct tfti_robust_options {
+    int max_samples;
+    int sampler;      /* TFT_SAMPLER_* */
+    int local_rounds; /* local optimisation rounds per new best model */
+} tfti_robust_options;
+
+typedef struct tfti_robust_summary {
+    long samples, degenerate, models, required;
+    size_t inlier_points, inlier_lines;
+    double score;
+} tfti_robust_summary;
+
+/* RANSAC/MSAC on j's correspondences (solve_robust.c). On success j holds
+ * the inliers' solution for every correspondence, mask (n + m bytes,
+ * points first) the inliers and sum the figures. Codes: those of the
+ * solve and refine, TFT_ERR_BAD_THRESHOLD, _BAD_CONFIDENCE, _TOO_FEW,
+ * _NO_GOOD_SAMPLE. */
+int tfti_robust_solve(tfti_job *j, const tfti_robust_options *o,
+                      double threshold, double confidence, uint64_t seed,
+                      unsigned char *mask, tfti_robust_summary *sum);
+/* Bytes tfti_robust_solve holds beyond a solve and refine (workspace.c). */
+void tfti_robust_workspace(tfti_wsum *w, size_t n, size_t m);
 
 /* splitmix64: a seeded stream, deterministic on every platform. */
 typedef struct tfti_rng { uint64_t s; } tfti_rng;
@@ -17,7 +41,9 @@ typedef struct tfti_mix { int points, lines; } tfti_mix;
 /* The state of one robust solve. Index arrays hold points first, then
  * lines (offset n). */
 typedef struct tfti_ransac {
-    tft_problem *p;
+    tfti_job *j;            /* the whole data; gets the final solution */
+    const tfti_robust_options *opt;
+    tfti_ctx quiet;         /* j's allocator, no messages (samples) */
     int sampler;            /* TFT_SAMPLER_LINEAR or _SIX_POINT */
     tfti_frames f;          /* normalisations of all the data */
     double thr2;            /* squared inlier threshold, pixels^2 */
@@ -29,13 +55,14 @@ typedef struct tfti_ransac {
     size_t *idx;            /* sample / inlier index list */
     double *pts;            /* sub-problem copies */
     tfti_line *lines;
+    unsigned char *out;     /* the caller's inlier mask */
     double best_P[36];      /* best model, pixel cameras, P1 = [I | 0] */
     double best_score;
     size_t best_in_pts, best_in_lines;
     tfti_robust_summary sum;
 } tfti_ransac;
 
-int tfti_ransac_init(tfti_ransac *r, tft_problem *p);
+int tfti_ransac_init(tfti_ransac *r, tfti_job *j);
 void tfti_ransac_free(tfti_ransac *r);
 
 /* Minimal samples (sample.c). */
@@ -44,13 +71,14 @@ void tfti_sample_draw(tfti_ransac *r, tfti_mix mix);
 /* Samples needed for confidence when a sample is clean with prob. */
 long tfti_samples_needed(double confidence, double prob, long cap);
 
-/* A sub-problem over r->idx[0..k) (hypothesis.c). sub shares p's
- * allocator and options and owns nothing but its results. */
+/* A sub-problem over r->idx[0..k) (hypothesis.c). sub shares j's
+ * allocator and options and owns nothing but its results; quiet ones
+ * describe no failure. */
 void tfti_sub_problem(tfti_ransac *r, size_t n_pts, size_t n_lines,
-                      tft_problem *sub);
+                      int quiet, tfti_job *sub);
 /* Linear model of the sub-problem: pixel cameras (P1 = [I | 0]). fast
  * uses the cheapest settings (minimal samples). */
-int tfti_sub_model(tft_problem *sub, int fast, double P[36]);
+int tfti_sub_model(tfti_job *sub, int fast, double P[36]);
 /* Models of a 6-point sample: up to 3 camera triples. */
 int tfti_six_point_models(tfti_ransac *r, double P[3][36], int *count);
 

@@ -20,18 +20,18 @@ static double point_err2(const tfti_ransac *r, const double P[36],
                          const tfti_views *vw, size_t i, int iters)
 {
     double Xn[4], X[4];
-    if (tfti_triangulate(r->p, &r->f, vw, i, iters, Xn))
+    if (tfti_triangulate(&r->j->in, &r->f, vw, i, iters, Xn))
         return HUGE_VAL;
     tfti_denormalize_point(&r->f, Xn, X);
-    return tfti_point_sq(P, r->p->pts + 6 * i, X) / 3.0;
+    return tfti_point_sq(P, r->j->in.pts + 6 * i, X) / 3.0;
 }
 
 static double line_err2(const tfti_ransac *r, const double P[36],
                         const tfti_views *vw, size_t i)
 {
     double Ln[8], L[8];
-    const tfti_line *ln = &r->p->lines[i];
-    if (tfti_line3d(r->p, &r->f, vw, i, Ln))
+    const tfti_line *ln = &r->j->in.lines[i];
+    if (tfti_line3d(&r->j->in, &r->f, vw, i, Ln))
         return HUGE_VAL;
     tfti_denormalize_point(&r->f, Ln, L);
     tfti_denormalize_point(&r->f, Ln + 4, L + 4);

@@ -1,7 +1,7 @@
 # Benchmarks (not ctest tests): bench_linear times the linear pipeline and
 # reports its memory; run_bench.sh BUILD_DIR runs it against the numpy
 # reference (numpy_pipeline.py, bench_numpy.py).
-add_executable(bench_linear bench_linear.c)
+add_executable(bench_linear bench_linear.c whole_a.c)
 target_compile_options(bench_linear PRIVATE ${TFT_WARN})
 set_target_properties(bench_linear PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
@@ -38,6 +38,12 @@ else()
   message(STATUS "bench_ceres: Ceres Solver not found, not built")
 endif()
 # ---- end bench_refine + Ceres ---------------------------------------------
+
+# bench_speed: the speed table through the public API (any library version).
+add_executable(bench_speed bench_speed.c ../support/toutlier.c)
+target_compile_options(bench_speed PRIVATE ${TFT_WARN})
+target_include_directories(bench_speed PRIVATE ../support)
+target_link_libraries(bench_speed PRIVATE trifocal tftsynth m)
 
 # bench_robust: 7-point linear vs 6-point samples in tft_solve_robust.
 add_executable(bench_robust bench_robust.c ../support/toutlier.c)

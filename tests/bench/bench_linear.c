@@ -38,7 +38,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "internal.h"
+#include "whole_a.h"
 #include "scene.h"
 
 #define NOISE_PX 0.5
@@ -162,6 +162,12 @@ static tft_problem *make_problem(const tfs_scene *s)
     return p;
 }
 
+/* The library's solve (streaming) or the whole-A baseline. */
+static int solve_mode(tft_problem *p, int mode)
+{
+    return mode == MODE_STREAM ? tft_solve(p) : wa_solve(p, mode == MODE_FULL_U);
+}
+
 static double cpu_s(void)
 {
     struct timespec ts;
@@ -176,7 +182,7 @@ static double cpu_s(void)
 static double time_solve_cpu(tft_problem *p, int mode, double *cpu)
 {
     double t0 = now_s(), c0 = cpu_s();
-    int rc = tfti_solve_mode(p, mode);
+    int rc = solve_mode(p, mode);
     double once = now_s() - t0, best = once, best_cpu = cpu_s() - c0;
     if (rc) {
         fprintf(stderr, "bench_linear: solve (mode %d): %s: %s\n", mode,
@@ -191,7 +197,7 @@ static double time_solve_cpu(tft_problem *p, int mode, double *cpu)
         t0 = now_s();
         c0 = cpu_s();
         for (long k = 0; k < reps; k++)
-            tfti_solve_mode(p, mode);
+            solve_mode(p, mode);
         double per = (now_s() - t0) / (double)reps;
         double per_cpu = (cpu_s() - c0) / (double)reps;
         best = per < best ? per : best;
@@ -402,7 +408,7 @@ static int run_memory(size_t n, double f, int mode)
      * too, from a reset high-water mark. */
     int have_hwm = reset_peak() == 0;
     double start = status_mib("VmRSS:"), t0 = now_s();
-    int rc = tfti_solve_mode(p, mode);
+    int rc = solve_mode(p, mode);
     double secs = now_s() - t0, hwm = have_hwm ? status_mib("VmHWM:") : -1.0;
     double pr = 0.0, lr = 0.0;
     if (rc)

@@ -60,8 +60,8 @@
 #include <string.h>
 #include <time.h>
 
-#include "internal.h"
-#include "api/pipeline.h"
+#include "api/handle.h"
+#include "api/handle.h"
 #include "lm/lm.h"
 #include "scene.h"
 
@@ -149,8 +149,13 @@ static tft_problem *make_problem(bench_size sz)
 static double info(const tft_problem *p, int key)
 {
     double v = -1.0;
-    tft_get_refine_info(p, key, &v);
-    return v;
+    int n = -1;
+    if (key == TFT_INFO_INITIAL_COST || key == TFT_INFO_FINAL_COST) {
+        tft_get_refine_info(p, key, &v);
+        return v;
+    }
+    tft_get_refine_count(p, key, &n);
+    return n;
 }
 
 static double cpu_s(void)
@@ -197,6 +202,7 @@ static int time_refines(tft_problem *p, int runs, double *best, double *med,
 /* ---- the LM's own state, as tft_refine builds it (refine.c) ---- */
 
 typedef struct lm_setup {
+    tft_problem *h; /* the solved handle the state comes from */
     tfti_frames f;
     tfti_lm_problem lp;
     tfti_lm_state s;
@@ -205,11 +211,12 @@ typedef struct lm_setup {
 static int setup_lm(tft_problem *p, lm_setup *u)
 {
     memset(u, 0, sizeof *u);
-    int rc = tfti_make_frames(p, &u->f);
-    if (rc || (rc = tfti_lm_state_alloc(p, &u->s)) != TFT_OK)
+    u->h = p;
+    int rc = tfti_job_frames(&p->job, &u->f);
+    if (rc || (rc = tfti_lm_state_alloc(&p->ctx, &p->job.in, &u->s)) != TFT_OK)
         return rc ? rc : TFT_ERR_NOMEM;
-    if ((rc = tfti_lm_setup(p, &u->f, &u->lp, &u->s)) != TFT_OK)
-        tfti_lm_state_free(p, &u->s);
+    if ((rc = tfti_refine_setup(&p->job, &u->f, &u->lp, &u->s)) != TFT_OK)
+        tfti_lm_state_free(&p->ctx, &p->job.in, &u->s);
     return rc;
 }
 
@@ -220,17 +227,17 @@ static double damped(double d, double lambda) /* as schur.c */
     return d + lambda * (d > 1e-12 ? d : 1e-12);
 }
 
-static size_t unknowns(const tft_problem *p)
+static size_t unknowns(const tfti_input *in)
 {
-    return 18 + 3 * p->n_points + 4 * p->n_lines;
+    return 18 + 3 * in->n + 4 * in->m;
 }
 
 /* The whole damped system (lower triangle, column-major, ld N) and the
  * right-hand side -[gc; g]; then dposv. H holds N * N doubles. */
-static int dense_step(const tft_problem *p, const tfti_lm_normal *nrm,
+static int dense_step(const tfti_input *p, const tfti_lm_normal *nrm,
                       double lambda, double *H, double *step)
 {
-    size_t N = unknowns(p), nf = p->n_points + p->n_lines;
+    size_t N = unknowns(p), nf = p->n + p->m;
     memset(H, 0, N * N * sizeof *H);
     for (size_t c = 0; c < 18; c++) {
         step[c] = -nrm->gc[c];
@@ -260,13 +267,13 @@ static int dense_step(const tft_problem *p, const tfti_lm_normal *nrm,
 static int dense_hook(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
                       double lambda, double *step)
 {
-    return dense_step(lp->p, nrm, lambda, lp->step_ctx, step);
+    return dense_step(lp->in, nrm, lambda, lp->step_ctx, step);
 }
 
 /* The library's LM loop with the dense solve in place of the Schur one. */
 static int dense_lm(lm_setup *u, tfti_lm_summary *sum)
 {
-    size_t N = unknowns(u->lp.p);
+    size_t N = unknowns(u->lp.in);
     double *H = malloc(N * N * sizeof *H);
     int rc;
     if (!H)
@@ -288,24 +295,25 @@ typedef struct breakdown {
     double step_diff;               /* |dense - schur| / |schur| */
 } breakdown;
 
-static int reps_for(const tft_problem *p)
+static int reps_for(const tfti_input *p)
 {
-    size_t nf = p->n_points + p->n_lines;
+    size_t nf = p->n + p->m;
     return nf <= 200 ? 200 : nf <= 2000 ? 40 : 8;
 }
 
 static int measure_breakdown(lm_setup *u, int dense_ok, breakdown *b)
 {
-    tft_problem *p = u->lp.p;
+    const tfti_ctx *c = u->lp.c;
+    const tfti_input *p = u->lp.in;
     tfti_lm_normal nrm;
     tfti_lm_state trial;
     size_t N = unknowns(p);
-    double *step = malloc(N * sizeof *step), lambda = p->lm.damping;
+    double *step = malloc(N * sizeof *step), lambda = u->lp.opt.damping;
     int reps = reps_for(p), rc = step ? TFT_OK : TFT_ERR_NOMEM;
     if (!rc)
-        rc = tfti_lm_normal_alloc(p, &nrm);
-    if (!rc && (rc = tfti_lm_state_alloc(p, &trial)) != TFT_OK)
-        tfti_lm_normal_free(p, &nrm);
+        rc = tfti_lm_normal_alloc(c, p, &nrm);
+    if (!rc && (rc = tfti_lm_state_alloc(c, p, &trial)) != TFT_OK)
+        tfti_lm_normal_free(c, p, &nrm);
     if (rc) {
         free(step);
         return rc;
@@ -355,8 +363,8 @@ static int measure_breakdown(lm_setup *u, int dense_ok, breakdown *b)
         free(H);
         free(ds);
     }
-    tfti_lm_state_free(p, &trial);
-    tfti_lm_normal_free(p, &nrm);
+    tfti_lm_state_free(c, p, &trial);
+    tfti_lm_normal_free(c, p, &nrm);
     free(step);
     return rc;
 }
@@ -390,16 +398,15 @@ typedef struct ours {
  * l = (P A) x (P B); our cost is the sum of their squares + sum xi0. */
 static int export_start(const char *dir, const lm_setup *u, const ours *o)
 {
-    const tft_problem *p = u->lp.p;
+    const tfti_input *p = u->lp.in;
     char path[1024];
-    snprintf(path, sizeof path, "%s/refine_%zu_%zu.txt", dir, p->n_points,
-             p->n_lines);
+    snprintf(path, sizeof path, "%s/refine_%zu_%zu.txt", dir, p->n, p->m);
     FILE *f = fopen(path, "w");
     if (!f) {
         fprintf(stderr, "bench_refine: cannot write %s\n", path);
         return -1;
     }
-    fprintf(f, "tftrefine 1\nsize %zu %zu\nscale ", p->n_points, p->n_lines);
+    fprintf(f, "tftrefine 1\nsize %zu %zu\nscale ", p->n, p->m);
     put(f, u->lp.scale, 3);
     fputs("P2 ", f);
     put(f, u->s.P[1], 12);
@@ -408,7 +415,7 @@ static int export_start(const char *dir, const lm_setup *u, const ours *o)
     fprintf(f, "ours %.9g %.9g %.0f %.17g %.17g %d %.9g %.9g %.9g\n",
             o->best, o->med, o->iters, o->initial_cost, o->final_cost,
             o->it01, o->best01, o->best_cpu, o->best01_cpu);
-    for (size_t i = 0; i < p->n_points; i++) {
+    for (size_t i = 0; i < p->n; i++) {
         double row[10];
         for (int v = 0; v < 3; v++) {
             double w[3];
@@ -420,7 +427,7 @@ static int export_start(const char *dir, const lm_setup *u, const ours *o)
         fputs("p ", f);
         put(f, row, 10);
     }
-    for (size_t i = 0; i < p->n_lines; i++) {
+    for (size_t i = 0; i < p->m; i++) {
         const tfti_line *ln = &p->lines[i];
         double row[29];
         for (int v = 0; v < 3; v++)
@@ -513,7 +520,7 @@ static int run_size(bench_size sz, int runs, int dense_big,
         rc = setup_lm(p, &u);
     if (rc) {
         fprintf(stderr, "bench_refine: setup: %s\n", tft_strerror(rc));
-        tfti_lm_state_free(p, &u.s);
+        tfti_lm_state_free(&p->ctx, &p->job.in, &u.s);
         tft_problem_destroy(p);
         return -1;
     }
@@ -525,7 +532,7 @@ static int run_size(bench_size sz, int runs, int dense_big,
         tft_problem_destroy(p);
         return -1;
     }
-    size_t N = unknowns(p);
+    size_t N = unknowns(&p->job.in);
     double need = (double)N * (double)N * 8.0;
     int dense_ok = N <= DENSE_ONE_MAX && !no_dense;
     if (!dense_ok && dense_big && !no_dense) {
@@ -568,9 +575,9 @@ static int run_size(bench_size sz, int runs, int dense_big,
                    "%.0f, %.10g), %.4f s CPU\n", sum.iterations, sum.final_cost,
                    o->iters, o->final_cost, out->dense_lm_time);
         }
-        tfti_lm_state_free(p, &v.s);
+        tfti_lm_state_free(&p->ctx, &p->job.in, &v.s);
     }
-    tfti_lm_state_free(p, &u.s);
+    tfti_lm_state_free(&p->ctx, &p->job.in, &u.s);
     tft_problem_destroy(p);
     return rc ? -1 : 0;
 }

@@ -44,8 +44,11 @@ static figures run(size_t n, double frac, int sampler, unsigned seed)
         fprintf(stderr, "bench_robust: %s\n", tft_errmsg(p));
         exit(1);
     }
-    tft_get_robust_info(p, TFT_RINFO_SAMPLES, &f.samples);
-    tft_get_robust_info(p, TFT_RINFO_MODELS, &f.models);
+    size_t samples = 0, models = 0;
+    tft_get_robust_count(p, TFT_RINFO_SAMPLES, &samples);
+    tft_get_robust_count(p, TFT_RINFO_MODELS, &models);
+    f.samples = (double)samples;
+    f.models = (double)models;
     tft_get_inliers(p, mask);
     size_t good = 0, found = 0;
     for (size_t i = 0; i < n; i++) {

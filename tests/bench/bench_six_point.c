@@ -25,8 +25,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "internal.h"
-#include "api/pipeline.h"
+#include "api/handle.h"
 #include "geom/six_point.h"
 #include "scene.h"
 
@@ -59,10 +58,11 @@ static int run_linear7(bench_data *d, int k)
     tfti_frames f;
     tfti_sys s;
     double t[27], sv[27];
-    int rc = tfti_make_frames(p, &f);
+    int rc = tfti_job_frames(&p->job, &f);
     if (!rc) {
-        rc = tfti_linear_tensor(p, &f, &s, TFTI_SYS_GRAM, t, sv);
-        tfti_sys_free(p, &s);
+        rc = tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
+                                TFTI_SYS_GRAM, &s, t, sv);
+        tfti_sys_free(&p->ctx, &s);
     }
     return rc ? -1 : 1;
 }

@@ -29,6 +29,34 @@
 #include "toutlier.h"
 
 #define REPEATS 9
+
+/* The figures by the API of the header compiled against (the program also
+ * measures 0.x libraries, whose one getter returned doubles). */
+static double robust_samples(const tft_problem *p)
+{
+#if TFT_VERSION_NUMBER >= 1000000
+    size_t v = 0;
+    tft_get_robust_count(p, TFT_RINFO_SAMPLES, &v);
+    return (double)v;
+#else
+    double v = 0;
+    tft_get_robust_info(p, TFT_RINFO_SAMPLES, &v);
+    return v;
+#endif
+}
+
+static double refine_iterations(const tft_problem *p)
+{
+#if TFT_VERSION_NUMBER >= 1000000
+    int v = 0;
+    tft_get_refine_count(p, TFT_INFO_ITERATIONS, &v);
+    return v;
+#else
+    double v = 0;
+    tft_get_refine_info(p, TFT_INFO_ITERATIONS, &v);
+    return v;
+#endif
+}
 #define MIN_BATCH_S 0.02
 
 static double now_s(void)
@@ -176,7 +204,7 @@ static void bench_robust(int quick)
             if (tft_solve_robust(p, 2.0, 0.999, (unsigned long long)sc + 1))
                 die("robust", p);
             ms[sc] = 1e3 * (now_s() - t0);
-            tft_get_robust_info(p, TFT_RINFO_SAMPLES, &smp[sc]);
+            smp[sc] = robust_samples(p);
             tft_get_inliers(p, mask);
             size_t good = 0, found = 0;
             for (size_t i = 0; i < k; i++) {
@@ -218,7 +246,7 @@ static void bench_refine(int quick)
                 die("refine", p);
             ms[r] = 1e3 * (now_s() - t0);
         }
-        tft_get_refine_info(p, TFT_INFO_ITERATIONS, &it);
+        it = refine_iterations(p);
         tft_get_refine_info(p, TFT_INFO_FINAL_COST, &cost);
         char name[32];
         snprintf(name, sizeof name, "%zu+%zu", sizes[c][0], sizes[c][1]);

@@ -121,7 +121,7 @@ def check_values(d, n, m, exact, refined, err):
     if max(abs(a - b) for a, b in zip(Tc, d["tensor"])) > 1e-9:
         err.append("tensor is not the tensor of the cameras")
     check_rms(d, "linear", n, m, exact, err)
-    for k in ("equations", "cameras", "line_reweight", "refine",
+    for k in ("equations_per_point", "camera_method", "line_reweight", "refine",
               "max_iterations", "loss", "loss_scale"):
         if k not in d["options"]:
             err.append("options." + k + " missing")

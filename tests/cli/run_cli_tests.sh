@@ -104,7 +104,7 @@ pyexpr "solve: lines_rms null without lines" \
     'd["residuals"]["linear"]["lines_rms"] is None and d["lines"] == []'
 pyexpr "solve: refined by default, options echoed" \
     'd["refinement"]["termination"] == "convergence" and
-d["options"]["equations"] == 4 and d["options"]["epipoles"] == "algebraic" and
+d["options"]["equations_per_point"] == 4 and d["options"]["epipoles"] == "algebraic" and
 d["options"]["point_reweight"] == 0 and d["options"]["refine"] is True and
 d["options"]["loss"] == "none" and d["options"]["max_iterations"] >= 1'
 runin "$T/exact12.txt" solve -; json "solve - (stdin)" 12 0 exact
@@ -120,11 +120,11 @@ run solve "$T/edge.txt"; json "solve: 6 points + 1 line (26 equations)" 6 1
 
 # ---- solve options ----------------------------------------------------------
 run solve --equations 4 "$T/mixed.txt"; json "--equations 4" 8 6 exact
-pyexpr "--equations 4 echoed" 'd["options"]["equations"] == 4'
+pyexpr "--equations 4 echoed" 'd["options"]["equations_per_point"] == 4'
 run solve --equations=9 "$T/mixed.txt"; json "--equations=9" 8 6 exact
 for m in recompute closed-form direct; do
     run solve --cameras "$m" "$T/mixed.txt"; json "--cameras $m" 8 6 exact
-    pyexpr "--cameras $m echoed" "d['options']['cameras'] == '$m'"
+    pyexpr "--cameras $m echoed" "d['options']['camera_method'] == '$m'"
 done
 run solve --line-reweight 2 "$T/mixed.txt"; json "--line-reweight 2" 8 6
 pyexpr "--line-reweight echoed" 'd["options"]["line_reweight"] == 2'
@@ -134,14 +134,15 @@ pyexpr "--epipoles, --point-reweight echoed" \
     'd["options"]["epipoles"] == "paper" and d["options"]["point_reweight"] == 2'
 run solve --paper "$T/mixed.txt"; json "--paper" 8 6 exact
 pyexpr "--paper: the paper's method echoed" \
-    'd["options"]["equations"] == 9 and d["options"]["epipoles"] == "paper" and
+    'd["options"]["equations_per_point"] == 9 and d["options"]["epipoles"] == "paper" and
 d["options"]["point_reweight"] == 0 and d["options"]["line_reweight"] == 0'
 run solve --paper --equations 4 "$T/mixed.txt"; json "--paper --equations 4" 8 6 exact
-pyexpr "--paper: explicit options override it" 'd["options"]["equations"] == 4'
+pyexpr "--paper: explicit options override it" 'd["options"]["equations_per_point"] == 4'
 run solve --epipoles foo "$T/mixed.txt"
 expect "--epipoles foo: usage" 64 "--epipoles takes paper or algebraic"
 run solve --point-reweight -1 "$T/mixed.txt"
-expect "--point-reweight -1: usage" 64 "--point-reweight takes"
+expect "--point-reweight -1: usage" 64 \
+    "option point_reweight: -1 is out of range: it takes [0, 100]"
 run solve --no-refine "$T/mixed.txt"; json "--no-refine" 8 6 exact norefine
 pyexpr "--no-refine: refinement null" \
     'd["options"]["refine"] is False and d["refinement"] is None'
@@ -241,7 +242,8 @@ run solve "$T/collinear.txt"; expect "collinear points: exit 4" 4
 # ---- usage errors: exit 64 -------------------------------------------------
 run solve --frobnicate "$T/exact12.txt"
 expect "unknown option" 64 "usage: tft solve"
-run solve --equations 5 "$T/exact12.txt"; expect "--equations 5" 64 "4 or 9"
+run solve --equations 5 "$T/exact12.txt"
+expect "--equations 5" 64 "option equations_per_point: 5 is out of range: it takes one of 4, 9"
 run solve --cameras best "$T/exact12.txt"; expect "--cameras best" 64 "best"
 run solve --line-reweight -1 "$T/exact12.txt"
 expect "--line-reweight -1" 64 "usage:"
@@ -253,7 +255,7 @@ expect "--max-iterations -1" 64 "--max-iterations"
 run solve --max-iterations 2.5 "$T/exact12.txt"
 expect "--max-iterations 2.5" 64 "--max-iterations"
 run solve --loss l2 "$T/exact12.txt"; expect "--loss l2" 64 "huber"
-run solve --loss-scale 0 "$T/exact12.txt"; expect "--loss-scale 0" 64 "> 0"
+run solve --loss-scale 0 "$T/exact12.txt"; expect "--loss-scale 0" 64 "(0, inf)"
 run solve --loss-scale nan "$T/exact12.txt"
 expect "--loss-scale nan" 64 "--loss-scale"
 run solve "$T/exact12.txt" --loss-scale; expect "--loss-scale: no value" 64 \

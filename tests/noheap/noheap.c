@@ -132,8 +132,7 @@ static const job jobs[] = {
 
 static int add_all(tft_problem *p, const tfs_scene *s)
 {
-    double xy[3][6];
-    const double *pts[3] = {xy[0], xy[1], xy[2]};
+    double xy[3][6]; /* the views' points end to end, as the API takes them */
     const size_t cnt[3] = {3, 3, 3};
     size_t n = s->n_points, m = s->n_lines, h = n / 2;
     int rc = h ? tft_add_points(p, s->pts, h) : TFT_OK;
@@ -151,7 +150,7 @@ static int add_all(tft_problem *p, const tfs_scene *s)
                 xy[v][2 * k + 1] =
                     g[4 * v + 1] + 0.5 * k * (g[4 * v + 3] - g[4 * v + 1]);
             }
-        rc = tft_add_line_points(p, pts, cnt);
+        rc = tft_add_line_points(p, xy[0], cnt);
     }
     return rc;
 }

@@ -5,31 +5,33 @@
 #include <check.h>
 #include <stdlib.h>
 #include <string.h>
-#include "api/pipeline.h"
+#include "api/handle.h"
 #include "tlm.h"
 
 void tlm_init(tlm_setup *t, tft_problem *p, int loss, double loss_scale)
 {
     memset(t, 0, sizeof *t);
-    ck_assert_int_eq(tfti_make_frames(p, &t->f), TFT_OK);
-    ck_assert_int_eq(tfti_lm_state_alloc(p, &t->s), TFT_OK);
-    ck_assert_int_eq(tfti_lm_state_alloc(p, &t->trial), TFT_OK);
-    ck_assert_int_eq(tfti_lm_normal_alloc(p, &t->nrm), TFT_OK);
-    ck_assert_int_eq(tfti_lm_setup(p, &t->f, &t->lp, &t->s), TFT_OK);
+    const tfti_ctx *c = &p->ctx;
+    const tfti_input *in = &p->job.in;
+    ck_assert_int_eq(tfti_job_frames(&p->job, &t->f), TFT_OK);
+    ck_assert_int_eq(tfti_lm_state_alloc(c, in, &t->s), TFT_OK);
+    ck_assert_int_eq(tfti_lm_state_alloc(c, in, &t->trial), TFT_OK);
+    ck_assert_int_eq(tfti_lm_normal_alloc(c, in, &t->nrm), TFT_OK);
+    ck_assert_int_eq(tfti_refine_setup(&p->job, &t->f, &t->lp, &t->s),
+                     TFT_OK);
     t->lp.opt.loss = loss;
     t->lp.opt.loss_scale = loss_scale;
     ck_assert_int_eq(tfti_lm_gauge_basis(t->s.P[1], t->s.P[2], t->nrm.Bc),
                      TFT_OK);
     tfti_lm_evaluate(&t->lp, &t->s, &t->nrm);
-    t->nstep = 18 + 3 * p->n_points + 4 * p->n_lines;
+    t->nstep = 18 + 3 * in->n + 4 * in->m;
 }
 
 void tlm_free(tlm_setup *t)
 {
-    tft_problem *p = t->lp.p;
-    tfti_lm_state_free(p, &t->s);
-    tfti_lm_state_free(p, &t->trial);
-    tfti_lm_normal_free(p, &t->nrm);
+    tfti_lm_state_free(t->lp.c, t->lp.in, &t->s);
+    tfti_lm_state_free(t->lp.c, t->lp.in, &t->trial);
+    tfti_lm_normal_free(t->lp.c, t->lp.in, &t->nrm);
 }
 
 double tlm_cost_along(tlm_setup *t, size_t k, double h, tfti_lm_normal *nrm2)
@@ -51,21 +53,21 @@ double tlm_gradient(const tfti_lm_normal *nrm, size_t k)
 }
 
 /* Feature holding step coordinate k >= 18, and k's place in its block. */
-static size_t feature_of(const tft_problem *p, size_t k, size_t *local)
+static size_t feature_of(const tfti_input *p, size_t k, size_t *local)
 {
     size_t j = k - 18;
-    if (j < 3 * p->n_points) {
+    if (j < 3 * p->n) {
         *local = j % 3;
         return j / 3;
     }
-    j -= 3 * p->n_points;
+    j -= 3 * p->n;
     *local = j % 4;
-    return p->n_points + j / 4;
+    return p->n + j / 4;
 }
 
 double tlm_gn_entry(const tlm_setup *t, size_t r, size_t c)
 {
-    const tft_problem *p = t->lp.p;
+    const tfti_input *p = t->lp.in;
     size_t a, b, fr, fc, k;
     if (r < 18 && c < 18)
         return t->nrm.U[18 * r + c];

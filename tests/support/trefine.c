@@ -17,8 +17,13 @@ void tr_refine(tft_problem *p)
 double tr_info(const tft_problem *p, int key)
 {
     double v = -1;
-    ck_assert_int_eq(tft_get_refine_info(p, key, &v), TFT_OK);
-    return v;
+    int n = -1;
+    if (key == TFT_INFO_INITIAL_COST || key == TFT_INFO_FINAL_COST) {
+        ck_assert_int_eq(tft_get_refine_info(p, key, &v), TFT_OK);
+        return v;
+    }
+    ck_assert_int_eq(tft_get_refine_count(p, key, &n), TFT_OK);
+    return n;
 }
 
 double tr_rms_cost(const tft_problem *p, int kind)

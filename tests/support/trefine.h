@@ -11,7 +11,8 @@
 
 /* tft_refine, asserting TFT_OK. */
 void tr_refine(tft_problem *p);
-/* One tft_get_refine_info value, asserting TFT_OK. */
+/* One figure of the last refinement (a cost from tft_get_refine_info, a
+ * count from tft_get_refine_count), asserting TFT_OK. */
 double tr_info(const tft_problem *p, int key);
 /* 3n points_rms^2 + 6m lines_rms^2 of the residual kind. */
 double tr_rms_cost(const tft_problem *p, int kind);

@@ -66,3 +66,16 @@ void ts_true_line(const tfs_scene *s, size_t j, int v, double l[3])
 {
     tg_project_line(s->P + 12 * v, s->L + 8 * j, s->L + 8 * j + 4, l);
 }
+
+int ts_add_line_points(tft_problem *p, const double *const pts[3],
+                       const size_t n[3])
+{
+    double xy[3 * 2 * 256];
+    size_t at = 0;
+    for (int v = 0; v < 3; v++) {
+        ck_assert_uint_le(n[v], 256);
+        memcpy(xy + at, pts[v], 2 * n[v] * sizeof(double));
+        at += 2 * n[v];
+    }
+    return tft_add_line_points(p, xy, n);
+}

@@ -19,6 +19,11 @@ void ts_option(tft_problem *p, int key, double value);
 void ts_solve(tft_problem *p);
 /* Tensor of the scene's true cameras (tft_tensor_from_cameras). */
 void ts_true_tensor(const tfs_scene *s, double T[27]);
+/* tft_add_line_points from three separate point sets (at most 256 points
+ * per view): the views' points are laid end to end as the API takes
+ * them. */
+int ts_add_line_points(tft_problem *p, const double *const pts[3],
+                       const size_t n[3]);
 /* Image in view v (0-based) of 3D line j by the true camera. */
 void ts_true_line(const tfs_scene *s, size_t j, int v, double l[3]);
 

@@ -2,7 +2,7 @@
  * re-weighting (variant and iterations), line re-weighting, epipoles. */
 #include <stdio.h>
 #include <trifocal.h>
-#include "internal.h"
+#include "api/handle.h"
 #include "wt.h"
 
 #define LINE_RW 3 /* line re-weighting iterations when on */

@@ -3,7 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <trifocal.h>
-#include "internal.h"
+#include "api/handle.h"
 #include "wt.h"
 
 /* Rows of the summary: eq, point_rw, kind, line_rw, epipoles; -1 = the

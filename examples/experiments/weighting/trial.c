@@ -6,8 +6,7 @@
  */
 #include <math.h>
 #include <trifocal.h>
-#include "internal.h"
-#include "api/pipeline.h"
+#include "api/handle.h"
 #include "geom/cameras.h"
 #include "scene.h"
 #include "wt.h"
@@ -58,7 +57,7 @@ static int set_method(tft_problem *p, const wt_method *m)
         rc = tft_set_option(p, TFT_OPT_LINE_REWEIGHT, m->line_rw);
     if (rc == TFT_OK)
         rc = tft_set_option(p, TFT_OPT_EPIPOLES, m->epipoles);
-    p->point_weight_kind = m->kind; /* internal: the study's variant */
+    p->job.lin.point_weight_kind = m->kind; /* internal: the study's variant */
     return rc;
 }
 
@@ -94,19 +93,20 @@ static void algebraic(const tfs_scene *s, int eq, double out[2])
     int rc = problem_of(s, eq, &p), built = 0;
     out[0] = out[1] = -1.0; /* failed */
     if (rc == TFT_OK)
-        rc = tfti_make_frames(p, &f);
+        rc = tfti_job_frames(&p->job, &f);
     if (rc == TFT_OK) {
-        rc = tfti_linear_tensor(p, &f, &sys, TFTI_SYS_GRAM, t, sv);
+        rc = tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
+                                TFTI_SYS_GRAM, &sys, t, sv);
         built = 1;
     }
     if (rc == TFT_OK)
         rc = tfti_epipoles(t, a4, b4);
     if (rc == TFT_OK)
-        rc = tfti_algebraic_epipoles(p, &f, &sys, a4, b4, out);
+        rc = tfti_algebraic_epipoles(&p->ctx, &sys, a4, b4, out);
     if (rc != TFT_OK)
         out[0] = out[1] = -1.0;
     if (built)
-        tfti_sys_free(p, &sys);
+        tfti_sys_free(&p->ctx, &sys);
     tft_problem_destroy(p);
 }
 

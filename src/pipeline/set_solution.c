@@ -6,7 +6,7 @@
  */
 #include <math.h>
 #include <string.h>
-#include "api/pipeline.h"
+#include "pipeline/pipeline.h"
 
 /* P_v H for the H above; 0 if M is singular. */
 static int to_canonical(const double P[36], double out[36], double Hinv[16])
@@ -40,33 +40,29 @@ static int to_canonical(const double P[36], double out[36], double Hinv[16])
     return 1;
 }
 
-int tft_set_cameras(tft_problem *p, const double P[36])
+/* P is finite (checked by the caller). */
+int tfti_job_set_cameras(tfti_job *j, const double P[36])
 {
     tfti_frames f;
     double Pc[36], Pn[3][12];
-    int rc = tfti_check(p);
-    if (rc)
-        return rc;
-    if (!P)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, "cameras");
-    if (!tfti_all_finite(P, 36))
-        return tfti_fail(p, TFT_ERR_NONFINITE, "cameras");
-    if (p->n_points + p->n_lines == 0)
-        return tfti_fail(p, TFT_ERR_TOO_FEW, "no correspondences");
-    if (!to_canonical(P, Pc, p->frame_inv))
-        return tfti_fail(p, TFT_ERR_DEGENERATE,
+    int rc;
+    if (j->in.n + j->in.m == 0)
+        return tfti_fail(j->c->msg, TFT_ERR_TOO_FEW, "no correspondences");
+    if (!to_canonical(P, Pc, j->frame_inv))
+        return tfti_fail(j->c->msg, TFT_ERR_DEGENERATE,
                          "P1's left 3x3 block is singular");
-    tfti_results_free(p);
-    if ((rc = tfti_make_frames(p, &f)) != TFT_OK)
+    tfti_results_free(j);
+    if ((rc = tfti_job_frames(j, &f)) != TFT_OK)
         return rc;
     memset(Pn[0], 0, sizeof Pn[0]);
     Pn[0][0] = Pn[0][5] = Pn[0][10] = 1.0;
     for (int v = 1; v < 3; v++) {
         tfti_camera_to_normalised(&f, v, Pc + 12 * v, Pn[v]);
         if (!(tfti_norm(Pn[v], 12) > 0.0))
-            return tfti_fail(p, TFT_ERR_DEGENERATE, "a camera is zero");
+            return tfti_fail(j->c->msg, TFT_ERR_DEGENERATE,
+                             "a camera is zero");
     }
-    return tfti_finish(p, &f, NULL, Pn);
+    return tfti_finish(j, &f, NULL, Pn);
 }
 
 /* X (caller's frame, nonzero) -> H^-1 X, unit norm, last coordinate >= 0;
@@ -89,45 +85,40 @@ static int point_in(const double Hinv[16], const double X[4], double out[4])
     return 1;
 }
 
-static int set_structure(tft_problem *p, const double *in, size_t count,
+/* in: count rows of per doubles (not NULL). All of it is checked before
+ * anything is written. */
+static int set_structure(tfti_job *j, const double *in, size_t count,
                          size_t per, double *dst, const char *what)
 {
-    int rc = tfti_check(p);
-    if (rc)
-        return rc;
-    if (!in)
-        return tfti_fail(p, TFT_ERR_INVALID_ARGUMENT, what);
-    if (!p->solved)
-        return tfti_fail(p, TFT_ERR_NOT_SOLVED, "set cameras or solve first");
+    if (!j->solved)
+        return tfti_fail(j->c->msg, TFT_ERR_NOT_SOLVED,
+                         "set cameras or solve first");
     if (!tfti_all_finite(in, count * per))
-        return tfti_fail(p, TFT_ERR_NONFINITE, what);
-    for (size_t i = 0; i < count * per / 4; i++) { /* all, then write */
+        return tfti_fail(j->c->msg, TFT_ERR_NONFINITE,
+                         per == 4 ? "points" : "lines");
+    for (size_t i = 0; i < count * per / 4; i++) {
         double tmp[4];
         if (!(tfti_norm(in + 4 * i, 4) > 0.0) ||
-            !point_in(p->frame_inv, in + 4 * i, tmp))
-            return tfti_fail_at(p, TFT_ERR_INVALID_ARGUMENT,
+            !point_in(j->frame_inv, in + 4 * i, tmp))
+            return tfti_fail_at(j->c->msg, TFT_ERR_INVALID_ARGUMENT,
                                 "zero or overflowing vector", what,
                                 i / (per / 4));
     }
     for (size_t i = 0; i < count * per / 4; i++)
-        point_in(p->frame_inv, in + 4 * i, dst + 4 * i);
-    tfti_robust_forget(p);
-    tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
-                   p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
-    p->res.lin_points_rms = p->res.points_rms;
-    p->res.lin_lines_rms = p->res.lines_rms;
-    p->res.refined = 0;
+        point_in(j->frame_inv, in + 4 * i, dst + 4 * i);
+    tfti_job_residuals(j);
+    j->res.lin_points_rms = j->res.points_rms;
+    j->res.lin_lines_rms = j->res.lines_rms;
+    j->res.refined = 0;
     return TFT_OK;
 }
 
-int tft_set_points_h(tft_problem *p, const double *X)
+int tfti_job_set_points(tfti_job *j, const double *X)
 {
-    int rc = tfti_check(p);
-    return rc ? rc : set_structure(p, X, p->n_points, 4, p->res.X, "points");
+    return set_structure(j, X, j->in.n, 4, j->res.X, "points");
 }
 
-int tft_set_lines_h(tft_problem *p, const double *L)
+int tfti_job_set_lines(tfti_job *j, const double *L)
 {
-    int rc = tfti_check(p);
-    return rc ? rc : set_structure(p, L, p->n_lines, 8, p->res.L, "lines");
+    return set_structure(j, L, j->in.m, 8, j->res.L, "lines");
 }

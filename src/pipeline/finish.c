@@ -2,39 +2,26 @@
  * structure, tensor, epipoles, fundamental matrices, residuals. */
 #include <math.h>
 #include <string.h>
-#include "api/pipeline.h"
-
-int tfti_alloc_results(tft_problem *p)
-{
-    tfti_result *r = &p->res;
-    r->X = tfti_alloc(p, tfti_mul(p->n_points, 4 * sizeof(double)));
-    r->point_res = tfti_alloc(p, tfti_mul(p->n_points, sizeof(double)));
-    r->L = tfti_alloc(p, tfti_mul(p->n_lines, 8 * sizeof(double)));
-    r->line_res = tfti_alloc(p, tfti_mul(p->n_lines, sizeof(double)));
-    if ((p->n_points && (!r->X || !r->point_res)) ||
-        (p->n_lines && (!r->L || !r->line_res)))
-        return tfti_fail(p, TFT_ERR_NOMEM, "result arrays");
-    return TFT_OK;
-}
+#include "pipeline/pipeline.h"
 
 /* Section 6 step 5 in the normalised frame, results in pixels. */
-int tfti_reconstruct(tft_problem *p, const tfti_frames *f,
-                       const tfti_views *vw)
+int tfti_reconstruct(tfti_job *j, const tfti_frames *f, const tfti_views *vw)
 {
-    for (size_t i = 0; i < p->n_points; i++) {
+    for (size_t i = 0; i < j->in.n; i++) {
         double Xn[4];
-        int rc = tfti_triangulate(p, f, vw, i, p->tri_iters, Xn);
+        int rc = tfti_triangulate(&j->in, f, vw, i, j->lin.tri_iters, Xn);
         if (rc)
-            return tfti_fail_at(p, rc, "triangulation", "point", i);
-        tfti_denormalize_point(f, Xn, p->res.X + 4 * i);
+            return tfti_fail_at(j->c->msg, rc, "triangulation", "point", i);
+        tfti_denormalize_point(f, Xn, j->res.X + 4 * i);
     }
-    for (size_t i = 0; i < p->n_lines; i++) {
+    for (size_t i = 0; i < j->in.m; i++) {
         double Ln[8];
-        int rc = tfti_line3d(p, f, vw, i, Ln);
+        int rc = tfti_line3d(&j->in, f, vw, i, Ln);
         if (rc)
-            return tfti_fail_at(p, rc, "line reconstruction", "line", i);
-        tfti_denormalize_point(f, Ln, p->res.L + 8 * i);
-        tfti_denormalize_point(f, Ln + 4, p->res.L + 8 * i + 4);
+            return tfti_fail_at(j->c->msg, rc, "line reconstruction", "line",
+                                i);
+        tfti_denormalize_point(f, Ln, j->res.L + 8 * i);
+        tfti_denormalize_point(f, Ln + 4, j->res.L + 8 * i + 4);
     }
     return TFT_OK;
 }
@@ -48,10 +35,10 @@ static void epipole_out(const double P[12], double e[3])
 }
 
 /* Pixel cameras with unit P2, P3 whose tensor is +T; T, T_lin, e, F. */
-void tfti_pixel_results(tft_problem *p, const tfti_frames *f,
-                          const double *t, const double Pn[3][12])
+void tfti_pixel_results(tfti_job *j, const tfti_frames *f, const double *t,
+                        const double Pn[3][12])
 {
-    tfti_result *r = &p->res;
+    tfti_result *r = &j->res;
     double *P = r->P, Tc[27];
     memset(P, 0, 12 * sizeof(double));
     P[0] = P[5] = P[10] = 1.0;
@@ -102,38 +89,37 @@ static int unit(const double *x, size_t n)
 /* The header's promises on the results. Finite cameras can still break
  * them (e.g. P2 = [~0 | e] makes F21 underflow to 0: found by
  * tests/fuzz), and such cameras are degenerate. */
-static int results_valid(const tft_problem *p, const double *t)
+static int results_valid(const tfti_job *j, const double *t)
 {
-    const tfti_result *r = &p->res;
+    const tfti_result *r = &j->res;
     return unit(r->T, 27) && (!t || unit(r->T_lin, 27)) &&
            unit(r->F21, 9) && unit(r->F31, 9) && unit(r->P + 12, 12) &&
            unit(r->P + 24, 12) && tfti_all_finite(r->e21, 3) &&
            tfti_all_finite(r->e31, 3) &&
-           tfti_all_finite(r->X, 4 * p->n_points) &&
-           tfti_all_finite(r->L, 8 * p->n_lines);
+           tfti_all_finite(r->X, 4 * j->in.n) &&
+           tfti_all_finite(r->L, 8 * j->in.m);
 }
 
-int tfti_finish(tft_problem *p, const tfti_frames *f, const double *t,
+int tfti_finish(tfti_job *j, const tfti_frames *f, const double *t,
                 double Pn[3][12])
 {
     tfti_views vw;
     int rc;
     tfti_views_of(f, Pn, &vw);
-    if ((rc = tfti_alloc_results(p)) || (rc = tfti_reconstruct(p, f, &vw))) {
-        tfti_results_free(p);
+    if ((rc = tfti_results_alloc(j)) || (rc = tfti_reconstruct(j, f, &vw))) {
+        tfti_results_free(j);
         return rc;
     }
-    tfti_pixel_results(p, f, t, Pn);
-    if (!results_valid(p, t)) {
-        tfti_results_free(p);
-        return tfti_fail(p, TFT_ERR_DEGENERATE,
+    tfti_pixel_results(j, f, t, Pn);
+    if (!results_valid(j, t)) {
+        tfti_results_free(j);
+        return tfti_fail(j->c->msg, TFT_ERR_DEGENERATE,
                          "vanishing or non-finite tensor, fundamental "
                          "matrix or cameras");
     }
-    tfti_residuals(p, p->res.P, p->res.X, p->res.L, p->res.point_res,
-                   p->res.line_res, &p->res.points_rms, &p->res.lines_rms);
-    p->res.lin_points_rms = p->res.points_rms;
-    p->res.lin_lines_rms = p->res.lines_rms;
-    p->solved = 1;
+    tfti_job_residuals(j);
+    j->res.lin_points_rms = j->res.points_rms;
+    j->res.lin_lines_rms = j->res.lines_rms;
+    j->solved = 1;
     return TFT_OK;
 }

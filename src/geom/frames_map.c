@@ -2,7 +2,7 @@
  * inverse of Section 6 step 6): P^_v = N_v P_v G^-1, X^ = G X with
  * G = diag(N_1, 1). */
 #include <math.h>
-#include "api/pipeline.h"
+#include "geom/geom.h"
 
 void tfti_camera_to_normalised(const tfti_frames *f, int v, const double P[12],
                                double Pn[12])

@@ -1,0 +1,61 @@
+/*
+ * workspace.c - tft_workspace_size: bytes of a buffer for
+ * tft_problem_create_in() that serve a problem of n points and m lines.
+ * Each module states its own need next to the code that allocates
+ * (counted as the arena stores a block: 16-byte header + bytes rounded up
+ * to 16); this file only says how the phases stack:
+ *
+ *     overhead + input + max(solve, results [+ refine]) [+ robust]
+ *
+ *  overhead  the handle's slot and the arena state (mem/arena.c);
+ *  input     every capacity the input arrays pass through (input.c), also
+ *            for tft_add_text, which appends into them;
+ *  solve     the pipeline's temporaries (pipeline/workspace.c), all freed
+ *            before the results are allocated;
+ *  results   the per-feature result arrays (pipeline/results.c);
+ *  refine    the LM's state and work, on top of the results (TFT_WORK_
+ *            REFINE, pipeline/workspace.c);
+ *  robust    the sampler's buffers and a second set of results (robust/),
+ *            plus the inlier mask (here); the robust pipeline ends with a
+ *            refinement, so TFT_WORK_ROBUST implies REFINE.
+ *
+ * Each call starts from the input's layout (plus the results) and frees
+ * its temporaries in reverse order or in groups with no allocation in
+ * between, so above the input's blocks they stack without holes: what a
+ * call places there is at most the sum of its live blocks. The tests
+ * compare the bound with the measured peak.
+ */
+#include "api/handle.h"
+#include "mem/arena.h"
+
+int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
+                       size_t *bytes)
+{
+    tfti_wsum total = {0, 0}, solve = {0, 0}, after = {0, 0}, robust = {0, 0};
+    if (!bytes)
+        return TFT_ERR_INVALID_ARGUMENT;
+    *bytes = 0;
+    if (flags & ~(TFT_WORK_REFINE | TFT_WORK_ROBUST))
+        return TFT_ERR_INVALID_ARGUMENT;
+    if (tfti_svd_vt_lwork(27, 27) == 0 || tfti_svd_vt_lwork(27, 15) == 0)
+        return TFT_ERR_LAPACK;
+    tfti_wsum_add(&total, tfti_arena_overhead(sizeof(tft_problem)));
+    tfti_input_workspace(&total, n_points, n_lines);
+    tfti_solve_workspace(&solve, n_points, n_lines);
+    tfti_results_workspace(&after, n_points, n_lines);
+    if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST))
+        tfti_refine_workspace(&after, n_points, n_lines);
+    tfti_wsum_add_max(&total, &solve, &after);
+    if (flags & TFT_WORK_ROBUST) {
+        tfti_robust_workspace(&robust, n_points, n_lines);
+        tfti_wsum_block(&robust, tfti_wsum_mul(&robust, 1,
+                                               n_points + n_lines));
+        if (n_points + n_lines < n_points)
+            robust.overflow = 1;
+        tfti_wsum_add_sum(&total, &robust);
+    }
+    if (total.overflow)
+        return TFT_ERR_INVALID_ARGUMENT;
+    *bytes = total.v;
+    return TFT_OK;
+}

@@ -1,0 +1,53 @@
+/*
+ * linalg.h - small dense kernels (small.c) and the LAPACK wrappers
+ * (lapack.c, the only user of lapacke.h). Matrices given to LAPACK are
+ * column-major; the small helpers work on row-major 3x3.
+ */
+#ifndef TFT_LINALG_H
+#define TFT_LINALG_H
+
+#include "mem/mem.h"
+
+/* ---- small dense helpers (small.c) ---- */
+void tfti_cross(const double a[3], const double b[3], double c[3]);
+double tfti_dot3(const double a[3], const double b[3]);
+double tfti_norm(const double *x, size_t n);
+void tfti_scale(double *x, size_t n, double s);
+/* Scale to unit norm and make the entry of largest magnitude positive;
+ * returns 0 if x vanishes (left unchanged). */
+int tfti_unit_sign(double *x, size_t n);
+void tfti_mat3_mul(const double A[9], const double B[9], double C[9]);
+void tfti_mat3_vec(const double A[9], const double x[3], double y[3]);
+void tfti_mat3_tvec(const double A[9], const double x[3], double y[3]);
+double tfti_det3(const double A[9]);
+int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
+void tfti_skew(const double v[3], double S[9]);
+/* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
+void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
+
+/* ---- LAPACK (lapack.c) ----
+ * Small calls use stack workspace; tfti_svd_vt allocates through c. */
+/* Singular values s (desc.) and right singular vectors Vt (n x n, rows are
+ * v^T) of an m x n matrix A (lda = m), destroyed. U is never formed
+ * (jobu = 'N'). */
+int tfti_svd_vt(const tfti_ctx *c, int m, int n, double *A, double *s,
+                double *Vt);
+/* Doubles of work tfti_svd_vt allocates for m x n (LAPACK's lwork query),
+ * 0 if the query fails (the workspace bounds use it). */
+size_t tfti_svd_vt_lwork(int m, int n);
+/* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
+int tfti_svd_small(int m, int n, double *A, double *s, double *U,
+                   double *Vt);
+/* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
+int tfti_cholesky_upper(int n, double *A);
+/* A x = b for n x n SPD A by Cholesky (dposv); A destroyed, b <- x. */
+int tfti_spd_solve(int n, double *A, double *b);
+/* QR update: R (n x n upper, ld n) and B (b x n, ld ldb) -> new R of
+ * [R; B]; B is destroyed. work holds tfti_qr_work_size(n, b) doubles. */
+size_t tfti_qr_work_size(int n, int b);
+int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
+                   double *work);
+/* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
+int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
+
+#endif

@@ -1,0 +1,38 @@
+/*
+ * workspace.c - the bytes each phase of a job holds at its peak, for n
+ * points and m lines (tft_workspace_size sums the phases). Each figure
+ * comes from the module that allocates; see api/workspace.c for how the
+ * phases stack.
+ */
+#include "geom/cameras.h"
+#include "pipeline/pipeline.h"
+
+/* tfti_job_solve's temporaries, all freed before the results are
+ * allocated: the system (sized by the rows of 9 equations per point, the
+ * most), and on top of it either the tensor's SVD or the recomputation
+ * (also run by the algebraic epipoles while the system is alive). */
+void tfti_solve_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    tfti_wsum tensor = {0, 0}, rec = {0, 0};
+    size_t rows = tfti_wsum_mul(w, n, 9);
+    tfti_sys_workspace(w, rows + tfti_wsum_mul(w, m, 2));
+    tfti_linear_tensor_workspace(&tensor);
+    tfti_recompute_workspace(&rec);
+    tfti_wsum_add_max(w, &tensor, &rec);
+}
+
+/* results.c: X (4 n), point_res (n), L (8 m), line_res (m). */
+void tfti_results_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    tfti_wsum_features(w, 0, n, 4, m, 0);
+    tfti_wsum_features(w, 0, n, 1, m, 0);
+    tfti_wsum_features(w, 0, n, 0, m, 8);
+    tfti_wsum_features(w, 0, n, 0, m, 1);
+}
+
+/* refine.c: the state, then the LM loop's work. */
+void tfti_refine_workspace(tfti_wsum *w, size_t n, size_t m)
+{
+    tfti_lm_state_workspace(w, n, m);
+    tfti_lm_run_workspace(w, n, m);
+}
