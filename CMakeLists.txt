@@ -1,8 +1,16 @@
 cmake_minimum_required(VERSION 3.16)
-project(trifocal VERSION 0.1.0 LANGUAGES C)
 
-# ABI major (SONAME) is kept apart from the release number.
-set(TFT_ABI_VERSION 1)
+# The version is written once, in include/trifocal.h; the ABI major (the
+# SONAME) is kept apart from the release number (docs/ABI.md).
+file(STRINGS include/trifocal.h TFT_VERSION_LINES
+     REGEX "^#define TFT_(VERSION_(MAJOR|MINOR|PATCH)|ABI_VERSION) [0-9]+$")
+foreach(line ${TFT_VERSION_LINES})
+  string(REGEX MATCH "TFT_([A-Z_]+) ([0-9]+)" _ "${line}")
+  set(TFT_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(trifocal
+  VERSION ${TFT_VERSION_MAJOR}.${TFT_VERSION_MINOR}.${TFT_VERSION_PATCH}
+  LANGUAGES C)
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
