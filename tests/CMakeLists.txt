@@ -22,3 +22,13 @@ set_tests_properties(unit PROPERTIES TIMEOUT 600)
 # No allocator call from a handle in a caller-owned buffer (own executable).
 add_subdirectory(noheap)
 add_subdirectory(threads)
+
+# The layer rule of src/README.md over includes and object symbols, and
+# the checker refusing planted upward edges.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME layers COMMAND ${Python3_EXECUTABLE}
+           ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_layers.py
+           ${PROJECT_SOURCE_DIR}/src
+           ${PROJECT_BINARY_DIR}/src/CMakeFiles/trifocal_obj.dir)
+endif()

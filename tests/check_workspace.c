@@ -86,13 +86,45 @@ static int add_points_line(tft_problem *p, const double seg[12])
     return ts_add_line_points(p, pts, n);
 }
 
-/* Every kind of input call, interleaved: a bulk third of the points, then
- * single points and lines alternately, lines 1 and 2 by points, the rest
- * of the lines in bulk. Returns the first failure. */
+/* Points [i, i + k) and line j (if j < m) as correspondence text, the
+ * way tft_add_text takes a file. */
+static int add_as_text(tft_problem *p, const tfs_scene *s, size_t i,
+                       size_t k, size_t j)
+{
+    char *text = malloc(64 * 13 * (k + 1) + 1), *w = text;
+    int rc;
+    ck_assert_ptr_nonnull(text);
+    for (size_t q = i; q < i + k; q++) {
+        w += sprintf(w, "p");
+        for (int c = 0; c < 6; c++)
+            w += sprintf(w, " %.17g", s->pts[6 * q + c]);
+        w += sprintf(w, "\n");
+    }
+    if (j < s->n_lines) {
+        w += sprintf(w, "l");
+        for (int c = 0; c < 12; c++)
+            w += sprintf(w, " %.17g", s->segs[12 * j + c]);
+        w += sprintf(w, "\n");
+    }
+    rc = tft_add_text(p, text, (size_t)(w - text), NULL);
+    free(text);
+    return rc;
+}
+
+/* Every kind of input call, interleaved: a bulk third of the points, a
+ * text of up to 20 more and one line, then single points and lines
+ * alternately, lines 1 and 2 by points, the rest of the lines in bulk.
+ * Returns the first failure. */
 static int add_mixed(tft_problem *p, const tfs_scene *s)
 {
     size_t n = s->n_points, m = s->n_lines, i = n / 3, j = 0;
+    size_t k = n - i < 20 ? n - i : 20;
     int rc = i ? tft_add_points(p, s->pts, i) : TFT_OK;
+    if (!rc && (k || m > 3)) {
+        rc = add_as_text(p, s, i, k, m > 3 ? m - 1 : m);
+        i += k;
+        m -= m > 3;
+    }
     while (!rc && (i < n || j < m / 2)) {
         if (i < n)
             rc = tft_add_point(p, s->pts + 6 * i++);

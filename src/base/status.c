@@ -22,7 +22,7 @@ static const char *const texts[] = {
     "degenerate: two camera centres coincide",
     "robust threshold must be a finite number > 0 (pixels)",
     "robust confidence must lie strictly between 0 and 1",
-    "no robust model: every sample was degenerate or too few inliers remained",
+    "no robust model",
     "coordinate out of range (beyond +-1e100 pixels)",
 };
 

@@ -59,6 +59,7 @@ typedef struct tfti_ransac {
     double best_P[36];      /* best model, pixel cameras, P1 = [I | 0] */
     double best_score;
     size_t best_in_pts, best_in_lines;
+    int supported;          /* a model had support beyond its sample */
     tfti_robust_summary sum;
 } tfti_ransac;
 

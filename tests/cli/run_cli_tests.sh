@@ -239,6 +239,20 @@ while [ $i -lt 9 ]; do
 done
 run solve "$T/collinear.txt"; expect "collinear points: exit 4" 4
 
+# ---- numbers and line ends --------------------------------------------------
+printf 'p 0x1p3 2 3 4 5 6\n' >"$T/hex.txt"
+run solve "$T/hex.txt"
+expect "hex float: FILE:LINE" 2 "$T/hex.txt:1: malformed correspondence text: not a decimal number"
+printf 'p 1 2 3 4 5 6\np 1e400 2 3 4 5 6\n' >"$T/huge.txt"
+run solve "$T/huge.txt"
+expect "1e400: FILE:LINE" 2 "$T/huge.txt:2: malformed correspondence text: number too large for a double"
+printf 'p 1 2 3 4 5 6\np 1e-400 2 3 4 5 6\n' >"$T/tiny.txt"
+run solve "$T/tiny.txt"
+expect "1e-400: FILE:LINE" 2 "number too small for a double"
+tr '\n' '\r' <"$T/exact12.txt" >"$T/cr.txt"
+run solve "$T/cr.txt"; json "CR-only line endings" 12 0 exact
+LC_ALL=de_DE.UTF-8 run solve "$T/exact12.txt"; json "LC_ALL=de_DE.UTF-8" 12 0 exact
+
 # ---- usage errors: exit 64 -------------------------------------------------
 run solve --frobnicate "$T/exact12.txt"
 expect "unknown option" 64 "usage: tft solve"
@@ -318,6 +332,21 @@ run solve --ransac --confidence 1 "$T/robust.txt"
 expect "solve --confidence 1" 64 "--confidence takes"
 run solve --ransac --sampler nine "$T/robust.txt"
 expect "solve --sampler nine" 64 "--sampler takes"
+run solve --ransac --max-samples 20 --seed 2 "$T/robust_bad.txt"
+pyexpr "solve --ransac --max-samples 20" \
+    'd["robust"]["samples"] <= 20 and d["options"]["ransac_max_samples"] == 20'
+# robust options without --ransac are refused, not ignored
+for o in "--sampler six-point" "--max-samples 10" "--local-rounds 2" \
+         "--threshold 1" "--confidence 0.9" "--seed 4"; do
+    set -- $o
+    run solve "$1" "$2" "$T/robust.txt"
+    expect "solve $o without --ransac" 64 "$1 needs --ransac"
+done
+# a threshold no model can meet ends with its own message, quickly
+dump many --seed 5 --points 300 --lines 0 --noise 1
+run solve --ransac --threshold 0.01 "$T/many.txt"
+expect "solve --ransac --threshold 0.01: no model" 4 \
+    "no model reaches 7 inliers beyond its sample (or 4 per point + 2 per line >= 26) at threshold 0.01 px"
 
 run demo --seed 9 --json; cp "$T/out" "$T/demo9.json"
 run solve "$T/seed9.txt"

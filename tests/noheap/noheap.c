@@ -5,7 +5,8 @@
  * pvalloc itself (forwarding to glibc's __libc_* entry points), so every
  * allocation in the process - the library's, LAPACKE's, OpenBLAS's, libc's
  * own - passes through them, and counts the calls made while armed.
- * Armed: tft_workspace_size, create_in, every kind of input call, solve
+ * Armed: tft_workspace_size, create_in, every kind of input call (text
+ * included), solve
  * and refine under several option settings, the getters, destroy, and an
  * exhausted buffer. Also reported (not asserted): whether the LAPACK calls
  * the core makes allocate on a cold first call and on later calls.
@@ -130,12 +131,23 @@ static const job jobs[] = {
               TFT_EPIPOLES_ALGEBRAIC, 0}},
 };
 
-static int add_all(tft_problem *p, const tfs_scene *s)
+/* The scene's first point as correspondence text (written before the
+ * allocator is armed: printf may allocate). */
+static void first_point_text(const tfs_scene *s, char *buf, size_t size)
+{
+    const double *x = s->pts;
+    snprintf(buf, size, "# first point\np %.17g %.17g %.17g %.17g %.17g "
+             "%.17g\n", x[0], x[1], x[2], x[3], x[4], x[5]);
+}
+
+static int add_all(tft_problem *p, const tfs_scene *s, const char *text)
 {
     double xy[3][6]; /* the views' points end to end, as the API takes them */
     const size_t cnt[3] = {3, 3, 3};
     size_t n = s->n_points, m = s->n_lines, h = n / 2;
-    int rc = h ? tft_add_points(p, s->pts, h) : TFT_OK;
+    int rc = tft_add_text(p, text, strlen(text), NULL);
+    if (!rc && h > 1)
+        rc = tft_add_points(p, s->pts + 6, h - 1);
     for (size_t i = h; !rc && i < n; i++)
         rc = tft_add_point(p, s->pts + 6 * i);
     if (!rc && m > 0)
@@ -156,7 +168,8 @@ static int add_all(tft_problem *p, const tfs_scene *s)
 }
 
 /* Everything on a handle in buf; returns the first failing code. */
-static int run(const job *j, const tfs_scene *s, void *buf, size_t size)
+static int run(const job *j, const tfs_scene *s, const char *text,
+               void *buf, size_t size)
 {
     tft_problem *p = NULL;
     double T[27], rms[2];
@@ -164,7 +177,7 @@ static int run(const job *j, const tfs_scene *s, void *buf, size_t size)
     for (const int *o = j->opts; !rc && o[0]; o += 2)
         rc = tft_set_option(p, o[0], o[1]);
     if (!rc)
-        rc = add_all(p, s);
+        rc = add_all(p, s, text);
     if (!rc)
         rc = tft_solve(p);
     if (!rc)
@@ -181,6 +194,7 @@ static int one_job(const job *j)
 {
     tfs_scene s;
     size_t bytes = 0, again = 0;
+    char text[512];
     void *buf;
     long calls;
     int rc, rc_small, bad = 0;
@@ -188,13 +202,14 @@ static int one_job(const job *j)
         tft_workspace_size(j->n, j->m, TFT_WORK_REFINE, &bytes) != TFT_OK)
         return 1;
     tfs_scene_add_noise(&s, 0.5, 77);
+    first_point_text(&s, text, sizeof text);
     if ((buf = __libc_memalign(16, bytes)) == NULL)
         return 1;
     arm();
     rc = tft_workspace_size(j->n, j->m, TFT_WORK_REFINE, &again);
     if (!rc && again == bytes)
-        rc = run(j, &s, buf, bytes);
-    rc_small = run(j, &s, buf, 4096); /* exhausted: NOMEM, still no heap */
+        rc = run(j, &s, text, buf, bytes);
+    rc_small = run(j, &s, text, buf, 4096); /* exhausted: NOMEM, still no heap */
     calls = disarm("library");
     printf("noheap: %zu points %zu lines in %zu bytes: rc %d, small buffer "
            "rc %d, %ld allocator call(s)\n", j->n, j->m, bytes, rc, rc_small,

@@ -32,5 +32,7 @@ Suite *workspace_suite(void);
 Suite *six_point_suite(void);
 Suite *degeneracy_suite(void);
 Suite *algebraic_suite(void);
+Suite *options_suite(void);
+Suite *messages_suite(void);
 
 #endif
