@@ -7,9 +7,11 @@
  *   paper_graphs [--trials N] [--seed S] [--out DIR] [--max-iterations N]
  *                [--check]
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <trifocal.h>
 #include "pg.h"
@@ -149,12 +151,34 @@ static int report(pg_run runs[PG_EXPERIMENTS], const options *o)
     return bad ? 1 : 0;
 }
 
+/* --out DIR exists (made if missing, its parent must be) and takes files,
+ * checked before the minutes of computing rather than after. */
+static int out_ready(const char *dir)
+{
+    char probe[4096];
+    FILE *f;
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "paper_graphs: --out %s: %s\n", dir, strerror(errno));
+        return 0;
+    }
+    snprintf(probe, sizeof probe, "%s/summary.csv", dir);
+    if (!(f = fopen(probe, "a"))) {
+        fprintf(stderr, "paper_graphs: --out %s: cannot write %s: %s\n", dir,
+                probe, strerror(errno));
+        return 0;
+    }
+    fclose(f);
+    return 1;
+}
+
 int main(int argc, char **argv)
 {
     options o = {100, 0, 0, 1, NULL};
     pg_run runs[PG_EXPERIMENTS];
     clock_t t0 = clock();
     int rc = parse(argc, argv, &o);
+    if (!rc && o.out && !out_ready(o.out))
+        rc = 2;
     memset(runs, 0, sizeof runs);
     for (int e = 0; !rc && e < PG_EXPERIMENTS; e++)
         if (alloc_run(&runs[e], &experiments[e], &o) ||

@@ -8,17 +8,21 @@ endif()
 set(TFT_DATA_DIR "${TFT_DATA_DIR_DEFAULT}" CACHE PATH
     "Folder of the Oxford VGG multi-view sets (model_house, corridor, ...)")
 
-add_executable(vgg_triples vgg_triples.c table.c dataset.c triple.c
-               reference.c run.c report.c)
+add_executable(vgg_triples vgg_triples.c table.c dataset.c discover.c
+               triple.c reference.c run.c report.c)
 target_compile_options(vgg_triples PRIVATE ${TFT_WARN})
 target_link_libraries(vgg_triples PRIVATE trifocal m)
 
 if(EXISTS "${TFT_DATA_DIR}")
   add_test(NAME vgg_triples COMMAND vgg_triples ${TFT_DATA_DIR})
+  add_test(NAME vgg_discover COMMAND sh
+           ${CMAKE_CURRENT_SOURCE_DIR}/check_discover.sh
+           $<TARGET_FILE:vgg_triples> ${TFT_DATA_DIR})
 endif()
 
 # robust_house: tft_solve_robust on Model House 000-001-002.
-add_executable(robust_house robust_house.c table.c dataset.c triple.c)
+add_executable(robust_house robust_house.c table.c dataset.c discover.c
+               triple.c)
 target_compile_options(robust_house PRIVATE ${TFT_WARN})
 target_link_libraries(robust_house PRIVATE trifocal m)
 if(EXISTS "${TFT_DATA_DIR}")

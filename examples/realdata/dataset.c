@@ -7,20 +7,6 @@
 #include <string.h>
 #include "dataset.h"
 
-static const vgg_set_info sets[] = {
-    {"model_house", "house."},
-    {"corridor", "bt."},
-    {"merton_college_1", ""},
-    {"merton_college_2", ""},
-    {"merton_college_3", ""},
-};
-
-const vgg_set_info *vgg_set_list(size_t *count)
-{
-    *count = sizeof sets / sizeof sets[0];
-    return sets;
-}
-
 /* Read dir/name/prefix+file into t and check its shape (cols == 0: any
  * count >= min_cols). */
 static int read_file(const char *dir, const vgg_set *s, const char *file,
@@ -29,7 +15,7 @@ static int read_file(const char *dir, const vgg_set *s, const char *file,
 {
     char path[4096];
     int rc;
-    snprintf(path, sizeof path, "%s/%s/%s%s", dir, s->info->name,
+    snprintf(path, sizeof path, "%s/%s/%s%s", dir, s->info->folder,
              s->info->prefix, file);
     if ((rc = vgg_table_read(path, t, err, len)) != VGG_READ_OK)
         return rc;
@@ -78,7 +64,7 @@ static int read_views(const char *dir, vgg_set *s, char *err, size_t len)
     s->first_id--;
     if (rc == VGG_READ_MISSING)
         snprintf(err, len, "not found (no %s/%s/%s000.P or 001.P)", dir,
-                 s->info->name, s->info->prefix);
+                 s->info->folder, s->info->prefix);
     if (rc != VGG_READ_OK)
         return rc;
     for (s->nviews = 1; s->nviews < VGG_MAX_VIEWS; s->nviews++) {

@@ -10,10 +10,14 @@
 
 #define VGG_MAX_VIEWS 16
 
-/* Where a set lives: folder name and file prefix ("house.", "bt.", ""). */
+/* Where a set lives: its folder below the data folder ("." for the data
+ * folder itself), the name reports use, and the file prefix ("house.",
+ * "bt.", ""), all taken from the files found (discover.c). */
+#define VGG_MAX_SETS 64
 typedef struct vgg_set_info {
-    const char *name;
-    const char *prefix;
+    char folder[256];
+    char name[256];
+    char prefix[64];
 } vgg_set_info;
 
 typedef struct vgg_set {
@@ -27,10 +31,12 @@ typedef struct vgg_set {
     vgg_table nvc, nvl;               /* 0-based row per view, NaN = '*' */
 } vgg_set;
 
-/* The five sets of the VGG multi-view data, in report order. */
-const vgg_set_info *vgg_set_list(size_t *count);
+/* Every set in VGG format in dir: dir itself, or each folder below it,
+ * that holds PREFIX + NNN.P and PREFIX + NNN.corners files. Sorted by
+ * name; returns how many (at most max), or -1 if dir cannot be read. */
+int vgg_find_sets(const char *dir, vgg_set_info *out, int max);
 
-/* Load set `info` from dir/info->name. Returns a VGG_READ_* status (MISSING
+/* Load set `info` from dir/info->folder. Returns a VGG_READ_* status (MISSING
  * when the set's first camera file is absent); err explains failures. */
 int vgg_set_load(const char *dir, const vgg_set_info *info, vgg_set *s,
                  char *err, size_t len);

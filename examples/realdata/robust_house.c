@@ -198,7 +198,8 @@ static int mismatched(const vgg_triple *t, double thr, const fit *clean)
 
 int main(int argc, char **argv)
 {
-    size_t count;
+    static vgg_set_info found[VGG_MAX_SETS];
+    const vgg_set_info *house = NULL;
     vgg_set set;
     vgg_triple t;
     char err[256] = "cannot build the triple";
@@ -208,8 +209,15 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: robust_house DATA_DIR [THRESHOLD_PX]\n");
         return 64;
     }
-    const vgg_set_info *info = vgg_set_list(&count); /* model_house first */
-    if (vgg_set_load(argv[1], &info[0], &set, err, sizeof err) != 0 ||
+    int count = vgg_find_sets(argv[1], found, VGG_MAX_SETS);
+    for (int k = 0; k < count; k++)
+        if (!strcmp(found[k].name, "model_house"))
+            house = &found[k];
+    if (!house) {
+        fprintf(stderr, "robust_house: no model_house set in %s\n", argv[1]);
+        return 2;
+    }
+    if (vgg_set_load(argv[1], house, &set, err, sizeof err) != 0 ||
         vgg_triple_build(&set, 0, &t) != 0) {
         fprintf(stderr, "robust_house: %s\n", err);
         return 1;

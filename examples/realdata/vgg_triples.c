@@ -5,15 +5,14 @@
  *
  *   vgg_triples [options] [DATA_DIR [SET...]]   (default: $TFT_DATA_DIR)
  *
- * Exit status: 0 all triples pass (or DATA_DIR absent: skipped), 1 some
- * triple fails, 2 unreadable data, 64 bad usage.
+ * The sets are found by their files (discover.c): every folder in VGG
+ * format, whatever its name. Exit status: 0 all triples pass, 1 some
+ * triple fails, 2 no set found or unreadable data, 64 bad usage.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "report.h"
-
-#define VGG_MAX_SETS 16
 
 static void usage(FILE *f, const char *argv0)
 {
@@ -21,8 +20,8 @@ static void usage(FILE *f, const char *argv0)
         "usage: %s [options] [DATA_DIR [SET...]]\n\n"
         "Runs libtrifocal (linear solution, then refinement) on every triple\n"
         "of consecutive views of each set in DATA_DIR (default: the\n"
-        "environment's TFT_DATA_DIR; sets model_house, corridor,\n"
-        "merton_college_1..3, or the SETs named) on the points and lines\n"
+        "environment's TFT_DATA_DIR; every set in VGG format found there\n"
+        "or in its folders, or the SETs named) on the points and lines\n"
         "matched in all three views, and prints the point and line RMS\n"
         "residuals next to those of the reference cameras and 3D structure.\n"
         "Fails if a solve or refinement fails or a refined cost (sum of\n"
@@ -83,52 +82,58 @@ static int run_set(const vgg_set *s, const vgg_options *o, vgg_summary *sum)
     return failed;
 }
 
-/* The sets named after DATA_DIR, or all of them; -1 for an unknown name. */
+/* The sets named after DATA_DIR among those found, or all of them; -1
+ * for a name that is not a set there. */
 static int select_sets(int argc, char **argv, int first,
+                       const vgg_set_info *found, int count,
                        const vgg_set_info **info)
 {
-    size_t count;
-    const vgg_set_info *all = vgg_set_list(&count);
     int n = 0;
     for (int i = first + 1; i < argc && n < VGG_MAX_SETS; i++) {
-        size_t k = 0;
-        while (k < count && strcmp(all[k].name, argv[i]) != 0)
+        int k = 0;
+        while (k < count && strcmp(found[k].name, argv[i]) != 0)
             k++;
         if (k == count) {
-            fprintf(stderr, "unknown set: %s\n", argv[i]);
+            fprintf(stderr, "no set %s in VGG format in the data folder\n",
+                    argv[i]);
             return -1;
         }
-        info[n++] = &all[k];
+        info[n++] = &found[k];
     }
-    for (size_t k = 0; n == 0 && k < count; k++)
-        info[k] = &all[k];
-    return n ? n : (int)count;
+    for (int k = 0; n == 0 && k < count; k++)
+        info[k] = &found[k];
+    return n ? n : count;
 }
 
-/* Load every set first: all absent means no data folder (-1); otherwise
- * the number of sets missing or unreadable. */
+/* Load every set first; the number unreadable. */
 static int load_all(const char *dir, const vgg_set_info **info, int n,
                     vgg_set *sets)
 {
-    char err[VGG_MAX_SETS][4352];
-    int rc[VGG_MAX_SETS], missing = 0, bad = 0;
-    for (int i = 0; i < n; i++) {
-        rc[i] = vgg_set_load(dir, info[i], &sets[i], err[i], sizeof err[i]);
-        missing += rc[i] == VGG_READ_MISSING;
-        bad += rc[i] != VGG_READ_OK;
-    }
-    if (missing == n) {
-        printf("data folder not found: skipped (%s)\n", dir);
-        return -1;
-    }
+    static char err[VGG_MAX_SETS][4352];
+    int bad = 0;
     for (int i = 0; i < n; i++)
-        if (rc[i] != VGG_READ_OK)
+        if (vgg_set_load(dir, info[i], &sets[i], err[i], sizeof err[i])) {
             fprintf(stderr, "%s: %s\n", info[i]->name, err[i]);
+            bad++;
+        }
     return bad;
+}
+
+/* The sets of dir; 0 after saying why there are none. */
+static int find(const char *dir, vgg_set_info *found)
+{
+    int count = vgg_find_sets(dir, found, VGG_MAX_SETS);
+    if (count < 0)
+        fprintf(stderr, "data folder %s cannot be read\n", dir);
+    else if (count == 0)
+        fprintf(stderr, "no set in VGG format (NNN.P and NNN.corners files) "
+                "in %s or its folders\n", dir);
+    return count > 0 ? count : 0;
 }
 
 int main(int argc, char **argv)
 {
+    static vgg_set_info found[VGG_MAX_SETS];
     const vgg_set_info *info[VGG_MAX_SETS];
     static vgg_set sets[VGG_MAX_SETS];
     vgg_options o;
@@ -141,11 +146,12 @@ int main(int argc, char **argv)
         usage(first ? stderr : stdout, argv[0]);
         return first ? 64 : 0;
     }
-    if ((n = select_sets(argc, argv, first, info)) < 0)
+    int count = find(dir, found);
+    if (count == 0)
+        return 2;
+    if ((n = select_sets(argc, argv, first, found, count, info)) < 0)
         return 64;
-    if ((bad = load_all(dir, info, n, sets)) < 0)
-        return 0;
-    if (bad == n)
+    if ((bad = load_all(dir, info, n, sets)) == n)
         return 2;
     vgg_report_header(&o);
     for (int i = 0; i < n; i++)
