@@ -89,6 +89,14 @@ else()
   string(REGEX REPLACE "/$" "" TFT_PC_UP "${TFT_PC_UP}")
   set(TFT_PC_PREFIX "\${pcfiledir}/${TFT_PC_UP}")
 endif()
+# A program linked by `pkg-config --libs trifocal` runs without
+# LD_LIBRARY_PATH: the Libs line carries an rpath to the libdir, except for
+# an install into /usr (the system's loader path; the Debian packages).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(TFT_PC_RPATH "")
+else()
+  set(TFT_PC_RPATH " -Wl,-rpath,\${libdir}")
+endif()
 configure_file(cmake/trifocal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
