@@ -494,24 +494,31 @@ START_TEST(test_camera_failure_hook)
 {
     tfs_scene s;
     tft_problem *p;
+    tfti_frames f;
     ck_assert_int_eq(td_coincident(&s, 0, 1, 20, 0, 91), 0);
     p = solve_as(&s, 0.0, 0, TFT_ERR_COINCIDENT_CENTRES);
-    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &p->job.diag,
-                                            TFT_ERR_DEGENERATE,
+    ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
+    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &f,
+                                            &p->job.diag, TFT_ERR_DEGENERATE,
                                             "camera matrices"),
                      TFT_ERR_COINCIDENT_CENTRES);
     assert_msg_has(p, "camera matrices: a homography fits views 1 and 2");
-    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &p->job.diag,
-                                            TFT_ERR_LAPACK, "epipoles"),
+    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &f,
+                                            &p->job.diag, TFT_ERR_LAPACK,
+                                            "epipoles"),
                      TFT_ERR_LAPACK);
     assert_msg_has(p, "epipoles");
     tft_problem_destroy(p);
     tfs_scene_free(&s);
     ts_scene(&s, 20, 0, 92); /* no cause: stays DEGENERATE */
     p = solve_as(&s, 0.0, 0, TFT_OK);
-    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &p->job.diag,
-                                            TFT_ERR_DEGENERATE, "x"),
+    ck_assert(!p->job.diag.complete); /* a clear null space: cheap ones */
+    ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
+    ck_assert_int_eq(tfti_degeneracy_camera(&p->ctx, &p->job.in, &f,
+                                            &p->job.diag, TFT_ERR_DEGENERATE,
+                                            "x"),
                      TFT_ERR_DEGENERATE);
+    ck_assert(p->job.diag.complete); /* completed to look for a cause */
     tft_problem_destroy(p);
     tfs_scene_free(&s);
 }

@@ -10,8 +10,5 @@ int tft_get_diagnostic(const tft_problem *p, int key, double *value)
     if (!value || key < TFT_DIAG_NULL_GAP ||
         key > TFT_DIAG_IMAGE_COLLINEARITY)
         return TFT_ERR_INVALID_ARGUMENT;
-    if (!p->job.diag.valid)
-        return TFT_ERR_NOT_SOLVED;
-    *value = p->job.diag.value[key];
-    return TFT_OK;
+    return tfti_job_diagnostic(&p->job, key, value);
 }

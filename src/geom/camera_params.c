@@ -26,18 +26,25 @@ void tfti_cameras_from_y(const double a4[3], const double b4[3],
 }
 
 /* Section 5.2 steps 4-5: C (3 x 18) says column i of P2 is orthogonal to
- * a4; V' = the last 15 right singular vectors of C. */
+ * a4, and V' is an orthonormal basis of C's null space. The paper takes
+ * the last 15 right singular vectors of C; C's rows have disjoint
+ * supports, so the basis is written down instead (any orthonormal basis
+ * gives the same minimiser, y = V' y'): for each column of P2 two unit
+ * vectors orthogonal to a4, and P3's 9 coefficients as they are. */
 int tfti_constraint_basis(const double a4[3], double Vp[18 * 15])
 {
-    double C[3 * 18] = {0.0}, s[3], Vt[18 * 18];
-    for (int i = 0; i < 3; i++)
+    double U[2][3], n = tfti_norm(a4, 3), a[3];
+    if (!(n > 0.0))
+        return TFT_ERR_DEGENERATE;
+    for (int j = 0; j < 3; j++)
+        a[j] = a4[j] / n;
+    tfti_perp_basis(a, U);
+    for (int k = 0; k < 18 * 15; k++)
+        Vp[k] = 0.0;
+    for (int c = 0; c < 6; c++)
         for (int j = 0; j < 3; j++)
-            C[i + 3 * (3 * i + j)] = a4[j]; /* column-major 3 x 18 */
-    int rc = tfti_svd_small(3, 18, C, s, NULL, Vt);
-    if (rc)
-        return rc;
-    for (int c = 0; c < 15; c++)
-        for (int r = 0; r < 18; r++)
-            Vp[r + 18 * c] = Vt[(3 + c) + 18 * r];
+            Vp[3 * (c / 2) + j + 18 * c] = U[c % 2][j];
+    for (int c = 6; c < 15; c++)
+        Vp[3 + c + 18 * c] = 1.0;
     return TFT_OK;
 }

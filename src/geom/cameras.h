@@ -26,14 +26,16 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
 void tfti_recompute_workspace(tfti_wsum *w);
 /* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|), stack only:
  * the unit valid tensor t(a4, b4) minimising |R t| (unit epipoles); ref
- * (may be NULL), a unit tensor near the answer, speeds it up. */
+ * (may be NULL), a unit tensor near the answer, speeds it up. y (may be
+ * NULL) gets the cameras' coefficients, t = H y (tfti_h_apply). */
 int tfti_recompute_small(const double R[27 * 27], const double a4[3],
                          const double b4[3], const double *ref,
-                         double t[27]);
+                         double t[27], double *y);
 /* Hartley & Zisserman Algorithm 16.2: a4, b4 (Proposition 2's on entry)
  * replaced by the epipoles minimising the algebraic error |A t| of the
  * tensor t recomputed from them (Section 5.2) over the system s. The
- * error never increases; err (may be NULL) gets |A t| before and after. */
+ * error never increases; err (may be NULL) gets |A t| of the pipeline's
+ * tensor before and after (two more recomputations: for tests). */
 int tfti_algebraic_epipoles(const tfti_ctx *c, const tfti_sys *s,
                             double a4[3], double b4[3], double err[2]);
 int tfti_cameras_closed_form(const double t[27], const double a4[3],

@@ -32,6 +32,7 @@
  *    needs fewer points.
  */
 #include <math.h>
+#include <string.h>
 #include "geom/degeneracy.h"
 
 #define GAP_EXACT 1e-9
@@ -189,11 +190,19 @@ static int fail_with(const tfti_ctx *c, const tfti_diag *d, verdict r,
     return tfti_fail(c->msg, r.code, t.buf);
 }
 
+/* Only an undetermined or doubtful null space needs the causes' fits. */
+static int needs_fits(const double sv[27])
+{
+    double gap = sv[0] > 0.0 ? sv[25] / sv[0] : 0.0;
+    double ratio = sv[25] > 0.0 ? sv[26] / sv[25] : 1.0;
+    return !(gap > GAP_GATE) || ratio > RATIO_GATE;
+}
+
 int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
                           const tfti_frames *f, const double t[27],
                           const double sv[27], tfti_diag *d)
 {
-    int rc = tfti_diag_measure(in, f, t, sv, d);
+    int rc = tfti_diag_measure(in, f, t, sv, needs_fits(sv), d);
     if (rc)
         return tfti_fail(c->msg, rc, "degeneracy indicators");
     verdict r = judge(d, in->n, in->m);
@@ -201,9 +210,16 @@ int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
 }
 
 int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
-                           const tfti_diag *d, int rc, const char *what)
+                           const tfti_frames *f, tfti_diag *d, int rc,
+                           const char *what)
 {
     verdict r = {TFT_OK, 0, 0.0};
+    double t[27], sv[27];
+    memcpy(t, d->t, sizeof t);
+    memcpy(sv, d->sv, sizeof sv);
+    if (rc == TFT_ERR_DEGENERATE && d->valid && !d->complete &&
+        tfti_diag_measure(in, f, t, sv, 1, d) != TFT_OK)
+        return tfti_fail(c->msg, TFT_ERR_LAPACK, "degeneracy indicators");
     if (rc == TFT_ERR_DEGENERATE && d->valid)
         r = cause(d, in->n, in->m, noise_tol(d));
     if (r.code == TFT_OK)

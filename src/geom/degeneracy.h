@@ -14,12 +14,17 @@
  * the linear tensor's residuals imply, spread[v] the mean distance of
  * view v's features from their centroid (pixels): the scales of the
  * tolerances; collinear_view the view (0-2) of the smallest
- * TFT_DIAG_IMAGE_COLLINEARITY. */
+ * TFT_DIAG_IMAGE_COLLINEARITY. When the null space is clearly
+ * one-dimensional only COLLINEAR can be the verdict, and only the cheap
+ * indicators are measured (complete 0: the homographies and the pencils
+ * are measured when asked for, from t, the normalised linear tensor, and
+ * sv, the singular values, kept here for that). */
 typedef struct tfti_diag {
-    int valid;
+    int valid, complete;
     double value[8];
     double noise, spread[3];
     int collinear_view;
+    double t[27], sv[27];
 } tfti_diag;
 
 /* Stand-in distance (pixels) of a point a homography sends to infinity. */
@@ -73,10 +78,12 @@ double tfti_hist_median(const tfti_hist *h);
 double tfti_sampson_sq(const double F[9], const double xa[2],
                        const double xb[2]);
 
-/* degeneracy_measure.c: every indicator of d from the normalised frames
- * f, the normalised linear tensor t and the singular values sv. */
+/* degeneracy_measure.c: the indicators of d from the normalised frames f,
+ * the normalised linear tensor t and the singular values sv: all of them
+ * (full), or the singular values, collinearity and noise only. */
 int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
-                      const double t[27], const double sv[27], tfti_diag *d);
+                      const double t[27], const double sv[27], int full,
+                      tfti_diag *d);
 
 /* degeneracy.c: measure into d, then TFT_OK if the tensor is determined,
  * or fail with the code of the cause (COLLINEAR, PLANAR,
@@ -86,8 +93,10 @@ int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
                           const tfti_frames *f, const double t[27],
                           const double sv[27], tfti_diag *d);
 /* The epipole or camera step failed with rc: fail with rc, or with the
- * cause the indicators d name when rc is TFT_ERR_DEGENERATE. */
+ * cause the indicators d name (completed first) when rc is
+ * TFT_ERR_DEGENERATE. */
 int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
-                           const tfti_diag *d, int rc, const char *what);
+                           const tfti_frames *f, tfti_diag *d, int rc,
+                           const char *what);
 
 #endif

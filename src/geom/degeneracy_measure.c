@@ -31,6 +31,7 @@ typedef struct fits {
     double F[2][9];  /* F21, F31 of the linear tensor (pixels) */
     int epipolar;    /* F computed (the epipoles are defined) */
     double hsq[3], csq[3], lsq[3], tsq;
+    int full;        /* the fits too, not just collinearity and noise */
     tfti_hist esq;   /* squared Sampson distances */
 } fits;
 
@@ -75,7 +76,9 @@ static void first_pass(const tfti_input *in, const tfti_frames *f, fits *w)
             scatter_add(w->S[v], u[v]);
         }
         for (int k = 0; k < 3; k++)
-            tfti_hfit_point(&w->G[k], u[pair_of[k][0]], u[pair_of[k][1]]);
+            if (w->full)
+                tfti_hfit_point(&w->G[k], u[pair_of[k][0]],
+                                u[pair_of[k][1]]);
     }
     for (size_t i = 0; i < in->m; i++) {
         double q[3][2][3], l[3][3];
@@ -83,7 +86,7 @@ static void first_pass(const tfti_input *in, const tfti_frames *f, fits *w)
             tfti_norm_line(in, f, i, v, q[v], l[v]);
             line_view_first(w, f, v, in->lines[i].ends[v], l[v]);
         }
-        for (int k = 0; k < 3; k++)
+        for (int k = 0; k < 3 && w->full; k++)
             tfti_hfit_line(&w->G[k], q[pair_of[k][0]], l[pair_of[k][1]]);
     }
 }
@@ -158,7 +161,7 @@ static void point_second(const tfti_input *in, const tfti_frames *f,
 {
     const double *xy = in->pts + 6 * i;
     double u[3][3], u3[3];
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3 && w->full; k++)
         w->hsq[k] += hom_point_sq(w, k, xy);
     for (int v = 0; v < 3; v++) {
         tfti_norm_point(in, f, i, v, u[v]);
@@ -179,12 +182,13 @@ static void line_second(const tfti_input *in, const tfti_frames *f,
 {
     const tfti_line *ln = &in->lines[i];
     double q[2][3], l[3][3], l1[3];
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3 && w->full; k++)
         w->hsq[k] += hom_line_sq(w, k, ln);
     for (int v = 0; v < 3; v++) {
         const double *e = ln->ends[v];
         double a[3], b[3];
-        w->csq[v] += tfti_pencil_sq(w->x[v], e);
+        if (w->full)
+            w->csq[v] += tfti_pencil_sq(w->x[v], e);
         tfti_norm_line(in, f, i, v, q, l[v]);
         to_norm(f, v, e, a);
         to_norm(f, v, e + 2, b);
@@ -214,7 +218,7 @@ static void store(const tfti_input *in, const tfti_frames *f, const fits *w,
     memset(d, 0, sizeof *d);
     d->value[TFT_DIAG_NULL_GAP] = sv[0] > 0.0 ? sv[25] / sv[0] : 0.0;
     d->value[TFT_DIAG_SV_RATIO] = sv[25] > 0.0 ? sv[26] / sv[25] : 1.0;
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3 && w->full; k++)
         d->value[TFT_DIAG_HOMOGRAPHY_12 + k] =
             sqrt(w->hsq[k] / (2.0 * terms));
     d->value[TFT_DIAG_IMAGE_COLLINEARITY] = HUGE_VAL;
@@ -224,7 +228,7 @@ static void store(const tfti_input *in, const tfti_frames *f, const fits *w,
             d->value[TFT_DIAG_IMAGE_COLLINEARITY] = c;
             d->collinear_view = v;
         }
-        if (in->m > 0)
+        if (in->m > 0 && w->full)
             d->value[TFT_DIAG_LINE_CONCURRENCY] =
                 fmax(d->value[TFT_DIAG_LINE_CONCURRENCY],
                      sqrt(w->csq[v] / (2.0 * (double)in->m)));
@@ -234,32 +238,45 @@ static void store(const tfti_input *in, const tfti_frames *f, const fits *w,
     for (int k = 1; k < 8; k++) /* overflow (huge coordinates): say so */
         if (isnan(d->value[k]))
             d->value[k] = HUGE_VAL;
+    d->complete = w->full;
     d->valid = 1;
 }
 
+/* The fits of the homographies and pencils (the second pass's models). */
+static int solve_fits(const tfti_frames *f, fits *w)
+{
+    for (int k = 0; k < 3; k++) {
+        int a = pair_of[k][0], b = pair_of[k][1];
+        if (tfti_hfit_solve(&w->G[k], f->N[a], f->Ninv[b], w->H[k]) != TFT_OK)
+            return TFT_ERR_LAPACK;
+        w->singular[k] = !tfti_inv3(w->H[k], w->Hi[k]);
+    }
+    for (int v = 0; v < 3; v++)
+        if (common_point(f, v, w->C[v], w->x[v]) != TFT_OK)
+            return TFT_ERR_LAPACK;
+    return TFT_OK;
+}
+
 int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
-                      const double t[27], const double sv[27], tfti_diag *d)
+                      const double t[27], const double sv[27], int full,
+                      tfti_diag *d)
 {
     fits w;
     memset(&w, 0, sizeof w);
+    w.full = full;
     d->valid = 0;
     first_pass(in, f, &w);
-    for (int k = 0; k < 3; k++) {
-        int a = pair_of[k][0], b = pair_of[k][1];
-        if (tfti_hfit_solve(&w.G[k], f->N[a], f->Ninv[b], w.H[k]) != TFT_OK)
-            return TFT_ERR_LAPACK;
-        w.singular[k] = !tfti_inv3(w.H[k], w.Hi[k]);
-    }
-    for (int v = 0; v < 3; v++) {
-        if (common_point(f, v, w.C[v], w.x[v]) != TFT_OK)
-            return TFT_ERR_LAPACK;
+    if (full && solve_fits(f, &w) != TFT_OK)
+        return TFT_ERR_LAPACK;
+    for (int v = 0; v < 3; v++)
         tfti_tls_normal(w.S[v], w.n[v]);
-    }
     w.epipolar = in->n >= 8 && epipolar_pair(f, t, w.F);
     for (size_t i = 0; i < in->n; i++)
         point_second(in, f, t, i, &w);
     for (size_t i = 0; i < in->m; i++)
         line_second(in, f, t, i, &w);
     store(in, f, &w, sv, d);
+    memcpy(d->t, t, sizeof d->t);
+    memcpy(d->sv, sv, sizeof d->sv);
     return TFT_OK;
 }

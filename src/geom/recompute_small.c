@@ -85,9 +85,24 @@ static int smallest_svd(double Rb[15 * 15], double y[15])
     return rc;
 }
 
+/* y = V' y' (the cameras' coefficients, t = H y) of the basis above. */
+static void coefficients(const double a4[3], const double yp[15],
+                         double y[18])
+{
+    double U[2][3];
+    tfti_perp_basis(a4, U);
+    for (int k = 0; k < 18; k++)
+        y[k] = 0.0;
+    for (int c = 0; c < 6; c++)
+        for (int j = 0; j < 3; j++)
+            y[3 * (c / 2) + j] += yp[c] * U[c % 2][j];
+    for (int c = 6; c < 15; c++)
+        y[3 + c] = yp[c];
+}
+
 int tfti_recompute_small(const double R[27 * 27], const double a4[3],
                          const double b4[3], const double *ref,
-                         double t[27])
+                         double t[27], double *y18)
 {
     double tc[15 * 27], B[27 * 15], Rb[15 * 15] = {0.0}, y[15];
     double work[120];
@@ -118,5 +133,7 @@ int tfti_recompute_small(const double R[27 * 27], const double a4[3],
         for (int c = 0; c < 15; c++)
             t[k] += y[c] * tc[27 * c + k];
     }
+    if (y18)
+        coefficients(a4, y, y18);
     return TFT_OK;
 }

@@ -72,6 +72,10 @@ void tfti_job_residuals(tfti_job *j);
 int tfti_finish(tfti_job *j, const tfti_frames *f, const double *t,
                 double Pn[3][12]);
 
+/* ---- diagnostics.c: indicator key of the last solve (completed on
+ * demand); TFT_ERR_NOT_SOLVED when there is none. ---- */
+int tfti_job_diagnostic(const tfti_job *j, int key, double *value);
+
 /* ---- refine.c: Section 7's refinement of the current solution ---- */
 int tfti_job_refine(tfti_job *j);
 /* lp for j in the frames f, and the allocated state s loaded from j's
