@@ -349,20 +349,30 @@ START_TEST(test_paths_agree)
 }
 END_TEST
 
-/* The Kronecker form of eq. (11)'s normal matrix (and of eq. 9's) is the
- * sum of the rows' outer products, scaled u1 (per-point weight) included. */
+/* The Kronecker form of eq. (11)'s normal matrix (and of eq. 9's, and of
+ * a line's eq. 5), summed as moments and spread into G, is the sum of the
+ * rows' outer products, scaled u1 (per-point weight) included. */
 START_TEST(test_gram_kronecker)
 {
     const double u[3][3] = {{0.7, -0.4, 1.0}, {-1.1, 0.3, 1.0},
                             {0.2, 0.9, 1.0}};
     double w1[3] = {0.7 * 1.7, -0.4 * 1.7, 1.7};
+    const double q[2][3] = {{0.5, -0.2, 1.0}, {-0.3, 0.8, 1.0}};
+    const double l2[3] = {0.6, -0.8, 0.3}, l3[3] = {-0.28, 0.96, -0.5};
     double G[27 * 27] = {0.0}, H[27 * 27] = {0.0}, rows[9 * 27];
-    tfti_gram_point4(w1, u[1], u[2], G);
+    double mom[216] = {0.0}, wl[2] = {1.3, 1.3};
+    tfti_gram_point4(w1, u[1], u[2], mom);
     tfti_point_rows4(w1, u[1], u[2], rows);
     tfti_gram_rows(rows, 4, H);
-    tfti_gram_point9(w1, u[1], u[2], G);
+    tfti_gram_point9(w1, u[1], u[2], mom);
     tfti_point_rows9(w1, u[1], u[2], rows);
     tfti_gram_rows(rows, 9, H);
+    tfti_gram_line(q, l2, l3, 1.3, mom); /* a weighted line's two rows */
+    tfti_line_rows(q, l2, l3, wl, rows);
+    tfti_gram_rows(rows, 2, H);
+    tfti_moments_expand(mom, G);
+    for (int k = 0; k < 216; k++)
+        ck_assert(mom[k] == 0.0);
     for (int c = 0; c < 27; c++)
         for (int r = c; r < 27; r++)
             ck_assert_double_le(fabs(G[r + 27 * c] - H[r + 27 * c]),

@@ -88,12 +88,20 @@ int tft_get_points(const tft_problem *p, double *xyz, unsigned char *finite)
     return rc;
 }
 
+/* Line i as reported: the points nearest its view-1 endpoints (the
+ * results keep the pair the line was found as, geom/reconstruct.h). */
+static void reported_line(const tft_problem *p, size_t i, double X[8])
+{
+    const double *L = p->job.res.L + 8 * i;
+    tfti_line_points_near(p->job.in.lines[i].ends[0], L, L + 4, X);
+}
+
 int tft_get_lines_h(const tft_problem *p, double *seg3d_h)
 {
     size_t m = p && !tfti_check(p) ? p->job.in.m : 0;
     int rc = ready(p, seg3d_h, m);
-    if (rc == TFT_OK && m)
-        memcpy(seg3d_h, p->job.res.L, m * 8 * sizeof(double));
+    for (size_t i = 0; rc == TFT_OK && i < m; i++)
+        reported_line(p, i, seg3d_h + 8 * i);
     return rc;
 }
 
@@ -102,8 +110,10 @@ int tft_get_lines(const tft_problem *p, double *seg3d)
     size_t m = p && !tfti_check(p) ? p->job.in.m : 0;
     int rc = ready(p, seg3d, m);
     for (size_t i = 0; rc == TFT_OK && i < m; i++) {
-        to_euclid(p->job.res.L + 8 * i, seg3d + 6 * i);
-        to_euclid(p->job.res.L + 8 * i + 4, seg3d + 6 * i + 3);
+        double X[8];
+        reported_line(p, i, X);
+        to_euclid(X, seg3d + 6 * i);
+        to_euclid(X + 4, seg3d + 6 * i + 3);
     }
     return rc;
 }

@@ -42,7 +42,7 @@ static int point_coords(const tfti_sys *s, size_t i, double u[3][3])
 static int add_point(const double u[3][3], tfti_sys *s, double rows[9 * 27])
 {
     if (s->eq == 4 && s->mode == TFTI_SYS_GRAM) {
-        tfti_gram_point4(u[0], u[1], u[2], s->M); /* Kronecker form */
+        tfti_gram_point4(u[0], u[1], u[2], s->mom); /* Kronecker form */
         s->rows += 4;
         return TFT_OK;
     }
@@ -54,7 +54,7 @@ static int add_point(const double u[3][3], tfti_sys *s, double rows[9 * 27])
         tfti_point_rows9_compact(u[0], u[1], u[2], rows);
         return tfti_sys_add(s, rows, 4);
     }
-    tfti_gram_point9(u[0], u[1], u[2], s->M); /* their normal matrix */
+    tfti_gram_point9(u[0], u[1], u[2], s->mom); /* their normal matrix */
     s->rows += 9;
     return TFT_OK;
 }
@@ -116,6 +116,16 @@ int tfti_add_line_rows(tfti_sys *s, const double *t)
         s->tw = s->twbuf;
     }
     for (size_t i = 0; i < s->in->m; i++) {
+        if (s->mode == TFTI_SYS_GRAM) { /* Kronecker form */
+            double q1[2][3], q[2][3], l1[3], l2[3], l3[3];
+            tfti_norm_line(s->in, s->f, i, 0, q1, l1);
+            tfti_norm_line(s->in, s->f, i, 1, q, l2);
+            tfti_norm_line(s->in, s->f, i, 2, q, l3);
+            tfti_gram_line(q1, l2, l3, transfer_weight(s->tw, l2, l3),
+                           s->mom);
+            s->rows += 2;
+            continue;
+        }
         line_rows(s, i, s->tw, rows);
         int rc = tfti_sys_add(s, rows, 2);
         if (rc)

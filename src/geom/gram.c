@@ -1,65 +1,111 @@
 /*
  * gram.c - the normal matrix G = A^T A of the equations, formed directly.
  * The 9 rows of one point (eq. 9) are u1^T (x) [u2]_x (x) [u3]_x, so their
- * contribution is (u1 u1^T) (x) G2 (x) G3 with Gv = |uv|^2 I - uv uv^T:
- * about 450 multiplications instead of the 5832 flops a Householder update
- * of 4 equivalent rows costs; the 4 rows of eq. (11) have the same form. The rounding this adds in the small
+ * contribution is (u1 u1^T) (x) G2 (x) G3 with Gv = |uv|^2 I - uv uv^T; the
+ * 4 rows of eq. (11) have the same form, and so do the two rows of a line
+ * (eq. 5: q (x) l2 (x) l3 for both endpoints q, the sum of q q^T first).
+ * Every factor is a symmetric 3 x 3 with 6 distinct entries, so the sum
+ * over the data of such products has only 6 x 6 x 6 = 216 distinct
+ * entries ("moments"): about 250 multiply-adds per point, against about
+ * 1300 for the 378 entries of G's triangle directly and 5832 flops for a
+ * Householder update of 4 equivalent rows. The moments are spread into G
+ * once (tfti_moments_expand). The rounding this adds in the small
  * directions is removed by the refinement passes (tfti_normal_apply).
  */
 #include "geom/system.h"
 
-static void skew_gram(const double u[3], double Gv[9])
+/* Index of entry (r, c) of a symmetric 3 x 3 among its 6 distinct ones. */
+static const int sym3[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+
+/* The 6 distinct entries of |u|^2 I - u u^T ([u]_x^T [u]_x, eq. 9). */
+static void skew_gram6(const double u[3], double g[6])
 {
     double n2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++)
-            Gv[3 * r + c] = (r == c ? n2 : 0.0) - u[r] * u[c];
+    g[0] = n2 - u[0] * u[0];
+    g[1] = -u[0] * u[1];
+    g[2] = -u[0] * u[2];
+    g[3] = n2 - u[1] * u[1];
+    g[4] = -u[1] * u[2];
+    g[5] = n2 - u[2] * u[2];
 }
 
-/* Lower triangle (row a >= column b) of the column-major 27 x 27
- * G += (u1 u1^T) (x) G2 (x) G3. */
-static void gram_kron(const double u1[3], const double G2[9],
-                      const double G3[9], double *G)
+/* The same for the 2 rows a_1, a_2 of eq. (11) (a_i = e_i - u^i e_3). */
+static void pair_gram6(const double u[3], double g[6])
 {
-    double P[81];
-    for (int A = 0; A < 9; A++) /* P = (u1 u1^T) (x) G2, index 3i + j */
-        for (int B = 0; B <= A; B++)
-            P[9 * A + B] = u1[A / 3] * u1[B / 3] * G2[3 * (A % 3) + B % 3];
-    for (int A = 0; A < 9; A++)
-        for (int B = 0; B <= A; B++) {
-            double c = P[9 * A + B];
-            for (int k = 0; k < 3; k++)
-                for (int l = 0; l < (A == B ? k + 1 : 3); l++)
-                    G[(3 * A + k) + 27 * (3 * B + l)] += c * G3[3 * k + l];
+    g[0] = 1.0;
+    g[1] = 0.0;
+    g[2] = -u[0];
+    g[3] = 1.0;
+    g[4] = -u[1];
+    g[5] = u[0] * u[0] + u[1] * u[1];
+}
+
+static void outer6(const double u[3], double w, double g[6])
+{
+    g[0] = w * u[0] * u[0];
+    g[1] = w * u[0] * u[1];
+    g[2] = w * u[0] * u[2];
+    g[3] = w * u[1] * u[1];
+    g[4] = w * u[1] * u[2];
+    g[5] = w * u[2] * u[2];
+}
+
+/* mom += a (x) b (x) c over the distinct entries. */
+static void moments_add(double mom[216], const double a[6], const double b[6],
+                        const double c[6])
+{
+    for (int p = 0; p < 6; p++)
+        for (int q = 0; q < 6; q++) {
+            double ab = a[p] * b[q], *m = mom + 36 * p + 6 * q;
+            for (int r = 0; r < 6; r++)
+                m[r] += ab * c[r];
         }
 }
 
 void tfti_gram_point9(const double u1[3], const double u2[3],
-                      const double u3[3], double *G)
+                      const double u3[3], double mom[216])
 {
-    double G2[9], G3[9];
-    skew_gram(u2, G2);
-    skew_gram(u3, G3);
-    gram_kron(u1, G2, G3, G);
-}
-
-/* The 4 rows of eq. (11) are u1^T (x) a_i (x) b_l with a_i = e_i - u2^i e_3
- * and b_l = e_l - u3^l e_3 (i, l = 1, 2; u2^3 = u3^3 = 1), so their normal
- * matrix has the same form, with Gv = sum_i a_i a_i^T. */
-static void pair_gram(const double u[3], double Gv[9])
-{
-    Gv[0] = 1.0;   Gv[1] = 0.0;   Gv[2] = -u[0];
-    Gv[3] = 0.0;   Gv[4] = 1.0;   Gv[5] = -u[1];
-    Gv[6] = -u[0]; Gv[7] = -u[1]; Gv[8] = u[0] * u[0] + u[1] * u[1];
+    double a[6], b[6], c[6];
+    outer6(u1, 1.0, a);
+    skew_gram6(u2, b);
+    skew_gram6(u3, c);
+    moments_add(mom, a, b, c);
 }
 
 void tfti_gram_point4(const double u1[3], const double u2[3],
-                      const double u3[3], double *G)
+                      const double u3[3], double mom[216])
 {
-    double G2[9], G3[9];
-    pair_gram(u2, G2);
-    pair_gram(u3, G3);
-    gram_kron(u1, G2, G3, G);
+    double a[6], b[6], c[6];
+    outer6(u1, 1.0, a);
+    pair_gram6(u2, b);
+    pair_gram6(u3, c);
+    moments_add(mom, a, b, c);
+}
+
+void tfti_gram_line(const double q1[2][3], const double l2[3],
+                    const double l3[3], double w, double mom[216])
+{
+    double a[6], a1[6], b[6], c[6];
+    outer6(q1[0], w * w, a);
+    outer6(q1[1], w * w, a1);
+    for (int k = 0; k < 6; k++)
+        a[k] += a1[k];
+    outer6(l2, 1.0, b);
+    outer6(l3, 1.0, c);
+    moments_add(mom, a, b, c);
+}
+
+/* Lower triangle of G += the moments, entry (9i+3j+k, 9i'+3j'+k') being
+ * moment (sym(i,i'), sym(j,j'), sym(k,k')); mom is zeroed. */
+void tfti_moments_expand(double mom[216], double *G)
+{
+    for (int c = 0; c < 27; c++)
+        for (int r = c; r < 27; r++)
+            G[r + 27 * c] += mom[36 * sym3[r / 9][c / 9] +
+                                 6 * sym3[r / 3 % 3][c / 3 % 3] +
+                                 sym3[r % 3][c % 3]];
+    for (int k = 0; k < 216; k++)
+        mom[k] = 0.0;
 }
 
 /* Lower triangle of G += rows^T rows for n row-major rows of 27. */

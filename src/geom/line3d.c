@@ -76,17 +76,15 @@ static void point_near(const double A[4], const double B[4],
     tfti_scale(X, 4, 1.0 / tfti_norm(X, 4));
 }
 
-void tfti_line_points_near(const tfti_input *in, const tfti_frames *f,
-                           size_t i, const double A[4], const double B[4],
-                           double X[8])
+void tfti_line_points_near(const double e[4], const double A[4],
+                           const double B[4], double X[8])
 {
-    double ua[3], ub[3];
-    const double *e = in->lines[i].ends[0];
     double pa[3] = {e[0], e[1], 1.0}, pb[3] = {e[2], e[3], 1.0};
-    tfti_mat3_vec(f->N[0], pa, ua);
-    tfti_mat3_vec(f->N[0], pb, ub);
-    point_near(A, B, ua, X);
-    point_near(A, B, ub, X + 4);
+    point_near(A, B, pa, X);
+    point_near(A, B, pb, X + 4);
+    for (int k = 0; k < 2; k++)
+        if (X[4 * k + 3] < 0.0)
+            tfti_scale(X + 4 * k, 4, -1.0);
 }
 
 int tfti_line3d(const tfti_input *in, const tfti_frames *f,
@@ -96,6 +94,9 @@ int tfti_line3d(const tfti_input *in, const tfti_frames *f,
     int rc = intersect_planes(in, f, vw, i, A, B);
     if (rc)
         return rc;
-    tfti_line_points_near(in, f, i, A, B, X);
+    for (int c = 0; c < 4; c++) {
+        X[c] = A[c];
+        X[4 + c] = B[c];
+    }
     return TFT_OK;
 }

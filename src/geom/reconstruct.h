@@ -16,15 +16,18 @@ typedef struct tfti_views {
  * reprojection error in pixels. X: unit homogeneous 4-vector. */
 int tfti_triangulate(const tfti_input *in, const tfti_frames *f,
                      const tfti_views *vw, size_t i, int iters, double X[4]);
-/* Line i by least-squares intersection of its three back-projected planes;
- * two points on it nearest view 1's endpoints. */
+/* Line i by least-squares intersection of its three back-projected planes:
+ * an orthonormal pair of 4-vectors spanning it (normalised frame). */
 int tfti_line3d(const tfti_input *in, const tfti_frames *f,
                 const tfti_views *vw, size_t i, double X[8]);
 
-/* The points of the line span(A, B) (normalised frame) that project
- * nearest line i's endpoints in view 1. */
-void tfti_line_points_near(const tfti_input *in, const tfti_frames *f,
-                           size_t i, const double A[4], const double B[4],
-                           double X[8]);
+/* The points of the line span(A, B) that project nearest the endpoints e
+ * (x y x y, same frame, P1 = [I | 0]) in view 1, unit norm, last
+ * coordinate >= 0: how tft_get_lines reports a line. Inside, lines are
+ * kept as the pair they were found as: when the line is nearly a ray of
+ * camera 1 these two points nearly coincide and would lose the line's
+ * direction to rounding. */
+void tfti_line_points_near(const double e[4], const double A[4],
+                           const double B[4], double X[8]);
 
 #endif

@@ -4,6 +4,7 @@
 #include "geom/system.h"
 
 #define TRIANGLE_BYTES (27 * 27 * sizeof(double))
+#define M_BYTES ((27 * 27 + 216) * sizeof(double)) /* G or R, moments */
 
 /* Rows of the QR block: the input's own count when smaller, so that a
  * minimal problem does not hold a 110 KB block. */
@@ -31,10 +32,11 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
     s->eq = o->eq_per_point;
     s->pw_kind = o->point_weight_kind;
     s->mode = mode;
-    s->M = tfti_alloc(c, TRIANGLE_BYTES);
+    s->M = tfti_alloc(c, M_BYTES);
     if (!s->M)
         return TFT_ERR_NOMEM;
-    memset(s->M, 0, TRIANGLE_BYTES);
+    memset(s->M, 0, M_BYTES);
+    s->mom = s->M + 27 * 27;
     if (mode != TFTI_SYS_QR)
         return TFT_OK;
     s->blk_rows = block_rows(total_rows);
@@ -49,7 +51,7 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
 
 void tfti_sys_free(const tfti_ctx *c, tfti_sys *s)
 {
-    tfti_free(c, s->M, TRIANGLE_BYTES);
+    tfti_free(c, s->M, M_BYTES);
     tfti_free(c, s->blk, block_bytes(s->blk_rows));
     tfti_free(c, s->work, work_bytes(s->blk_rows));
     s->M = s->blk = s->work = NULL;
@@ -58,7 +60,7 @@ void tfti_sys_free(const tfti_ctx *c, tfti_sys *s)
 void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
 {
     size_t b = block_rows(total_rows);
-    tfti_wsum_block(w, TRIANGLE_BYTES);
+    tfti_wsum_block(w, M_BYTES);
     tfti_wsum_block(w, block_bytes(b)); /* QR holds more than GRAM */
     tfti_wsum_block(w, work_bytes(b));
 }
@@ -69,6 +71,7 @@ void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
 static int factor_gram(tfti_sys *s)
 {
     double tr = 0.0, A[27 * 27];
+    tfti_moments_expand(s->mom, s->M);
     for (int c = 0; c < 27; c++) {
         for (int r = 0; r < c; r++)
             s->M[r + 27 * c] = s->M[c + 27 * r];
@@ -130,6 +133,7 @@ void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows)
 void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows)
 {
     memcpy(s->M, saved, TRIANGLE_BYTES);
+    memset(s->mom, 0, 216 * sizeof(double)); /* saved after a flush */
     s->rows = saved_rows;
     s->blk_used = 0;
 }

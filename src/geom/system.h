@@ -40,6 +40,7 @@ typedef struct tfti_sys {
     int pw_kind;        /* TFTI_PW_* of weighted point rows */
     int mode;
     double *M;          /* G, or R (QR) */
+    double *mom;        /* GRAM: moments not yet in G (gram.c) */
     size_t rows;        /* rows of A folded or added */
     double *blk, *work; /* QR: the block being filled, dtpqrt workspace */
     size_t blk_rows, blk_used;
@@ -88,13 +89,18 @@ void tfti_perp_basis(const double u[3], double U[2][3]);
  * (l1^2 + l2^2)^(-1/2) of the transferred line, else weight 1. */
 int tfti_add_line_rows(tfti_sys *s, const double *t);
 
-/* gram.c: G += the normal matrix of the point's 9 (eq. 9) or 4 (eq. 11)
- * rows / rows^T rows (lower triangle); g += A_i^T A_i t, returning
- * |A_i t|^2. */
+/* gram.c: the moments (216 distinct entries, see gram.c) += the normal
+ * matrix of the point's 9 (eq. 9) or 4 (eq. 11) rows, or of a line's 2
+ * (eq. 5, both rows weighted by w); the lower triangle of G += the
+ * moments (then zeroed); G += rows^T rows (lower triangle); g += A_i^T
+ * A_i t, returning |A_i t|^2. */
 void tfti_gram_point9(const double u1[3], const double u2[3],
-                      const double u3[3], double *G);
+                      const double u3[3], double mom[216]);
 void tfti_gram_point4(const double u1[3], const double u2[3],
-                      const double u3[3], double *G);
+                      const double u3[3], double mom[216]);
+void tfti_gram_line(const double q1[2][3], const double l2[3],
+                    const double l3[3], double w, double mom[216]);
+void tfti_moments_expand(double mom[216], double *G);
 void tfti_gram_rows(const double *rows, int n, double *G);
 double tfti_normal_point9(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27],

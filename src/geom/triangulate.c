@@ -91,32 +91,42 @@ static int dlt(const tfti_views *vw, const double u[3][3], double X[4])
     return TFT_OK;
 }
 
-/* A point's linearisation: squared pixel error, J^T J and J^T r in the
- * tangent coordinates of X (basis B). */
+/* A point's linearisation: squared pixel error, J^T J and J^T r in a chart
+ * of X: the three coordinates other than its largest move (col[]), the
+ * largest is held. The chart is transversal to X, so it covers every
+ * nearby point, finite or at infinity, and P B is three columns of P. */
 typedef struct point_fit {
-    double X[4], B[12], cost, JtJ[9], Jtr[3];
+    double X[4], cost, JtJ[9], Jtr[3];
+    int col[3];
 } point_fit;
+
+static void choose_chart(point_fit *fit)
+{
+    int big = 0;
+    for (int i = 1; i < 4; i++)
+        if (fabs(fit->X[i]) > fabs(fit->X[big]))
+            big = i;
+    for (int i = 0, a = 0; i < 4; i++)
+        if (i != big)
+            fit->col[a++] = i;
+}
 
 /* Fills fit for fit->X; returns 0 if X projects to infinity in a view. */
 static int linearise(const tfti_views *vw, const double u[3][3],
                      point_fit *fit)
 {
     const double *X = fit->X;
-    tfti_point_tangent(X, fit->B);
+    const int *col = fit->col;
+    choose_chart(fit);
     for (int i = 0; i < 9; i++)
         fit->JtJ[i] = 0.0;
     fit->Jtr[0] = fit->Jtr[1] = fit->Jtr[2] = fit->cost = 0.0;
     for (int v = 0; v < 3; v++) {
         const double *P = vw->P[v];
-        double x[3], PB[9];
-        for (int r = 0; r < 3; r++) {
+        double x[3];
+        for (int r = 0; r < 3; r++)
             x[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] +
                    P[4 * r + 2] * X[2] + P[4 * r + 3] * X[3];
-            for (int a = 0; a < 3; a++) /* rows of P times B */
-                PB[3 * r + a] = P[4 * r] * fit->B[a] + P[4 * r + 1] * fit->B[3 + a] +
-                                P[4 * r + 2] * fit->B[6 + a] +
-                                P[4 * r + 3] * fit->B[9 + a];
-        }
         if (!(fabs(x[2]) > 1e-300))
             return 0;
         double is = 1.0 / vw->scale[v], iw = 1.0 / x[2], k = iw * is;
@@ -126,7 +136,7 @@ static int linearise(const tfti_views *vw, const double u[3][3],
         for (int e = 0; e < 2; e++) {
             double g[3], pe = e ? py : px;
             for (int a = 0; a < 3; a++)
-                g[a] = k * (PB[3 * e + a] - pe * PB[6 + a]);
+                g[a] = k * (P[4 * e + col[a]] - pe * P[8 + col[a]]);
             for (int a = 0; a < 3; a++) {
                 fit->Jtr[a] += g[a] * r[e];
                 for (int b = 0; b <= a; b++)
@@ -172,17 +182,17 @@ static int damped_step(const double JtJ[9], const double Jtr[3], double mu,
 
 static void retract(const point_fit *fit, const double d[3], double Xn[4])
 {
-    const double *B = fit->B;
     for (int i = 0; i < 4; i++)
-        Xn[i] = fit->X[i] + B[3 * i] * d[0] + B[3 * i + 1] * d[1] +
-                B[3 * i + 2] * d[2];
+        Xn[i] = fit->X[i];
+    for (int a = 0; a < 3; a++)
+        Xn[fit->col[a]] += d[a];
     double n = sqrt(Xn[0] * Xn[0] + Xn[1] * Xn[1] + Xn[2] * Xn[2] +
                     Xn[3] * Xn[3]);
     for (int i = 0; i < 4; i++)
         Xn[i] /= n;
 }
 
-/* Levenberg-Marquardt on the 3 tangent coordinates of X: each trial point
+/* Levenberg-Marquardt on the 3 chart coordinates of X: each trial point
  * is linearised at once, so an accepted step costs one evaluation. A step
  * below 1e-9 (X has unit norm) is taken without evaluating it: Gauss-Newton
  * converges quadratically there, so the cost it leaves is at rounding level. */

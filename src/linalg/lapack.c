@@ -92,6 +92,8 @@ int tfti_lstsq_small(int m, int n, double *A, double *b, double *x)
  * TFT_ERR_DEGENERATE if A is not positive definite. */
 int tfti_spd_solve(int n, double *A, double *b)
 {
+    if (n <= 32)
+        return tfti_chol_solve_small(n, A, b);
     lapack_int info = LAPACKE_dposv_work(LAPACK_COL_MAJOR, 'L', n, 1, A, n,
                                          b, n);
     if (info > 0)

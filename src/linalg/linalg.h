@@ -24,6 +24,9 @@ int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
 /* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
+/* A x = b for SPD n x n A (column-major, lower triangle; destroyed),
+ * b <- x, by a plain Cholesky; TFT_ERR_DEGENERATE if not PD. */
+int tfti_chol_solve_small(int n, double *A, double *b);
 
 /* ---- LAPACK (lapack.c) ----
  * Small calls use stack workspace; tfti_svd_vt allocates through c. */
@@ -40,7 +43,8 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
 /* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
 int tfti_cholesky_upper(int n, double *A);
-/* A x = b for n x n SPD A by Cholesky (dposv); A destroyed, b <- x. */
+/* A x = b for n x n SPD A by Cholesky (dposv; n <= 32 by
+ * tfti_chol_solve_small); A destroyed, b <- x. */
 int tfti_spd_solve(int n, double *A, double *b);
 /* QR update: R (n x n upper, ld n) and B (b x n, ld ldb) -> new R of
  * [R; B]; B is destroyed. work holds tfti_qr_work_size(n, b) doubles. */

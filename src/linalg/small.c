@@ -185,3 +185,40 @@ void tfti_sym4_eigen(double A[16], double V[16], double w[4])
     for (int i = 0; i < 16; i++)
         V[i] = Vs[i];
 }
+
+/* A x = b for the SPD n x n A (column-major, lower triangle read, A
+ * overwritten by its Cholesky factor), b <- x. For the small systems of
+ * the core (n <= 32: the LM's 18 x 18 camera block, the 22 parameters of
+ * the algebraic minimisation) a plain loop is several times faster than
+ * dposv, whose argument checks and blocking dominate at this size. */
+int tfti_chol_solve_small(int n, double *A, double *b)
+{
+    for (int j = 0; j < n; j++) {
+        double d = A[j + n * j];
+        for (int k = 0; k < j; k++)
+            d -= A[j + n * k] * A[j + n * k];
+        if (!(d > 0.0))
+            return TFT_ERR_DEGENERATE;
+        d = sqrt(d);
+        A[j + n * j] = d;
+        for (int i = j + 1; i < n; i++) {
+            double s = A[i + n * j];
+            for (int k = 0; k < j; k++)
+                s -= A[i + n * k] * A[j + n * k];
+            A[i + n * j] = s / d;
+        }
+    }
+    for (int i = 0; i < n; i++) { /* L y = b */
+        double s = b[i];
+        for (int k = 0; k < i; k++)
+            s -= A[i + n * k] * b[k];
+        b[i] = s / A[i + n * i];
+    }
+    for (int i = n - 1; i >= 0; i--) { /* L^T x = y */
+        double s = b[i];
+        for (int k = i + 1; k < n; k++)
+            s -= A[k + n * i] * b[k];
+        b[i] = s / A[i + n * i];
+    }
+    return TFT_OK;
+}

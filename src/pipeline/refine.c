@@ -45,11 +45,8 @@ static void store_state(tfti_job *j, const tfti_frames *f,
     for (size_t i = 0; i < j->in.n; i++)
         tfti_denormalize_point(f, s->X + 4 * i, j->res.X + 4 * i);
     for (size_t i = 0; i < j->in.m; i++) {
-        double X[8];
-        tfti_line_points_near(&j->in, f, i, s->L + 8 * i, s->L + 8 * i + 4,
-                              X);
-        tfti_denormalize_point(f, X, j->res.L + 8 * i);
-        tfti_denormalize_point(f, X + 4, j->res.L + 8 * i + 4);
+        tfti_denormalize_point(f, s->L + 8 * i, j->res.L + 8 * i);
+        tfti_denormalize_point(f, s->L + 8 * i + 4, j->res.L + 8 * i + 4);
     }
     tfti_pixel_results(j, f, NULL, s->P);
     tfti_job_residuals(j);
