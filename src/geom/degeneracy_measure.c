@@ -32,6 +32,7 @@ typedef struct fits {
     int epipolar;    /* F computed (the epipoles are defined) */
     double hsq[3], csq[3], lsq[3], tsq;
     int full;        /* the fits too, not just collinearity and noise */
+    size_t stride;   /* every stride-th point enters the noise's median */
     tfti_hist esq;   /* squared Sampson distances */
 } fits;
 
@@ -168,8 +169,10 @@ static void point_second(const tfti_input *in, const tfti_frames *f,
         w->lsq[v] += tfti_tls_sq(w->n[v], u[v]);
     }
     if (w->epipolar) {
-        tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[0], xy, xy + 2));
-        tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[1], xy, xy + 4));
+        if (i % w->stride == 0) { /* a median: 2048 distances will do */
+            tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[0], xy, xy + 2));
+            tfti_hist_add(&w->esq, tfti_sampson_sq(w->F[1], xy, xy + 4));
+        }
     } else {
         tfti_transfer_point_raw(t, u[0], u[1], u3);
         w->tsq += tfti_point_transfer_sq(f->Ninv[2], u3, xy + 4);
@@ -264,6 +267,7 @@ int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
     fits w;
     memset(&w, 0, sizeof w);
     w.full = full;
+    w.stride = in->n > 2048 ? in->n / 1024 : 1;
     d->valid = 0;
     first_pass(in, f, &w);
     if (full && solve_fits(f, &w) != TFT_OK)

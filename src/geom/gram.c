@@ -152,43 +152,33 @@ double tfti_normal_point9(const double u1[3], const double u2[3],
     return e;
 }
 
-/* a_1, a_2 of eq. (11) (see pair_gram) as the rows of W (2 x 3). */
-static void pair_rows(const double u[3], double W[6])
-{
-    W[0] = 1.0; W[1] = 0.0; W[2] = -u[0];
-    W[3] = 0.0; W[4] = 1.0; W[5] = -u[1];
-}
-
-/* The same for the 4 rows of eq. (11): E = W2 M W3^T (2 x 2) and
- * A_i^T E = u1 (x) (W2^T E W3). */
+/* The same for the 4 rows of eq. (11): with W = [e_1 - u^1 e_3; e_2 -
+ * u^2 e_3] (the rows a_i of pair_gram6), E = W2 M W3^T (2 x 2) and A_i^T E
+ * = u1 (x) (W2^T E W3); W's sparsity leaves about 80 multiply-adds. */
 double tfti_normal_point4(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27],
                           double g[27])
 {
-    double W2[6], W3[6], M[9], WM[6], E[4], Q[9], e = 0.0;
-    pair_rows(u2, W2);
-    pair_rows(u3, W3);
+    double M[9], E[2][2], F[2][3], Q[9], e = 0.0;
     for (int jk = 0; jk < 9; jk++)
         M[jk] = u1[0] * t[jk] + u1[1] * t[9 + jk] + u1[2] * t[18 + jk];
-    for (int i = 0; i < 2; i++)
+    for (int i = 0; i < 2; i++) {
+        double row[3]; /* row i of W2 M */
         for (int m = 0; m < 3; m++)
-            WM[3 * i + m] = W2[3 * i] * M[m] + W2[3 * i + 1] * M[3 + m] +
-                            W2[3 * i + 2] * M[6 + m];
-    for (int i = 0; i < 2; i++)
+            row[m] = M[3 * i + m] - u2[i] * M[6 + m];
         for (int l = 0; l < 2; l++) {
-            E[2 * i + l] = WM[3 * i] * W3[3 * l] +
-                           WM[3 * i + 1] * W3[3 * l + 1] +
-                           WM[3 * i + 2] * W3[3 * l + 2];
-            e += E[2 * i + l] * E[2 * i + l];
+            E[i][l] = row[l] - u3[l] * row[2];
+            e += E[i][l] * E[i][l];
         }
-    for (int j = 0; j < 3; j++)
-        for (int m = 0; m < 3; m++) {
-            double acc = 0.0;
-            for (int i = 0; i < 2; i++)
-                for (int l = 0; l < 2; l++)
-                    acc += W2[3 * i + j] * E[2 * i + l] * W3[3 * l + m];
-            Q[3 * j + m] = acc;
-        }
+        F[i][0] = E[i][0]; /* E W3 */
+        F[i][1] = E[i][1];
+        F[i][2] = -(E[i][0] * u3[0] + E[i][1] * u3[1]);
+    }
+    for (int m = 0; m < 3; m++) { /* W2^T (E W3) */
+        Q[m] = F[0][m];
+        Q[3 + m] = F[1][m];
+        Q[6 + m] = -(u2[0] * F[0][m] + u2[1] * F[1][m]);
+    }
     for (int jm = 0; jm < 9; jm++)
         for (int i = 0; i < 3; i++)
             g[9 * i + jm] += u1[i] * Q[jm];

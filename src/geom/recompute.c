@@ -74,7 +74,7 @@ static void refine_yp(const tfti_sys *s, const double a4[3],
                       const double b4[3], const double *Vp, const double sv[15],
                       const double Wt[15 * 15], double yp[15])
 {
-    for (int pass = 0; pass < 2; pass++) {
+    for (int pass = 0; pass < 1; pass++) {
         double y[18], t[27], g[27], q[15], d[15] = {0.0};
         expand(a4, b4, Vp, yp, y, t);
         double lambda = tfti_normal_apply(s, t, g);

@@ -10,7 +10,7 @@
 #include <math.h>
 #include "geom/system.h"
 
-#define PASSES 2
+#define PASSES 1
 
 /* sv, Vt: the SVD of R (R^T R = G + shift I: eigenvalues sv^2 - shift,
  * eigenvectors the rows of Vt). t is corrected in place; resid2 gets
