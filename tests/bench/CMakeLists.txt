@@ -39,6 +39,22 @@ else()
 endif()
 # ---- end bench_refine + Ceres ---------------------------------------------
 
+# ---- BoofCV comparison (boofcv/) ------------------------------------------
+# A Java program against BoofCV 1.1.7 from Maven Central: boofcv/run.sh builds
+# it with Maven (into boofcv/target/) and runs it, and says "skipped" without
+# Maven or a JDK. The target bench_boofcv only exists when both are found and
+# is not part of ALL (Maven may need the network on its first build).
+find_program(TFT_MVN mvn)
+find_package(Java 17 QUIET COMPONENTS Development)
+if(TFT_MVN AND Java_JAVAC_EXECUTABLE)
+  add_custom_target(bench_boofcv
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/boofcv/run.sh --build VERBATIM)
+  message(STATUS "bench_boofcv: Maven and JDK ${Java_VERSION_STRING} found (target bench_boofcv)")
+else()
+  message(STATUS "bench_boofcv: Maven or a JDK >= 17 not found, not built")
+endif()
+# ---- end BoofCV ------------------------------------------------------------
+
 # bench_robust: 7-point linear vs 6-point samples in tft_solve_robust.
 add_executable(bench_robust bench_robust.c ../support/toutlier.c)
 target_compile_options(bench_robust PRIVATE ${TFT_WARN})
