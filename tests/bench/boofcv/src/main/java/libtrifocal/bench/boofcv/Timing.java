@@ -12,7 +12,8 @@ import java.util.List;
  *
  * <p>Warm-up: at least {@code warmupCalls} calls and {@code warmupSeconds} of
  * running, so the JIT has compiled the hot paths. Then the number of calls per
- * repetition is chosen so that one repetition lasts at least {@code minRepMs},
+ * repetition is chosen so that one repetition lasts at least {@code minRepMs}
+ * (of thread CPU time where the JVM measures it, so of wall time too),
  * and {@code reps} repetitions are timed (System.nanoTime; thread CPU time too,
  * since the machine may be shared). A repetition's time divided by its calls is
  * one sample; the summary gives the median and the spread of the samples.</p>
@@ -42,12 +43,16 @@ final class Timing {
         for (int done = 0; done < warmupCalls || System.nanoTime() - start < warmupSeconds * 1e9; done++)
             once(p, obs);
 
+        // Calls per repetition from thread CPU time where there is one, so that a
+        // moment of waiting for a core does not cut the count short.
         int calls = 1;
         while (true) {
+            long c0 = cpu ? mx.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
             for (int c = 0; c < calls; c++)
                 once(p, obs);
-            double ms = (System.nanoTime() - t0) / 1e6;
+            long ns = cpu ? mx.getCurrentThreadCpuTime() - c0 : System.nanoTime() - t0;
+            double ms = ns / 1e6;
             if (ms >= minRepMs)
                 break;
             double grow = ms <= 0 ? 10 : 1.2 * minRepMs / ms;
