@@ -112,6 +112,18 @@ RUST_SCALARS = {"int": "c_int", "double": "f64", "size_t": "usize",
                 "void": "c_void", "tft_problem": "tft_problem"}
 
 
+# C parameter names that are Rust keywords get a trailing '_' (as bindgen
+# spells them): tft_option_info has a parameter called type.
+RUST_KEYWORDS = {"as", "break", "const", "continue", "crate", "else", "enum",
+                 "extern", "false", "fn", "for", "if", "impl", "in", "let",
+                 "loop", "match", "mod", "move", "mut", "pub", "ref",
+                 "return", "self", "static", "struct", "super", "trait",
+                 "true", "type", "unsafe", "use", "where", "while", "async",
+                 "await", "dyn", "abstract", "become", "box", "do", "final",
+                 "macro", "override", "priv", "typeof", "unsized", "virtual",
+                 "yield", "try", "gen"}
+
+
 def rust_type(c):
     """Rust spelling of a C parameter or return type."""
     if c == "tft_alloc_fn":
@@ -134,7 +146,8 @@ def rust_text(fns, consts):
               "pub const TFT_VERSION_STRING: &str = \"%s\";" % version(consts),
               "", 'extern "C" {']
     for name, ret, params in fns:
-        args = ", ".join("%s: %s" % (n if n != "fn" else "fn_", rust_type(t))
+        args = ", ".join("%s: %s" % (n + "_" if n in RUST_KEYWORDS else n,
+                                      rust_type(t))
                          for t, n in params)
         tail = "" if ret == "void" else " -> " + rust_type(ret)
         lines.append("    pub fn %s(%s)%s;" % (name, args, tail))

@@ -116,7 +116,7 @@ extern "C" {
     pub fn tft_set_option(p: *mut tft_problem, key: c_int, value: f64) -> c_int;
     pub fn tft_get_option(p: *const tft_problem, key: c_int, value: *mut f64) -> c_int;
     pub fn tft_option_count() -> c_int;
-    pub fn tft_option_info(key: c_int, name: *mut *const c_char, type: *mut c_int, flags: *mut c_int, min: *mut f64, max: *mut f64, default_value: *mut f64) -> c_int;
+    pub fn tft_option_info(key: c_int, name: *mut *const c_char, type_: *mut c_int, flags: *mut c_int, min: *mut f64, max: *mut f64, default_value: *mut f64) -> c_int;
     pub fn tft_option_help(key: c_int) -> *const c_char;
     pub fn tft_option_key(name: *const c_char, key: *mut c_int) -> c_int;
     pub fn tft_option_value_name(key: c_int, value: c_int) -> *const c_char;
