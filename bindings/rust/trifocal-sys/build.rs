@@ -1,80 +1,160 @@
-//! Finds libtrifocal for linking.
+//! Finds or builds libtrifocal, checks that its header is this crate's
+//! version, and with the feature `bindgen` runs bindgen on that header.
 //!
-//! 1. `TRIFOCAL_LIB_DIR`: the directory holding `libtrifocal.so` (or `.dylib`,
-//!    `.a`); linked from there and, on ELF/Mach-O targets, recorded as an
-//!    rpath of this crate's tests so that they run without LD_LIBRARY_PATH.
-//! 2. otherwise `pkg-config` for the package `trifocal` (honours
-//!    PKG_CONFIG_PATH), version >= 0.1.0.
-//! 3. otherwise a panic saying what was tried.
+//! Where the library comes from (the first that applies):
+//! 1. feature `bundled`: the C sources, built by CMake (the `cmake` crate)
+//!    into a static library, linked with the system's LAPACKE and OpenBLAS
+//!    found by pkg-config. The sources are `csrc/` inside this crate when a
+//!    packaging step filled it (`../vendor-csrc.sh`), else the repository
+//!    this crate sits in (three levels up).
+//! 2. `TRIFOCAL_LIB_DIR`: the directory that holds libtrifocal.so (.dylib).
+//! 3. `pkg-config trifocal` (honours PKG_CONFIG_PATH), of this crate's version.
 //!
-//! The library directories are passed on to dependent crates as
-//! `DEP_TRIFOCAL_LIB_DIR` (a PATH-style list), the include directories as
-//! `DEP_TRIFOCAL_INCLUDE`.
+//! A shared library outside the loader's default directories is recorded as
+//! an rpath. Cargo applies a build script's link arguments to its own
+//! package only, so this covers trifocal-sys's tests; dependents get the
+//! directories as DEP_TRIFOCAL_RPATH (the `links` metadata) and record them
+//! in their own build scripts, as the trifocal crate does for its tests and
+//! examples. Also passed on: DEP_TRIFOCAL_LIB_DIR and DEP_TRIFOCAL_INCLUDE
+//! (PATH-style lists).
+//!
+//! The header checked is TRIFOCAL_HEADER if set, else the one that comes
+//! with the library; its TFT_VERSION_MAJOR.MINOR.PATCH must equal this
+//! crate's version, because generated.rs declares exactly that version.
 use std::env;
 use std::path::{Path, PathBuf};
 
+/// Where the library was found.
+struct Found {
+    lib_dirs: Vec<PathBuf>,
+    include_dirs: Vec<PathBuf>,
+    /// Directories of a shared library that the loader does not search.
+    rpath: Vec<PathBuf>,
+}
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-env-changed=TRIFOCAL_LIB_DIR");
-    println!("cargo:rerun-if-env-changed=PKG_CONFIG_PATH");
-
-    if let Some(dir) = env::var_os("TRIFOCAL_LIB_DIR") {
-        let dir = PathBuf::from(dir);
-        if !has_library(&dir) {
-            panic!(
-                "\n\ntrifocal-sys: TRIFOCAL_LIB_DIR is set to {:?}, but that directory \
-                 holds no libtrifocal.so / libtrifocal.dylib / libtrifocal.a / trifocal.lib.\n\
-                 Point it at the lib/ directory of an installed libtrifocal \
-                 (cmake --install BUILD --prefix PREFIX gives PREFIX/lib) or unset it \
-                 to use pkg-config.\n\n",
-                dir
-            );
-        }
-        let dir = dir.canonicalize().unwrap_or(dir);
-        println!("cargo:rustc-link-search=native={}", dir.display());
-        println!("cargo:rustc-link-lib=trifocal");
-        emit_dirs(&[dir], &[]);
-        return;
+    for var in ["TRIFOCAL_LIB_DIR", "TRIFOCAL_HEADER", "PKG_CONFIG_PATH"] {
+        println!("cargo:rerun-if-env-changed={var}");
     }
+    let found = locate();
+    let header = env::var_os("TRIFOCAL_HEADER")
+        .map(PathBuf::from)
+        .or_else(|| {
+            found
+                .include_dirs
+                .iter()
+                .map(|dir| dir.join("trifocal.h"))
+                .find(|h| h.is_file())
+        });
+    match &header {
+        Some(h) => check_version(h),
+        None => println!(
+            "cargo:warning=trifocal-sys: no trifocal.h next to the library; set \
+             TRIFOCAL_HEADER to check that it is version {}",
+            crate_version()
+        ),
+    }
+    emit(&found);
+    #[cfg(feature = "bindgen")]
+    run_bindgen(header.as_deref());
+}
 
+fn crate_version() -> String {
+    env::var("CARGO_PKG_VERSION").expect("cargo sets CARGO_PKG_VERSION")
+}
+
+#[cfg(feature = "bundled")]
+fn locate() -> Found {
+    bundled()
+}
+
+#[cfg(not(feature = "bundled"))]
+fn locate() -> Found {
+    match env::var_os("TRIFOCAL_LIB_DIR") {
+        Some(dir) => from_dir(PathBuf::from(dir)),
+        None => from_pkg_config(),
+    }
+}
+
+#[cfg(not(feature = "bundled"))]
+fn from_dir(dir: PathBuf) -> Found {
+    let names = [
+        "libtrifocal.so",
+        "libtrifocal.dylib",
+        "libtrifocal.a",
+        "trifocal.lib",
+    ];
+    if !names.iter().any(|name| dir.join(name).exists()) {
+        panic!(
+            "\n\ntrifocal-sys: TRIFOCAL_LIB_DIR is {dir:?}, but that directory holds no \
+             {}.\nPoint it at the lib/ directory of an installed libtrifocal (cmake \
+             --install BUILD --prefix PREFIX gives PREFIX/lib), or unset it to use \
+             pkg-config.\n\n",
+            names.join(" / ")
+        );
+    }
+    let dir = dir.canonicalize().unwrap_or(dir);
+    println!("cargo:rustc-link-search=native={}", dir.display());
+    println!("cargo:rustc-link-lib=trifocal");
+    // An installed tree has the header in PREFIX/include.
+    let include: Vec<PathBuf> = dir
+        .parent()
+        .map(|p| p.join("include"))
+        .into_iter()
+        .collect();
+    Found {
+        rpath: rpath_dirs(std::slice::from_ref(&dir)),
+        lib_dirs: vec![dir],
+        include_dirs: include,
+    }
+}
+
+#[cfg(not(feature = "bundled"))]
+fn from_pkg_config() -> Found {
+    let version = crate_version();
     match pkg_config::Config::new()
-        .atleast_version("0.1.0")
+        .exactly_version(&version)
         .probe("trifocal")
     {
+        // pkg-config has printed the link-search and link-lib lines.
         Ok(lib) => {
-            // pkg-config has printed the link-search and link-lib lines.
             let dirs: Vec<PathBuf> = lib
                 .link_paths
                 .iter()
                 .map(|p| p.canonicalize().unwrap_or_else(|_| p.clone()))
                 .collect();
-            emit_dirs(&dirs, &lib.include_paths);
+            Found {
+                rpath: rpath_dirs(&dirs),
+                lib_dirs: dirs,
+                include_dirs: lib.include_paths,
+            }
         }
         Err(err) => panic!(
-            "\n\ntrifocal-sys: cannot find libtrifocal. Tried:\n\
-             \x20 1. the environment variable TRIFOCAL_LIB_DIR: not set;\n\
-             \x20 2. pkg-config --atleast-version 0.1.0 trifocal: {}\n\
-             Fix: build and install the C library (cmake -S . -B build && \
-             cmake --build build && cmake --install build --prefix PREFIX), then either \
-             export TRIFOCAL_LIB_DIR=PREFIX/lib or add the directory holding trifocal.pc \
-             (PREFIX/lib/pkgconfig) to PKG_CONFIG_PATH.\n\n",
+            "\n\ntrifocal-sys: cannot find libtrifocal {version}. Tried:\n\
+             \x20 1. the feature `bundled` (build the C sources): not enabled;\n\
+             \x20 2. the environment variable TRIFOCAL_LIB_DIR: not set;\n\
+             \x20 3. pkg-config --exact-version {version} trifocal: {}\n\
+             Fix: install the C library (cmake -S . -B build && cmake --build build && \
+             cmake --install build --prefix PREFIX) and add PREFIX/lib/pkgconfig to \
+             PKG_CONFIG_PATH (or export TRIFOCAL_LIB_DIR=PREFIX/lib), or enable the \
+             feature `bundled`.\n\n",
             err.to_string().replace('\n', "\n     ")
         ),
     }
 }
 
-fn has_library(dir: &Path) -> bool {
-    [
-        "libtrifocal.so",
-        "libtrifocal.dylib",
-        "libtrifocal.a",
-        "trifocal.lib",
-    ]
-    .iter()
-    .any(|name| dir.join(name).exists())
+/// The directories that need an rpath: not on Windows (no rpath), and not
+/// the ones the dynamic loader searches anyway.
+#[cfg(not(feature = "bundled"))]
+fn rpath_dirs(dirs: &[PathBuf]) -> Vec<PathBuf> {
+    if env::var("CARGO_CFG_TARGET_OS").is_ok_and(|os| os == "windows") {
+        return Vec::new();
+    }
+    dirs.iter().filter(|d| !is_system_dir(d)).cloned().collect()
 }
 
-/// Directories the dynamic loader searches anyway: no rpath for them.
+#[cfg(not(feature = "bundled"))]
 fn is_system_dir(dir: &Path) -> bool {
     let s = dir.to_string_lossy();
     let s = s.trim_end_matches('/');
@@ -87,24 +167,126 @@ fn is_system_dir(dir: &Path) -> bool {
         || multiarch("/usr/lib/")
 }
 
-fn emit_dirs(lib_dirs: &[PathBuf], include_dirs: &[PathBuf]) {
-    let os = env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
-    let rpath_ok = os != "windows";
-    let mut rpath_dirs = Vec::new();
-    for dir in lib_dirs {
-        if rpath_ok && !is_system_dir(dir) {
-            // Applies to this crate's own tests; dependents read DEP_TRIFOCAL_LIB_DIR.
-            println!("cargo:rustc-link-arg=-Wl,-rpath,{}", dir.display());
-            rpath_dirs.push(dir.clone());
+/// Builds the static library from the C sources and links it.
+#[cfg(feature = "bundled")]
+fn bundled() -> Found {
+    let src = c_sources();
+    for part in ["CMakeLists.txt", "cmake", "include", "src"] {
+        println!("cargo:rerun-if-changed={}", src.join(part).display());
+    }
+    let out = cmake::Config::new(&src)
+        // The library only: the tests need Check, and the CLI and
+        // benchmarks would more than double the build time.
+        .define("TFT_BUILD_TESTS", "OFF")
+        .define("TFT_BUILD_BENCH", "OFF")
+        .define("TFT_BUILD_CLI", "OFF")
+        // Optimised whatever cargo's profile: nobody steps through the
+        // numerical core from Rust, and a -O0 core slows every test.
+        .profile("Release")
+        .build_target("trifocal_static")
+        .build();
+    let lib_dir = out.join("build").join("src");
+    println!("cargo:rustc-link-search=native={}", lib_dir.display());
+    println!("cargo:rustc-link-lib=static=trifocal");
+    // What libtrifocal.a leaves to the final link (trifocal.pc's
+    // Requires.private and Libs.private).
+    for dep in ["lapacke", "openblas"] {
+        if let Err(err) = pkg_config::probe_library(dep) {
+            panic!("\n\ntrifocal-sys (bundled): pkg-config {dep}: {err}\n(Debian: apt-get install liblapacke-dev libopenblas-dev)\n\n");
         }
     }
-    if let Ok(joined) = env::join_paths(lib_dirs) {
-        println!("cargo:lib_dir={}", joined.to_string_lossy());
+    println!("cargo:rustc-link-lib=m");
+    Found {
+        lib_dirs: vec![lib_dir],
+        include_dirs: vec![src.join("include")],
+        rpath: Vec::new(),
     }
-    if let Ok(joined) = env::join_paths(&rpath_dirs) {
-        println!("cargo:rpath={}", joined.to_string_lossy());
+}
+
+/// `csrc/` of a packaged crate, else the repository around this crate.
+#[cfg(feature = "bundled")]
+fn c_sources() -> PathBuf {
+    let manifest = PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").expect("set by cargo"));
+    let candidates = [manifest.join("csrc"), manifest.join("../../..")];
+    for dir in &candidates {
+        if dir.join("CMakeLists.txt").is_file() && dir.join("include/trifocal.h").is_file() {
+            return dir.canonicalize().unwrap_or_else(|_| dir.clone());
+        }
     }
-    if let Ok(joined) = env::join_paths(include_dirs) {
-        println!("cargo:include={}", joined.to_string_lossy());
+    panic!(
+        "\n\ntrifocal-sys (bundled): no C sources in {:?} (a packaged crate) nor in {:?} \
+         (the repository). Fill csrc/ with bindings/rust/vendor-csrc.sh.\n\n",
+        candidates[0], candidates[1]
+    );
+}
+
+fn emit(found: &Found) {
+    for dir in &found.rpath {
+        println!("cargo:rustc-link-arg=-Wl,-rpath,{}", dir.display());
     }
+    for (key, dirs) in [
+        ("lib_dir", &found.lib_dirs),
+        ("rpath", &found.rpath),
+        ("include", &found.include_dirs),
+    ] {
+        if let Ok(joined) = env::join_paths(dirs) {
+            println!("cargo:{key}={}", joined.to_string_lossy());
+        }
+    }
+}
+
+/// Panics unless the header's TFT_VERSION_MAJOR.MINOR.PATCH is this crate's
+/// version.
+fn check_version(header: &Path) {
+    println!("cargo:rerun-if-changed={}", header.display());
+    let text = std::fs::read_to_string(header)
+        .unwrap_or_else(|e| panic!("\n\ntrifocal-sys: cannot read {header:?}: {e}\n\n"));
+    let part = |name: &str| -> String {
+        for line in text.lines() {
+            let mut words = line.split_whitespace();
+            if words.next() == Some("#define") && words.next() == Some(name) {
+                if let Some(n) = words.next().filter(|w| w.parse::<u32>().is_ok()) {
+                    return n.to_string();
+                }
+            }
+        }
+        panic!("\n\ntrifocal-sys: {header:?} has no `#define {name} <number>`\n\n")
+    };
+    let found = ["MAJOR", "MINOR", "PATCH"]
+        .map(|p| part(&format!("TFT_VERSION_{p}")))
+        .join(".");
+    let want = crate_version();
+    if found != want {
+        panic!(
+            "\n\ntrifocal-sys {want} declares the API of libtrifocal {want}, but {header:?} \
+             is version {found}. Build against libtrifocal {want}, or use the \
+             trifocal-sys of version {found}.\n\n"
+        );
+    }
+}
+
+/// OUT_DIR/bindgen.rs: bindgen's reading of the header, which
+/// tests/bindgen.rs compares with generated.rs.
+#[cfg(feature = "bindgen")]
+fn run_bindgen(header: Option<&Path>) {
+    let header = header.unwrap_or_else(|| {
+        panic!("\n\ntrifocal-sys: the feature bindgen needs the header: set TRIFOCAL_HEADER\n\n")
+    });
+    let out = PathBuf::from(env::var_os("OUT_DIR").expect("set by cargo")).join("bindgen.rs");
+    bindgen::Builder::default()
+        .header(header.to_string_lossy())
+        .allowlist_function("tft_.*")
+        .allowlist_type("tft_.*")
+        .allowlist_var("TFT_.*")
+        // C enums as plain constants with their C names, as in generated.rs.
+        .default_enum_style(bindgen::EnumVariation::Consts)
+        .prepend_enum_name(false)
+        .generate_comments(false)
+        .layout_tests(false)
+        // The test reads tokens, not layout: no rustfmt needed.
+        .formatter(bindgen::Formatter::None)
+        .generate()
+        .unwrap_or_else(|e| panic!("\n\ntrifocal-sys: bindgen on {header:?}: {e}\n\n"))
+        .write_to_file(&out)
+        .unwrap_or_else(|e| panic!("\n\ntrifocal-sys: cannot write {out:?}: {e}\n\n"));
 }

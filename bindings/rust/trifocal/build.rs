@@ -1,7 +1,9 @@
 //! Records the library directories found by trifocal-sys (DEP_TRIFOCAL_RPATH,
-//! non-system directories only) as rpaths of this crate's tests and examples,
-//! so that `cargo test` and `cargo run --example demo` find libtrifocal.so
-//! without LD_LIBRARY_PATH.
+//! non-system directories of a shared library only) as rpaths of this
+//! crate's tests and examples, so that `cargo test` and `cargo run --example
+//! demo` find libtrifocal.so without LD_LIBRARY_PATH. trifocal-sys cannot do
+//! it for us: cargo applies a build script's link arguments to the targets
+//! of its own package only.
 use std::env;
 
 fn main() {

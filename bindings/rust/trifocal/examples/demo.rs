@@ -1,33 +1,63 @@
 //! Solve the bundled demo scene (or a correspondence file), refine, and
 //! print the residuals.
 //!
-//!     cargo run --example demo -- [--hex] [--no-refine] [FILE]
+//!     cargo run --example demo -- [--hex] [--no-refine] [--set NAME=VALUE]... [FILE]
+//!     cargo run --example demo -- --options
 //!
 //! FILE defaults to bindings/demo_scene.txt. With --hex only the 27 tensor
 //! entries of the final solution are printed, one per line, as the 16 hex
 //! digits of their IEEE-754 bit patterns (`{:016x}` of `f64::to_bits`), for
 //! comparing the bindings bit for bit; --no-refine stops after the linear
-//! solution.
+//! solution. --set sets a library option by its name in the library's
+//! table (`--set camera_method=closed-form`); --options lists them.
 use std::error::Error;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use trifocal::{Problem, ResidualKind};
+use trifocal::{option_table, OptionType, Problem, ResidualKind};
+
+const USAGE: &str = "usage: demo [--hex] [--no-refine] [--set NAME=VALUE]... [FILE] | --options";
+
+/// The library's option table, one option a line.
+fn list_options(out: &mut dyn Write) -> std::io::Result<()> {
+    for o in option_table() {
+        let values = match o.kind {
+            OptionType::Enum => o.value_names().join("|"),
+            _ => format!(
+                "{}{}, {}]",
+                if o.min_excluded { "(" } else { "[" },
+                o.min,
+                o.max
+            ),
+        };
+        let default = o.value_text(o.default);
+        writeln!(
+            out,
+            "{:<25} {:<29} default {:<9} {}",
+            o.name, values, default, o.help
+        )?;
+    }
+    Ok(())
+}
 
 fn run(out: &mut dyn Write) -> Result<(), Box<dyn Error>> {
     let mut hex = false;
     let mut refine = true;
     let mut path = None;
-    for arg in std::env::args().skip(1) {
+    let mut settings = Vec::new();
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
         match arg.as_str() {
             "--hex" => hex = true,
             "--no-refine" => refine = false,
+            "--set" => settings.push(args.next().ok_or("--set needs NAME=VALUE")?),
+            "--options" => return Ok(list_options(out)?),
             "-h" | "--help" => {
-                writeln!(out, "usage: demo [--hex] [--no-refine] [FILE]")?;
+                writeln!(out, "{USAGE}")?;
                 return Ok(());
             }
-            s if s.starts_with("--") => return Err(format!("unknown option {s}").into()),
+            s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}").into()),
             s => path = Some(PathBuf::from(s)),
         }
     }
@@ -39,6 +69,10 @@ fn run(out: &mut dyn Write) -> Result<(), Box<dyn Error>> {
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
 
     let mut p = Problem::new()?;
+    for s in &settings {
+        let (name, value) = s.split_once('=').ok_or("--set needs NAME=VALUE")?;
+        p.set_option_by_name(name, value)?;
+    }
     p.add_text(&text)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let linear = p.solve()?;

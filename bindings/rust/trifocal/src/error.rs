@@ -15,7 +15,7 @@ use trifocal_sys as sys;
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Error {
-    /// `TFT_ERR_INVALID_ARGUMENT`: wrong shape, count 0, bad option value.
+    /// `TFT_ERR_INVALID_ARGUMENT`: wrong shape, bad option value or name.
     InvalidArgument(String),
     /// `TFT_ERR_NONFINITE`: a NaN or Inf coordinate or value.
     NonFinite(String),
@@ -52,8 +52,11 @@ pub enum Error {
     BadThreshold(String),
     /// `TFT_ERR_BAD_CONFIDENCE`: robust confidence outside (0, 1).
     BadConfidence(String),
-    /// `TFT_ERR_NO_GOOD_SAMPLE`: every robust sample was degenerate.
+    /// `TFT_ERR_NO_GOOD_SAMPLE`: no robust model (every sample was
+    /// degenerate, or no model had enough inliers for the final solve).
     NoGoodSample(String),
+    /// `TFT_ERR_OUT_OF_RANGE`: a coordinate beyond +-1e100 pixels.
+    OutOfRange(String),
     /// A status code this version of the crate does not know.
     Unknown(i32, String),
 }
@@ -84,6 +87,7 @@ impl Error {
             Error::BadThreshold(_) => sys::TFT_ERR_BAD_THRESHOLD,
             Error::BadConfidence(_) => sys::TFT_ERR_BAD_CONFIDENCE,
             Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
+            Error::OutOfRange(_) => sys::TFT_ERR_OUT_OF_RANGE,
             Error::Unknown(code, _) => *code,
         }
     }
@@ -110,23 +114,34 @@ impl Error {
             | Error::BadThreshold(m)
             | Error::BadConfidence(m)
             | Error::NoGoodSample(m)
+            | Error::OutOfRange(m)
             | Error::Unknown(_, m) => m,
         }
     }
 
-    /// Whether the tensor or the cameras could not be determined: `Degenerate`
-    /// and the named degeneracies (`Planar`, `Concurrent`,
-    /// `CoincidentCentres`; `NoGoodSample` for a robust solve), which the
-    /// library reported as `TFT_ERR_DEGENERATE` before it named the cause.
+    /// The code of this error's family (`tft_status_base`). Later codes
+    /// refine earlier ones: `Planar`, `Concurrent`, `CoincidentCentres` and
+    /// `NoGoodSample` belong to `TFT_ERR_DEGENERATE`; `BadThreshold`,
+    /// `BadConfidence` and `OutOfRange` to `TFT_ERR_INVALID_ARGUMENT`;
+    /// every other code is its own family. The library decides, so a code
+    /// newer than this crate gets its family too.
+    pub fn base_code(&self) -> i32 {
+        // SAFETY: a pure function of its argument.
+        unsafe { sys::tft_status_base(self.code()) }
+    }
+
+    /// This error as its family, with the same message: for example
+    /// `Error::Planar(m).family()` is `Error::Degenerate(m)`, so that
+    /// `matches!(e.family(), Error::Degenerate(_))` covers every named
+    /// degeneracy, and `Error::InvalidArgument(_)` every bad value.
+    pub fn family(&self) -> Error {
+        Error::from_code(self.base_code(), self.message())
+    }
+
+    /// Whether the tensor, the cameras or a robust model could not be
+    /// determined: the family `TFT_ERR_DEGENERATE`.
     pub fn is_degenerate(&self) -> bool {
-        matches!(
-            self,
-            Error::Degenerate(_)
-                | Error::Planar(_)
-                | Error::Concurrent(_)
-                | Error::CoincidentCentres(_)
-                | Error::NoGoodSample(_)
-        )
+        self.base_code() == sys::TFT_ERR_DEGENERATE
     }
 
     /// The error for a non-zero status code with the given message.
@@ -152,6 +167,7 @@ impl Error {
             sys::TFT_ERR_BAD_THRESHOLD => Error::BadThreshold(m),
             sys::TFT_ERR_BAD_CONFIDENCE => Error::BadConfidence(m),
             sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
+            sys::TFT_ERR_OUT_OF_RANGE => Error::OutOfRange(m),
             other => Error::Unknown(other, m),
         }
     }

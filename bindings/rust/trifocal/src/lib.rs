@@ -25,9 +25,16 @@
 //! names the C status code and carries the library's message. Wrong shapes
 //! are either impossible (fixed-size arrays such as `&[[f64; 6]]`) or
 //! reported as [`Error::InvalidArgument`] (flat slices); NaN/Inf inputs as
-//! [`Error::NonFinite`]. A [`Problem`] frees its handle on drop, so a freed
+//! [`Error::NonFinite`]. [`Error::family`] maps the refined codes to the
+//! families the library defines (`tft_status_base`): every named
+//! degeneracy is a [`Error::Degenerate`], every bad value an
+//! [`Error::InvalidArgument`]. A [`Problem`] frees its handle on drop, so a freed
 //! handle cannot be used. `Problem` is `Send`, not `Sync`: one handle per
 //! thread.
+//!
+//! Options are typed ([`Setting`]) or named as in the library's own table
+//! ([`Problem::set_option_by_name`], [`option_table`]): names, ranges,
+//! defaults and help all come from the library.
 //!
 //! The raw declarations are in the `trifocal-sys` crate, re-exported as
 //! [`sys`].
@@ -37,6 +44,7 @@ mod error;
 mod free;
 mod options;
 mod problem;
+mod table;
 
 pub use error::{strerror, Error, Result};
 pub use free::{
@@ -50,4 +58,5 @@ pub use options::{
 pub use problem::{
     workspace_size, Diagnostics, Inliers, Problem, RefineInfo, Residuals, RobustInfo, Solution,
 };
+pub use table::{option_table, OptionInfo, OptionType};
 pub use trifocal_sys as sys;

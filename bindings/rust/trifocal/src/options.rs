@@ -1,7 +1,12 @@
 //! Typed options and the small enums of the C API.
+use std::fmt;
 use trifocal_sys as sys;
 
-/// Key of an option (`tft_option`), for [`crate::Problem::option`].
+use crate::table::OptionInfo;
+
+/// Key of an option (`tft_option`), for [`crate::Problem::option`]. Its
+/// name, kind, range, default and help come from the library's option
+/// table: [`OptionKey::info`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[repr(i32)]
 pub enum OptionKey {
@@ -21,6 +26,56 @@ pub enum OptionKey {
     RansacLocalRounds = sys::TFT_OPT_RANSAC_LOCAL_ROUNDS,
     Epipoles = sys::TFT_OPT_EPIPOLES,
     PointReweight = sys::TFT_OPT_POINT_REWEIGHT,
+}
+
+impl OptionKey {
+    /// The variant of a `TFT_OPT_*` key, `None` for a key this crate does
+    /// not name.
+    pub fn from_key(key: i32) -> Option<OptionKey> {
+        use OptionKey::*;
+        let all = [
+            EquationsPerPoint,
+            CameraMethod,
+            LineReweight,
+            TriangulationIterations,
+            MaxIterations,
+            FunctionTolerance,
+            ParameterTolerance,
+            GradientTolerance,
+            InitialDamping,
+            Loss,
+            LossScale,
+            RansacMaxSamples,
+            RansacSampler,
+            RansacLocalRounds,
+            Epipoles,
+            PointReweight,
+        ];
+        all.into_iter().find(|k| *k as i32 == key)
+    }
+
+    /// The key of an option name of the library's table
+    /// (`"camera_method"`; '-' and '_' alike).
+    pub fn from_name(name: &str) -> Option<OptionKey> {
+        OptionInfo::by_name(name).and_then(|info| OptionKey::from_key(info.key))
+    }
+
+    /// This option's row of the library's option table.
+    pub fn info(self) -> OptionInfo {
+        // The build checks that the library is this crate's version, whose
+        // table has every key of this enum.
+        OptionInfo::of(self as i32).expect("the library's option table has every OptionKey")
+    }
+
+    /// This option's name in the library's table (`"camera_method"`).
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+}
+
+/// The name of an enum option's value in the library's table.
+fn value_name(key: OptionKey, value: i32) -> &'static str {
+    key.info().value_name(value).unwrap_or("?")
 }
 
 /// How the cameras are computed from the tensor (`tft_camera_method`).
@@ -70,48 +125,79 @@ pub enum EpipoleMethod {
     Algebraic = sys::TFT_EPIPOLES_ALGEBRAIC,
 }
 
+impl CameraMethod {
+    /// The value's name in the library's table (`"closed-form"`).
+    pub fn name(self) -> &'static str {
+        value_name(OptionKey::CameraMethod, self as i32)
+    }
+}
+
+impl Loss {
+    /// The value's name in the library's table (`"huber"`).
+    pub fn name(self) -> &'static str {
+        value_name(OptionKey::Loss, self as i32)
+    }
+}
+
+impl Sampler {
+    /// The value's name in the library's table (`"six-point"`).
+    pub fn name(self) -> &'static str {
+        value_name(OptionKey::RansacSampler, self as i32)
+    }
+}
+
+impl EpipoleMethod {
+    /// The value's name in the library's table (`"algebraic"`).
+    pub fn name(self) -> &'static str {
+        value_name(OptionKey::Epipoles, self as i32)
+    }
+}
+
 /// One option with its value, for [`crate::Problem::set_option`].
 ///
 /// The variants are typed, but the library still checks the ranges: for
 /// example `EquationsPerPoint(5)` or a negative tolerance gives
 /// [`crate::Error::InvalidArgument`], a NaN gives
 /// [`crate::Error::NonFinite`], and the option keeps its previous value.
+/// Defaults, ranges and help are the library's: [`OptionKey::info`].
+/// `Display` gives `name=value` with the table's names
+/// (`camera_method=closed-form`), as
+/// [`crate::Problem::set_option_by_name`] takes them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Setting {
-    /// 9 (eq. 8/9) or 4 (eq. 11) equations per point (see
-    /// [`crate::Problem::option`] for the library's default).
+    /// 4 (eq. 11) or 9 (eq. 8/9, the paper's) equations per point.
     EquationsPerPoint(u32),
-    /// Camera method (default [`CameraMethod::Recompute`]).
+    /// How the cameras are computed from the tensor.
     CameraMethod(CameraMethod),
-    /// Iterations of the Section 4 re-weighting of line equations; 0 = off.
+    /// Passes of the Section 4 re-weighting of line equations; 0 = off.
     LineReweight(u32),
-    /// Gauss-Newton iterations of each point's triangulation (default 20).
+    /// Gauss-Newton steps of each point's triangulation; 0 = linear only.
     TriangulationIterations(u32),
-    /// Refinement iteration limit (default 500).
+    /// Refinement iteration limit.
     MaxIterations(u32),
-    /// Stop when the cost decreases by less than this fraction (1e-12).
+    /// Stop when the cost decreases by less than this fraction.
     FunctionTolerance(f64),
-    /// Stop when |step| < tol * (|x| + tol) (1e-12).
+    /// Stop when |step| < tol * (|x| + tol).
     ParameterTolerance(f64),
-    /// Stop when the largest gradient entry falls below this (1e-14).
+    /// Stop when the largest gradient entry falls below this.
     GradientTolerance(f64),
-    /// Initial Levenberg-Marquardt damping relative to diag(J^T J) (1e-4).
+    /// Initial Levenberg-Marquardt damping relative to diag(J^T J).
     InitialDamping(f64),
-    /// Robust loss of the refinement (default none).
+    /// Robust loss of the refinement.
     Loss(Loss),
-    /// Scale of the robust loss in pixels (default 1).
+    /// Scale of the robust loss in pixels.
     LossScale(f64),
-    /// Robust solve: most samples drawn (default 100000).
+    /// Robust solve: most samples drawn.
     RansacMaxSamples(u32),
-    /// Robust solve: the minimal samples (default [`Sampler::Auto`]).
+    /// Robust solve: the minimal samples.
     RansacSampler(Sampler),
     /// Robust solve: local-optimisation rounds on the inliers of each new
-    /// best model (default 4; 0 = off).
+    /// best model; 0 = off.
     RansacLocalRounds(u32),
     /// How the epipoles are found.
     Epipoles(EpipoleMethod),
-    /// Iterations of the re-weighting of each point equation towards a
-    /// geometric distance (0 = off).
+    /// Passes of the re-weighting of each point equation towards a
+    /// geometric distance; 0 = off.
     PointReweight(u32),
 }
 
@@ -158,6 +244,13 @@ impl Setting {
             | Setting::InitialDamping(v)
             | Setting::LossScale(v) => v,
         }
+    }
+}
+
+impl fmt::Display for Setting {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let info = self.key().info();
+        write!(f, "{}={}", info.name, info.value_text(self.value()))
     }
 }
 
@@ -208,14 +301,13 @@ pub enum Work {
 }
 
 impl Work {
-    /// The `TFT_WORK_*` flags.
-    pub fn flags(self) -> u32 {
-        let f = match self {
+    /// The `TFT_WORK_*` flags (`TFT_WORK_ROBUST` implies refine).
+    pub fn flags(self) -> i32 {
+        match self {
             Work::Solve => sys::TFT_WORK_SOLVE,
             Work::Refine => sys::TFT_WORK_REFINE,
-            Work::Robust => sys::TFT_WORK_REFINE | sys::TFT_WORK_ROBUST,
-        };
-        f as u32
+            Work::Robust => sys::TFT_WORK_ROBUST,
+        }
     }
 }
 
@@ -253,8 +345,8 @@ impl Termination {
     }
 }
 
-impl std::fmt::Display for Termination {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl fmt::Display for Termination {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.as_str())
     }
 }

@@ -6,6 +6,7 @@ use trifocal_sys as sys;
 
 use crate::error::{strerror, Error, Result};
 use crate::options::{Diagnostic, OptionKey, ResidualKind, Setting, Termination, Work};
+use crate::table::{unknown_option, OptionInfo};
 
 /// RMS residuals in pixels (Section 7 of the paper).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -17,36 +18,38 @@ pub struct Residuals {
     pub lines_rms: f64,
 }
 
-/// The report of the last refinement (`tft_get_refine_info`).
+/// The report of the last refinement: counts from `tft_get_refine_count`,
+/// costs from `tft_get_refine_info`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RefineInfo {
-    pub iterations: u64,
-    pub successful_steps: u64,
-    pub unsuccessful_steps: u64,
+    pub iterations: usize,
+    pub successful_steps: usize,
+    pub unsuccessful_steps: usize,
     /// Sum of squared residuals before the refinement, pixels^2.
     pub initial_cost: f64,
     /// Sum of squared residuals after it, pixels^2.
     pub final_cost: f64,
     pub termination: Termination,
-    pub cost_evaluations: u64,
-    pub jacobian_evaluations: u64,
+    pub cost_evaluations: usize,
+    pub jacobian_evaluations: usize,
 }
 
-/// The figures of the last robust solve (`tft_get_robust_info`).
+/// The figures of the last robust solve: counts from
+/// `tft_get_robust_count`, the score from `tft_get_robust_info`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RobustInfo {
     /// Samples drawn.
-    pub samples: u64,
+    pub samples: usize,
     /// Samples that gave no model.
-    pub degenerate_samples: u64,
+    pub degenerate_samples: usize,
     /// Models scored.
-    pub models: u64,
+    pub models: usize,
     pub inlier_points: usize,
     pub inlier_lines: usize,
     /// MSAC score of the best model.
     pub score: f64,
     /// The adaptive bound on the samples at the end.
-    pub required_samples: u64,
+    pub required_samples: usize,
 }
 
 /// The inliers of the last robust solve (`tft_get_inliers`), true = inlier.
@@ -192,10 +195,24 @@ impl fmt::Debug for Problem {
     }
 }
 
-/// A buffer of `n` rows for a getter; never empty, so the C side always gets
-/// a valid pointer, then cut to `n` rows.
-fn rows<T: Copy>(n: usize, zero: T) -> Vec<T> {
-    vec![zero; n.max(1)]
+/// The pointer to pass for an input slice: NULL when it is empty, which the
+/// library accepts for every array of zero length (an empty slice's own
+/// pointer is dangling, fine for Rust but not a C array).
+fn in_ptr<T>(s: &[T]) -> *const T {
+    if s.is_empty() {
+        ptr::null()
+    } else {
+        s.as_ptr()
+    }
+}
+
+/// The pointer to pass for an output buffer: NULL when it is empty.
+fn out_ptr<T>(s: &mut [T]) -> *mut T {
+    if s.is_empty() {
+        ptr::null_mut()
+    } else {
+        s.as_mut_ptr()
+    }
 }
 
 impl Problem {
@@ -320,10 +337,11 @@ impl Problem {
     }
 
     /// Point correspondences, one `[x1, y1, x2, y2, x3, y3]` per row. All or
-    /// nothing: on an error (empty slice, NaN/Inf) none is added.
+    /// nothing: on an error (NaN/Inf, a coordinate beyond 1e100) none is
+    /// added. An empty slice adds nothing.
     pub fn add_points(&mut self, xy: &[[f64; 6]]) -> Result<()> {
-        // SAFETY: xy.len() rows of 6 contiguous doubles.
-        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), xy.as_ptr().cast(), xy.len()) };
+        // SAFETY: xy.len() rows of 6 contiguous doubles (NULL for none).
+        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), in_ptr(xy).cast(), xy.len()) };
         self.check(rc)
     }
 
@@ -336,8 +354,8 @@ impl Problem {
                 xy.len()
             )));
         }
-        // SAFETY: xy.len() / 6 rows of 6 doubles.
-        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), xy.as_ptr(), xy.len() / 6) };
+        // SAFETY: xy.len() / 6 rows of 6 doubles (NULL for none).
+        let rc = unsafe { sys::tft_add_points(self.mut_ptr(), in_ptr(xy), xy.len() / 6) };
         self.check(rc)
     }
 
@@ -348,10 +366,11 @@ impl Problem {
     }
 
     /// Line correspondences, 12 numbers per row. All or nothing: on an error
-    /// (empty slice, NaN/Inf, a zero-length segment) none is added.
+    /// (NaN/Inf, out of range, a zero-length segment) none is added. An
+    /// empty slice adds nothing.
     pub fn add_lines(&mut self, seg: &[[f64; 12]]) -> Result<()> {
-        // SAFETY: seg.len() rows of 12 contiguous doubles.
-        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), seg.as_ptr().cast(), seg.len()) };
+        // SAFETY: seg.len() rows of 12 contiguous doubles (NULL for none).
+        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), in_ptr(seg).cast(), seg.len()) };
         self.check(rc)
     }
 
@@ -364,22 +383,20 @@ impl Problem {
                 seg.len()
             )));
         }
-        // SAFETY: seg.len() / 12 rows of 12 doubles.
-        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), seg.as_ptr(), seg.len() / 12) };
+        // SAFETY: seg.len() / 12 rows of 12 doubles (NULL for none).
+        let rc = unsafe { sys::tft_add_lines(self.mut_ptr(), in_ptr(seg), seg.len() / 12) };
         self.check(rc)
     }
 
     /// One line correspondence given by many points on it in each view
     /// (Appendix C); each view needs at least 2 points, not all equal.
     pub fn add_line_points(&mut self, views: [&[[f64; 2]]; 3]) -> Result<()> {
-        let pts: [*const f64; 3] = [
-            views[0].as_ptr().cast(),
-            views[1].as_ptr().cast(),
-            views[2].as_ptr().cast(),
-        ];
-        let n: [usize; 3] = [views[0].len(), views[1].len(), views[2].len()];
-        // SAFETY: view v has n[v] rows of 2 doubles at pts[v].
-        let rc = unsafe { sys::tft_add_line_points(self.mut_ptr(), pts.as_ptr(), n.as_ptr()) };
+        // The library takes the three views end to end.
+        let xy: Vec<[f64; 2]> = views.concat();
+        let n = views.map(<[[f64; 2]]>::len);
+        // SAFETY: n[0] + n[1] + n[2] rows of 2 doubles (NULL for none).
+        let rc =
+            unsafe { sys::tft_add_line_points(self.mut_ptr(), in_ptr(&xy).cast(), n.as_ptr()) };
         self.check(rc)
     }
 
@@ -447,11 +464,35 @@ impl Problem {
 
     /// The current value of an option (integer options as whole numbers).
     pub fn option(&self, key: OptionKey) -> Result<f64> {
+        self.option_raw(key as i32)
+    }
+
+    /// The current value of an option by its raw `TFT_OPT_*` key.
+    pub fn option_raw(&self, key: i32) -> Result<f64> {
         let mut v = 0.0;
         // SAFETY: live handle, valid out pointer.
-        let rc = unsafe { sys::tft_get_option(self.ptr(), key as i32, &mut v) };
+        let rc = unsafe { sys::tft_get_option(self.ptr(), key, &mut v) };
         Self::check_get(rc, "tft_get_option")?;
         Ok(v)
+    }
+
+    /// Set an option by its name in the library's option table, with the
+    /// value as text: a number, or for an enum option one of its value
+    /// names (`set_option_by_name("camera_method", "closed-form")`). Names
+    /// match with '-' and '_' alike; [`Setting`]'s `Display` gives them.
+    /// An unknown name or unreadable value gives `Error::InvalidArgument`,
+    /// and so does a value out of range (the library's message names the
+    /// range).
+    pub fn set_option_by_name(&mut self, name: &str, value: &str) -> Result<()> {
+        let info = OptionInfo::by_name(name).ok_or_else(|| unknown_option(name))?;
+        let v = info.parse_value(value)?;
+        self.set_option_raw(info.key, v)
+    }
+
+    /// The current value of an option named as in the library's table.
+    pub fn option_by_name(&self, name: &str) -> Result<f64> {
+        let info = OptionInfo::by_name(name).ok_or_else(|| unknown_option(name))?;
+        self.option_raw(info.key)
     }
 
     // ---- solving --------------------------------------------------------------
@@ -500,30 +541,34 @@ impl Problem {
 
     /// The figures of the last robust solve (`Error::NotSolved` without one).
     pub fn robust_info(&self) -> Result<RobustInfo> {
-        let get = |key: c_int| -> Result<f64> {
-            let mut v = 0.0;
+        let count = |key: c_int| -> Result<usize> {
+            let mut v = 0usize;
             // SAFETY: live handle, valid out pointer.
-            let rc = unsafe { sys::tft_get_robust_info(self.ptr(), key, &mut v) };
-            Self::check_get(rc, "tft_get_robust_info")?;
+            let rc = unsafe { sys::tft_get_robust_count(self.ptr(), key, &mut v) };
+            Self::check_get(rc, "tft_get_robust_count")?;
             Ok(v)
         };
+        let mut score = 0.0;
+        // SAFETY: live handle, valid out pointer.
+        let rc = unsafe { sys::tft_get_robust_info(self.ptr(), sys::TFT_RINFO_SCORE, &mut score) };
+        Self::check_get(rc, "tft_get_robust_info")?;
         Ok(RobustInfo {
-            samples: get(sys::TFT_RINFO_SAMPLES)? as u64,
-            degenerate_samples: get(sys::TFT_RINFO_DEGENERATE_SAMPLES)? as u64,
-            models: get(sys::TFT_RINFO_MODELS)? as u64,
-            inlier_points: get(sys::TFT_RINFO_INLIER_POINTS)? as usize,
-            inlier_lines: get(sys::TFT_RINFO_INLIER_LINES)? as usize,
-            score: get(sys::TFT_RINFO_SCORE)?,
-            required_samples: get(sys::TFT_RINFO_REQUIRED_SAMPLES)? as u64,
+            samples: count(sys::TFT_RINFO_SAMPLES)?,
+            degenerate_samples: count(sys::TFT_RINFO_DEGENERATE_SAMPLES)?,
+            models: count(sys::TFT_RINFO_MODELS)?,
+            inlier_points: count(sys::TFT_RINFO_INLIER_POINTS)?,
+            inlier_lines: count(sys::TFT_RINFO_INLIER_LINES)?,
+            score,
+            required_samples: count(sys::TFT_RINFO_REQUIRED_SAMPLES)?,
         })
     }
 
     /// The inliers of the last robust solve (`Error::NotSolved` without one).
     pub fn inliers(&self) -> Result<Inliers> {
         let (n, m) = (self.point_count(), self.line_count());
-        let mut mask = rows(n + m, 0u8);
-        // SAFETY: n + m writable bytes (the buffer has >= 1).
-        let rc = unsafe { sys::tft_get_inliers(self.ptr(), mask.as_mut_ptr()) };
+        let mut mask = vec![0u8; n + m];
+        // SAFETY: n + m writable bytes (NULL for none).
+        let rc = unsafe { sys::tft_get_inliers(self.ptr(), out_ptr(&mut mask)) };
         Self::check_get(rc, "inliers")?;
         Ok(Inliers {
             points: mask[..n].iter().map(|&b| b != 0).collect(),
@@ -556,7 +601,16 @@ impl Problem {
 
     /// The report of the last refinement (`Error::NotSolved` before one).
     pub fn refine_info(&self) -> Result<RefineInfo> {
-        let get = |key: c_int| -> Result<f64> {
+        let count = |key: c_int| -> Result<c_int> {
+            let mut v = 0;
+            // SAFETY: live handle, valid out pointer.
+            let rc = unsafe { sys::tft_get_refine_count(self.ptr(), key, &mut v) };
+            Self::check_get(rc, "tft_get_refine_count")?;
+            Ok(v)
+        };
+        // The library's counts are never negative.
+        let size = |key: c_int| count(key).map(|v| usize::try_from(v).unwrap_or(0));
+        let cost = |key: c_int| -> Result<f64> {
             let mut v = 0.0;
             // SAFETY: live handle, valid out pointer.
             let rc = unsafe { sys::tft_get_refine_info(self.ptr(), key, &mut v) };
@@ -564,14 +618,14 @@ impl Problem {
             Ok(v)
         };
         Ok(RefineInfo {
-            iterations: get(sys::TFT_INFO_ITERATIONS)? as u64,
-            successful_steps: get(sys::TFT_INFO_SUCCESSFUL_STEPS)? as u64,
-            unsuccessful_steps: get(sys::TFT_INFO_UNSUCCESSFUL_STEPS)? as u64,
-            initial_cost: get(sys::TFT_INFO_INITIAL_COST)?,
-            final_cost: get(sys::TFT_INFO_FINAL_COST)?,
-            termination: Termination::from_code(get(sys::TFT_INFO_TERMINATION)? as i32),
-            cost_evaluations: get(sys::TFT_INFO_COST_EVALUATIONS)? as u64,
-            jacobian_evaluations: get(sys::TFT_INFO_JACOBIAN_EVALUATIONS)? as u64,
+            iterations: size(sys::TFT_INFO_ITERATIONS)?,
+            successful_steps: size(sys::TFT_INFO_SUCCESSFUL_STEPS)?,
+            unsuccessful_steps: size(sys::TFT_INFO_UNSUCCESSFUL_STEPS)?,
+            initial_cost: cost(sys::TFT_INFO_INITIAL_COST)?,
+            final_cost: cost(sys::TFT_INFO_FINAL_COST)?,
+            termination: Termination::from_code(count(sys::TFT_INFO_TERMINATION)?),
+            cost_evaluations: size(sys::TFT_INFO_COST_EVALUATIONS)?,
+            jacobian_evaluations: size(sys::TFT_INFO_JACOBIAN_EVALUATIONS)?,
         })
     }
 
@@ -611,10 +665,8 @@ impl Problem {
                 n
             )));
         }
-        let dummy = [[0.0f64; 4]; 1];
-        let buf = if n == 0 { dummy.as_ptr() } else { x.as_ptr() };
-        // SAFETY: n rows of 4 doubles (the library reads point_count rows).
-        let rc = unsafe { sys::tft_set_points_h(self.mut_ptr(), buf.cast()) };
+        // SAFETY: n rows of 4 doubles, as many as the library reads.
+        let rc = unsafe { sys::tft_set_points_h(self.mut_ptr(), in_ptr(x).cast()) };
         self.check(rc)
     }
 
@@ -630,10 +682,8 @@ impl Problem {
                 m
             )));
         }
-        let dummy = [[0.0f64; 8]; 1];
-        let buf = if m == 0 { dummy.as_ptr() } else { l.as_ptr() };
-        // SAFETY: m rows of 8 doubles (the library reads line_count rows).
-        let rc = unsafe { sys::tft_set_lines_h(self.mut_ptr(), buf.cast()) };
+        // SAFETY: m rows of 8 doubles, as many as the library reads.
+        let rc = unsafe { sys::tft_set_lines_h(self.mut_ptr(), in_ptr(l).cast()) };
         self.check(rc)
     }
 
@@ -696,14 +746,12 @@ impl Problem {
     /// The 3D points (Euclidean) and whether each is finite.
     pub fn points_with_finite(&self) -> Result<(Vec<[f64; 3]>, Vec<bool>)> {
         let n = self.point_count();
-        let mut xyz = rows(n, [0.0; 3]);
-        let mut fin = rows(n, 0 as c_int);
-        // SAFETY: n rows of 3 doubles and n ints (buffers have >= 1 row).
+        let mut xyz = vec![[0.0; 3]; n];
+        let mut fin = vec![0u8; n];
+        // SAFETY: n rows of 3 doubles and n bytes (NULL for none).
         let rc =
-            unsafe { sys::tft_get_points(self.ptr(), xyz.as_mut_ptr().cast(), fin.as_mut_ptr()) };
+            unsafe { sys::tft_get_points(self.ptr(), out_ptr(&mut xyz).cast(), out_ptr(&mut fin)) };
         Self::check_get(rc, "points")?;
-        xyz.truncate(n);
-        fin.truncate(n);
         Ok((xyz, fin.into_iter().map(|f| f != 0).collect()))
     }
 
@@ -714,34 +762,28 @@ impl Problem {
 
     /// The 3D points, homogeneous with unit norm and last coordinate >= 0.
     pub fn points_h(&self) -> Result<Vec<[f64; 4]>> {
-        let n = self.point_count();
-        let mut x = rows(n, [0.0; 4]);
-        // SAFETY: n rows of 4 doubles.
-        let rc = unsafe { sys::tft_get_points_h(self.ptr(), x.as_mut_ptr().cast()) };
+        let mut x = vec![[0.0; 4]; self.point_count()];
+        // SAFETY: n rows of 4 doubles (NULL for none).
+        let rc = unsafe { sys::tft_get_points_h(self.ptr(), out_ptr(&mut x).cast()) };
         Self::check_get(rc, "points_h")?;
-        x.truncate(n);
         Ok(x)
     }
 
     /// The 3D lines, two points each (X1 Y1 Z1 X2 Y2 Z2).
     pub fn lines(&self) -> Result<Vec<[f64; 6]>> {
-        let m = self.line_count();
-        let mut l = rows(m, [0.0; 6]);
-        // SAFETY: m rows of 6 doubles.
-        let rc = unsafe { sys::tft_get_lines(self.ptr(), l.as_mut_ptr().cast()) };
+        let mut l = vec![[0.0; 6]; self.line_count()];
+        // SAFETY: m rows of 6 doubles (NULL for none).
+        let rc = unsafe { sys::tft_get_lines(self.ptr(), out_ptr(&mut l).cast()) };
         Self::check_get(rc, "lines")?;
-        l.truncate(m);
         Ok(l)
     }
 
     /// The 3D lines, two homogeneous unit-norm points each.
     pub fn lines_h(&self) -> Result<Vec<[f64; 8]>> {
-        let m = self.line_count();
-        let mut l = rows(m, [0.0; 8]);
-        // SAFETY: m rows of 8 doubles.
-        let rc = unsafe { sys::tft_get_lines_h(self.ptr(), l.as_mut_ptr().cast()) };
+        let mut l = vec![[0.0; 8]; self.line_count()];
+        // SAFETY: m rows of 8 doubles (NULL for none).
+        let rc = unsafe { sys::tft_get_lines_h(self.ptr(), out_ptr(&mut l).cast()) };
         Self::check_get(rc, "lines_h")?;
-        l.truncate(m);
         Ok(l)
     }
 
@@ -764,14 +806,11 @@ impl Problem {
 
     /// Per-feature RMS residuals of the current solution: `(points, lines)`.
     pub fn feature_residuals(&self) -> Result<(Vec<f64>, Vec<f64>)> {
-        let (n, m) = (self.point_count(), self.line_count());
-        let (mut a, mut b) = (rows(n, 0.0), rows(m, 0.0));
-        // SAFETY: n and m writable doubles (buffers have >= 1 entry).
+        let (mut a, mut b) = (vec![0.0; self.point_count()], vec![0.0; self.line_count()]);
+        // SAFETY: n and m writable doubles (NULL for none).
         let rc =
-            unsafe { sys::tft_get_feature_residuals(self.ptr(), a.as_mut_ptr(), b.as_mut_ptr()) };
+            unsafe { sys::tft_get_feature_residuals(self.ptr(), out_ptr(&mut a), out_ptr(&mut b)) };
         Self::check_get(rc, "feature_residuals")?;
-        a.truncate(n);
-        b.truncate(m);
         Ok((a, b))
     }
 

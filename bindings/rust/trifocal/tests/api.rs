@@ -17,12 +17,13 @@ fn demo_problem() -> Problem {
 
 #[test]
 fn version_matches_header() {
-    assert_eq!(trifocal::version(), trifocal::sys::TFT_VERSION_STRING);
-    assert_eq!(
-        trifocal::version_number(),
-        trifocal::sys::TFT_VERSION_NUMBER
-    );
-    assert_eq!(trifocal::abi_version(), trifocal::sys::TFT_ABI_VERSION);
+    use trifocal::sys;
+    assert_eq!(trifocal::version(), sys::TFT_VERSION_STRING);
+    assert_eq!(trifocal::version(), env!("CARGO_PKG_VERSION"));
+    let number =
+        sys::TFT_VERSION_MAJOR * 1_000_000 + sys::TFT_VERSION_MINOR * 1000 + sys::TFT_VERSION_PATCH;
+    assert_eq!(trifocal::version_number(), number);
+    assert_eq!(trifocal::abi_version(), sys::TFT_ABI_VERSION);
 }
 
 #[test]
@@ -195,6 +196,62 @@ fn structure_getters_and_setters() {
             &tensor_from_cameras(&cams[0], &cams[1], &cams[2]).unwrap()
         ) < 1e-9
     );
+}
+
+#[test]
+fn empty_outputs_and_inputs_are_null() {
+    // Lines only: every point array has length 0 and goes to C as NULL.
+    let cams = cameras();
+    let segs = lines(&cams, 14, 71);
+    let mut p = Problem::new().unwrap();
+    p.add_lines(&segs).unwrap();
+    let sol = p.solve().unwrap();
+    assert!(sol.points.is_empty() && sol.points_finite.is_empty());
+    assert!(sol.point_residuals.is_empty() && sol.line_residuals.len() == 14);
+    assert!(p.points_h().unwrap().is_empty());
+    p.set_cameras(&sol.cameras).unwrap();
+    p.set_points_h(&[]).unwrap();
+    p.set_lines_h(&p.lines_h().unwrap()).unwrap();
+    p.refine().unwrap();
+    // Points only: the line arrays.
+    let mut q = Problem::new().unwrap();
+    q.add_points(&points(&cams, 8, 72)).unwrap();
+    let sol = q.solve().unwrap();
+    assert!(sol.lines.is_empty() && sol.line_residuals.is_empty());
+    assert!(q.lines_h().unwrap().is_empty());
+    q.set_cameras(&sol.cameras).unwrap();
+    q.set_lines_h(&[]).unwrap();
+    q.refine().unwrap();
+}
+
+#[test]
+fn lines_given_by_points_end_to_end() {
+    // Exact points along each segment, a different number in each view, so
+    // that the views only come out right if they are laid end to end.
+    let cams = cameras();
+    let segs = lines(&cams, 13, 81);
+    let mut p = Problem::new().unwrap();
+    for (k, s) in segs.iter().enumerate() {
+        let views: Vec<Vec<[f64; 2]>> = (0..3)
+            .map(|v| {
+                let n = 2 + (k + 2 * v) % 5;
+                let (a, b) = ([s[4 * v], s[4 * v + 1]], [s[4 * v + 2], s[4 * v + 3]]);
+                (0..n)
+                    .map(|i| {
+                        let t = i as f64 / (n - 1) as f64;
+                        [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+                    })
+                    .collect()
+            })
+            .collect();
+        p.add_line_points([&views[0], &views[1], &views[2]])
+            .unwrap();
+    }
+    assert_eq!(p.line_count(), 13);
+    let sol = p.solve().unwrap();
+    let t = tensor_from_cameras(&cams[0], &cams[1], &cams[2]).unwrap();
+    let d = max_diff_up_to_sign(&sol.tensor, &t);
+    assert!(d < 1e-8, "tensor differs from the cameras' by {d:e}");
 }
 
 #[test]

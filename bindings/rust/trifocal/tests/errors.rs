@@ -81,6 +81,30 @@ fn nan_and_inf_are_rejected_all_or_nothing() {
 }
 
 #[test]
+fn coordinates_beyond_1e100_are_out_of_range() {
+    let mut p = problem_with(0);
+    let mut pts = points(&cameras(), 8, 1);
+    pts[6][2] = -2e100;
+    let e = p.add_points(&pts).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange(_)), "{e:?}");
+    assert!(e.message().starts_with(trifocal::strerror(e.code())), "{e}");
+    assert!(matches!(e.family(), Error::InvalidArgument(_)));
+    assert_eq!(p.point_count(), 0, "nothing added on error");
+    let mut segs = lines(&cameras(), 2, 2);
+    segs[1][9] = 1e101;
+    assert!(matches!(p.add_lines(&segs), Err(Error::OutOfRange(_))));
+    let ok: Vec<[f64; 2]> = vec![[0.0, 0.0], [1.0, 1.0]];
+    let far: Vec<[f64; 2]> = vec![[0.0, 0.0], [1e101, 1.0]];
+    assert!(matches!(
+        p.add_line_points([&ok, &ok, &far]),
+        Err(Error::OutOfRange(_))
+    ));
+    assert_eq!(p.line_count(), 0);
+    // 1e100 itself is still in range
+    p.add_point(&[1e100, 0.0, 1.0, 2.0, 3.0, 4.0]).unwrap();
+}
+
+#[test]
 fn zero_length_segment() {
     let mut p = problem_with(0);
     let mut segs = lines(&cameras(), 3, 4);
@@ -125,9 +149,18 @@ fn bad_text_lines() {
         assert!(e.message().ends_with(&want), "{bad:?}: {e} (want {want})");
         assert_eq!(p.point_count(), 0, "all or nothing");
     }
-    let e = p.add_text("p 1 2 3 4 nan 6\n").unwrap_err();
-    assert!(matches!(e, Error::NonFinite(_)), "{e:?}");
-    assert!(e.message().ends_with("(line 1)"), "{e}");
+    // numbers are plain decimals: nan, inf, hex and overflow are not
+    for bad in ["nan", "inf", "0x1p3", "1e400"] {
+        let e = p.add_text(format!("p 1 2 3 4 {bad} 6\n")).unwrap_err();
+        assert!(matches!(e, Error::Parse(_)), "{bad}: {e:?}");
+        assert!(e.message().ends_with("(line 1)"), "{e}");
+    }
+    // a decimal beyond 1e100 pixels is a value error, with its line
+    let e = p
+        .add_text(format!("{good}p 1 2 3 4 1e101 6\n"))
+        .unwrap_err();
+    assert!(matches!(e, Error::OutOfRange(_)), "{e:?}");
+    assert!(e.message().ends_with("(line 5)"), "{e}");
     // bytes that are not UTF-8 are just a parse error
     assert!(matches!(
         p.add_text(&b"p 1 2 \xff\xfe\n"[..]),
@@ -262,13 +295,12 @@ fn wrong_shapes_from_rust() {
             Err(Error::InvalidArgument(_))
         ));
     }
-    // empty input: count 0 is an invalid argument for the library
-    assert!(matches!(p.add_points(&[]), Err(Error::InvalidArgument(_))));
-    assert!(matches!(
-        p.add_points_flat(&[]),
-        Err(Error::InvalidArgument(_))
-    ));
-    assert!(matches!(p.add_lines(&[]), Err(Error::InvalidArgument(_))));
+    // empty input adds nothing (NULL with count 0 is a no-op)
+    p.add_points(&[]).unwrap();
+    p.add_points_flat(&[]).unwrap();
+    p.add_lines(&[]).unwrap();
+    p.add_lines_flat(&[]).unwrap();
+    p.add_text("").unwrap();
     assert_eq!(p.point_count() + p.line_count(), 0);
 
     let mut q = problem_with(9);
@@ -346,22 +378,59 @@ fn error_trait_and_codes() {
     // every code the library has a text for has its variant
     let unknown = trifocal::strerror(-1);
     let last = (1..).find(|&c| trifocal::strerror(c) == unknown).unwrap() - 1;
-    assert_eq!(last, trifocal::sys::TFT_ERR_NO_GOOD_SAMPLE);
+    assert_eq!(last, trifocal::sys::TFT_ERR_OUT_OF_RANGE);
     for code in 1..=last {
         let e = Error::from_code(code, trifocal::strerror(code));
         assert_eq!(e.code(), code);
         assert_eq!(e.to_string(), trifocal::strerror(code));
         assert!(!matches!(e, Error::Unknown(..)));
-        let named = [
-            trifocal::sys::TFT_ERR_DEGENERATE,
-            trifocal::sys::TFT_ERR_PLANAR,
-            trifocal::sys::TFT_ERR_CONCURRENT,
-            trifocal::sys::TFT_ERR_COINCIDENT_CENTRES,
-            trifocal::sys::TFT_ERR_NO_GOOD_SAMPLE,
-        ];
-        assert_eq!(e.is_degenerate(), named.contains(&code), "{e:?}");
     }
     assert!(matches!(Error::from_code(77, "?"), Error::Unknown(77, _)));
+}
+
+#[test]
+fn error_families() {
+    use trifocal::sys;
+    // The families the header documents for tft_status_base.
+    let degenerate = [
+        sys::TFT_ERR_PLANAR,
+        sys::TFT_ERR_CONCURRENT,
+        sys::TFT_ERR_COINCIDENT_CENTRES,
+        sys::TFT_ERR_NO_GOOD_SAMPLE,
+    ];
+    let invalid = [
+        sys::TFT_ERR_BAD_THRESHOLD,
+        sys::TFT_ERR_BAD_CONFIDENCE,
+        sys::TFT_ERR_OUT_OF_RANGE,
+    ];
+    for code in 1..=sys::TFT_ERR_OUT_OF_RANGE {
+        let e = Error::from_code(code, "message");
+        let want = if degenerate.contains(&code) {
+            sys::TFT_ERR_DEGENERATE
+        } else if invalid.contains(&code) {
+            sys::TFT_ERR_INVALID_ARGUMENT
+        } else {
+            code
+        };
+        assert_eq!(e.base_code(), want, "{e:?}");
+        let f = e.family();
+        assert_eq!((f.code(), f.message()), (want, "message"), "{e:?}");
+        assert_eq!(f.family(), f, "a family is its own family");
+        assert_eq!(e.is_degenerate(), want == sys::TFT_ERR_DEGENERATE, "{e:?}");
+    }
+    assert!(matches!(
+        Error::Planar("m".into()).family(),
+        Error::Degenerate(m) if m == "m"
+    ));
+    assert!(matches!(
+        Error::OutOfRange("m".into()).family(),
+        Error::InvalidArgument(_)
+    ));
+    // a code this crate does not know is its own family
+    assert_eq!(
+        Error::from_code(77, "?").family(),
+        Error::Unknown(77, "?".into())
+    );
     // `?` converts into Box<dyn Error>
     fn boxed() -> Result<(), Box<dyn std::error::Error>> {
         let mut p = Problem::new()?;
