@@ -134,7 +134,7 @@ fn from_pkg_config() -> Found {
             "\n\ntrifocal-sys: cannot find libtrifocal {version}. Tried:\n\
              \x20 1. the feature `bundled` (build the C sources): not enabled;\n\
              \x20 2. the environment variable TRIFOCAL_LIB_DIR: not set;\n\
-             \x20 3. pkg-config --exact-version {version} trifocal: {}\n\
+             \x20 3. pkg-config trifocal, version {version} exactly: {}\n\
              Fix: install the C library (cmake -S . -B build && cmake --build build && \
              cmake --install build --prefix PREFIX) and add PREFIX/lib/pkgconfig to \
              PKG_CONFIG_PATH (or export TRIFOCAL_LIB_DIR=PREFIX/lib), or enable the \
@@ -188,18 +188,51 @@ fn bundled() -> Found {
     let lib_dir = out.join("build").join("src");
     println!("cargo:rustc-link-search=native={}", lib_dir.display());
     println!("cargo:rustc-link-lib=static=trifocal");
-    // What libtrifocal.a leaves to the final link (trifocal.pc's
-    // Requires.private and Libs.private).
-    for dep in ["lapacke", "openblas"] {
-        if let Err(err) = pkg_config::probe_library(dep) {
-            panic!("\n\ntrifocal-sys (bundled): pkg-config {dep}: {err}\n(Debian: apt-get install liblapacke-dev libopenblas-dev)\n\n");
-        }
-    }
-    println!("cargo:rustc-link-lib=m");
+    link_private_deps(&out.join("build").join("trifocal.pc"));
     Found {
         lib_dirs: vec![lib_dir],
         include_dirs: vec![src.join("include")],
         rpath: Vec::new(),
+    }
+}
+
+/// Links what libtrifocal.a leaves to the final link, as the trifocal.pc
+/// that CMake configured says (cmake/trifocal.pc.in, the one list of them):
+/// the packages of Requires.private through pkg-config (LAPACKE, OpenBLAS),
+/// the `-l` flags of Libs.private directly.
+#[cfg(feature = "bundled")]
+fn link_private_deps(pc: &Path) {
+    let text = std::fs::read_to_string(pc)
+        .unwrap_or_else(|e| panic!("\n\ntrifocal-sys (bundled): cannot read {pc:?}: {e}\n\n"));
+    let field = |name: &str| -> Vec<String> {
+        let line = text
+            .lines()
+            .find_map(|l| l.strip_prefix(name))
+            .unwrap_or("");
+        line.split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|w| !w.is_empty())
+            .map(str::to_string)
+            .collect()
+    };
+    let mut words = field("Requires.private:").into_iter();
+    while let Some(package) = words.next() {
+        if package.starts_with(['<', '>', '=', '!']) {
+            // A version bound ("lapacke >= 3.9"): CMake's configure step,
+            // which needed the same packages, has checked it.
+            words.next();
+            continue;
+        }
+        if let Err(err) = pkg_config::probe_library(&package) {
+            panic!(
+                "\n\ntrifocal-sys (bundled): pkg-config {package}: {err}\n(Debian: apt-get \
+                 install liblapacke-dev libopenblas-dev)\n\n"
+            );
+        }
+    }
+    for lib in field("Libs.private:") {
+        if let Some(name) = lib.strip_prefix("-l") {
+            println!("cargo:rustc-link-lib={name}");
+        }
     }
 }
 
