@@ -360,8 +360,8 @@ START_TEST(test_gram_kronecker)
     const double q[2][3] = {{0.5, -0.2, 1.0}, {-0.3, 0.8, 1.0}};
     const double l2[3] = {0.6, -0.8, 0.3}, l3[3] = {-0.28, 0.96, -0.5};
     double G[27 * 27] = {0.0}, H[27 * 27] = {0.0}, rows[9 * 27];
-    double mom[216] = {0.0}, wl[2] = {1.3, 1.3};
-    tfti_gram_point4(w1, u[1], u[2], mom);
+    double mom[216] = {0.0}, pm[96] = {0.0}, wl[2] = {1.3, 1.3};
+    tfti_gram_point4(w1, u[1], u[2], pm); /* reduced, folded in below */
     tfti_point_rows4(w1, u[1], u[2], rows);
     tfti_gram_rows(rows, 4, H);
     tfti_gram_point9(w1, u[1], u[2], mom);
@@ -370,6 +370,9 @@ START_TEST(test_gram_kronecker)
     tfti_gram_line(q, l2, l3, 1.3, mom); /* a weighted line's two rows */
     tfti_line_rows(q, l2, l3, wl, rows);
     tfti_gram_rows(rows, 2, H);
+    tfti_moments_fold_pair(pm, mom);
+    for (int k = 0; k < 96; k++)
+        ck_assert(pm[k] == 0.0);
     tfti_moments_expand(mom, G);
     for (int k = 0; k < 216; k++)
         ck_assert(mom[k] == 0.0);
@@ -429,6 +432,35 @@ START_TEST(test_options)
 }
 END_TEST
 
+/* The linear tensor's reported |A t| (sv[26], estimated from the
+ * refinement pass of refine_null.c) equals |A t| formed from the
+ * equations again, on exact and noisy data, points and lines. */
+START_TEST(test_residual_estimate)
+{
+    double sigma[3] = {0.0, 0.5, 2.0};
+    tfs_scene s;
+    ts_scene(&s, 400, _i % 2 ? 60 : 0, 410 + (unsigned long)_i);
+    if (sigma[_i / 2] > 0.0)
+        tfs_scene_add_noise(&s, sigma[_i / 2], 411 + (unsigned long)_i);
+    tft_problem *p = ts_problem(&s);
+    tfti_frames f;
+    tfti_sys sys;
+    double sv[27], t[27], g[27];
+    ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
+    ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
+                                        TFTI_SYS_GRAM, &sys, t, sv), TFT_OK);
+    ck_assert_int_eq(sys.mode, TFTI_SYS_GRAM);
+    double exact = tfti_normal_apply(&sys, t, g);
+    /* exact data: |A t|^2 is about 1e-32 sv[0]^2 (rounding), the residual
+     * before the correction about 30x more; the bound tells them apart */
+    ck_assert_double_le(fabs(sv[26] * sv[26] - exact),
+                        1e-8 * exact + 1e-33 * sv[0] * sv[0]);
+    tfti_sys_free(&p->ctx, &sys);
+    tft_problem_destroy(p);
+    tfs_scene_free(&s);
+}
+END_TEST
+
 Suite *algebraic_suite(void)
 {
     Suite *s = suite_create("algebraic");
@@ -440,6 +472,7 @@ Suite *algebraic_suite(void)
     tcase_add_test(tc, test_weights_are_distances);
     tcase_add_test(tc, test_gram_kronecker);
     tcase_add_loop_test(tc, test_paths_agree, 0, 12);
+    tcase_add_loop_test(tc, test_residual_estimate, 0, 6);
     tcase_add_test(tc, test_options);
     suite_add_tcase(s, tc);
     return s;

@@ -42,7 +42,7 @@ static int point_coords(const tfti_sys *s, size_t i, double u[3][3])
 static int add_point(const double u[3][3], tfti_sys *s, double rows[9 * 27])
 {
     if (s->eq == 4 && s->mode == TFTI_SYS_GRAM) {
-        tfti_gram_point4(u[0], u[1], u[2], s->mom); /* Kronecker form */
+        tfti_gram_point4(u[0], u[1], u[2], s->pmom); /* Kronecker form */
         s->rows += 4;
         return TFT_OK;
     }

@@ -29,17 +29,6 @@ static void skew_gram6(const double u[3], double g[6])
     g[5] = n2 - u[2] * u[2];
 }
 
-/* The same for the 2 rows a_1, a_2 of eq. (11) (a_i = e_i - u^i e_3). */
-static void pair_gram6(const double u[3], double g[6])
-{
-    g[0] = 1.0;
-    g[1] = 0.0;
-    g[2] = -u[0];
-    g[3] = 1.0;
-    g[4] = -u[1];
-    g[5] = u[0] * u[0] + u[1] * u[1];
-}
-
 static void outer6(const double u[3], double w, double g[6])
 {
     g[0] = w * u[0] * u[0];
@@ -72,14 +61,41 @@ void tfti_gram_point9(const double u1[3], const double u2[3],
     moments_add(mom, a, b, c);
 }
 
+/* The 2 rows a_i = e_i - u^i e_3 of eq. (11) have the Gram matrix
+ * [1 0 -x; 0 1 -y; -x -y x^2 + y^2] (u = (x, y, 1)): its 6 distinct
+ * entries take only the values 1, -x, -y, x^2 + y^2 and 0, so their moments reduce to 6 x 4 x 4 sums of
+ * u1u1^T-entries times (1, x2, y2, r2) (x) (1, x3, y3, r3): 96
+ * multiply-adds per point instead of 216 (folded in by
+ * tfti_moments_fold_pair). */
 void tfti_gram_point4(const double u1[3], const double u2[3],
-                      const double u3[3], double mom[216])
+                      const double u3[3], double pm[96])
 {
-    double a[6], b[6], c[6];
+    double a[6], b[4] = {1.0, u2[0], u2[1], u2[0] * u2[0] + u2[1] * u2[1]};
+    double c[4] = {1.0, u3[0], u3[1], u3[0] * u3[0] + u3[1] * u3[1]};
     outer6(u1, 1.0, a);
-    pair_gram6(u2, b);
-    pair_gram6(u3, c);
-    moments_add(mom, a, b, c);
+    for (int i = 0; i < 4; i++) /* pm[6 (4 i + j) + p]: vectorises cleanly */
+        for (int j = 0; j < 4; j++) {
+            double bc = b[i] * c[j], *m = pm + 6 * (4 * i + j);
+            for (int p = 0; p < 6; p++)
+                m[p] += a[p] * bc;
+        }
+}
+
+/* Entry q of that Gram matrix as (index into (1, x, y, r), sign); -1 for 0. */
+static const int pair_index[6] = {0, -1, 1, 0, 2, 3};
+static const double pair_sign[6] = {1.0, 0.0, -1.0, 1.0, -1.0, 1.0};
+
+void tfti_moments_fold_pair(double pm[96], double mom[216])
+{
+    for (int p = 0; p < 6; p++)
+        for (int q = 0; q < 6; q++)
+            for (int r = 0; r < 6; r++)
+                if (pair_index[q] >= 0 && pair_index[r] >= 0)
+                    mom[36 * p + 6 * q + r] +=
+                        pair_sign[q] * pair_sign[r] *
+                        pm[6 * (4 * pair_index[q] + pair_index[r]) + p];
+    for (int k = 0; k < 96; k++)
+        pm[k] = 0.0;
 }
 
 void tfti_gram_line(const double q1[2][3], const double l2[3],
@@ -153,7 +169,7 @@ double tfti_normal_point9(const double u1[3], const double u2[3],
 }
 
 /* The same for the 4 rows of eq. (11): with W = [e_1 - u^1 e_3; e_2 -
- * u^2 e_3] (the rows a_i of pair_gram6), E = W2 M W3^T (2 x 2) and A_i^T E
+ * u^2 e_3] (the rows a_i of tfti_gram_point4), E = W2 M W3^T (2 x 2) and A_i^T E
  * = u1 (x) (W2^T E W3); W's sparsity leaves about 80 multiply-adds. */
 double tfti_normal_point4(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27],

@@ -14,24 +14,36 @@
 
 /* sv, Vt: the SVD of R (R^T R = G + shift I: eigenvalues sv^2 - shift,
  * eigenvectors the rows of Vt). t is corrected in place; resid2 gets
- * |A t|^2 of the result. */
+ * |A t|^2 of the result, without another pass over the data: with g = A^T
+ * A t exact and the correction d = sum_k c_k v_k, |A (t + d)|^2 = lambda +
+ * 2 d.g + sum_k c_k^2 lambda_k, accurate to rounding of lambda (the part
+ * of d's quadratic term that G's rounding affects is second order). */
 void tfti_refine_null(const tfti_sys *s, const double sv[27],
                       const double Vt[27 * 27], double t[27], double *resid2)
 {
-    double g[27];
+    double g[27], lambda = 0.0, quad = 0.0, dg = 0.0;
     for (int pass = 0; pass < PASSES; pass++) {
-        double lambda = tfti_normal_apply(s, t, g), d[27] = {0.0};
+        double d[27] = {0.0};
+        lambda = tfti_normal_apply(s, t, g);
+        quad = dg = 0.0;
         for (int k = 0; k < 26; k++) {
             double vr = 0.0, gap = sv[k] * sv[k] - s->shift - lambda;
             for (int c = 0; c < 27; c++)
                 vr += Vt[k + 27 * c] * (g[c] - lambda * t[c]);
-            if (gap > 0.0)
+            if (gap > 0.0) {
+                double ck = -vr / gap;
                 for (int c = 0; c < 27; c++)
-                    d[c] -= Vt[k + 27 * c] * vr / gap;
+                    d[c] += Vt[k + 27 * c] * ck;
+                quad += ck * ck * (sv[k] * sv[k] - s->shift);
+            }
         }
-        for (int c = 0; c < 27; c++)
+        for (int c = 0; c < 27; c++) {
+            dg += d[c] * g[c];
             t[c] += d[c];
-        tfti_scale(t, 27, 1.0 / tfti_norm(t, 27));
+        }
+        double n = tfti_norm(t, 27);
+        tfti_scale(t, 27, 1.0 / n);
+        lambda = (lambda + 2.0 * dg + quad) / (n * n);
     }
-    *resid2 = tfti_normal_apply(s, t, g);
+    *resid2 = fmax(lambda, 0.0);
 }

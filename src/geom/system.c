@@ -4,7 +4,7 @@
 #include "geom/system.h"
 
 #define TRIANGLE_BYTES (27 * 27 * sizeof(double))
-#define M_BYTES ((27 * 27 + 216) * sizeof(double)) /* G or R, moments */
+#define M_BYTES ((27 * 27 + 216 + 96) * sizeof(double)) /* G or R, moments */
 
 /* Rows of the QR block: the input's own count when smaller, so that a
  * minimal problem does not hold a 110 KB block. */
@@ -37,6 +37,7 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
         return TFT_ERR_NOMEM;
     memset(s->M, 0, M_BYTES);
     s->mom = s->M + 27 * 27;
+    s->pmom = s->mom + 216;
     if (mode != TFTI_SYS_QR)
         return TFT_OK;
     s->blk_rows = block_rows(total_rows);
@@ -71,6 +72,7 @@ void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
 static int factor_gram(tfti_sys *s)
 {
     double tr = 0.0, A[27 * 27];
+    tfti_moments_fold_pair(s->pmom, s->mom);
     tfti_moments_expand(s->mom, s->M);
     for (int c = 0; c < 27; c++) {
         for (int r = 0; r < c; r++)
@@ -133,7 +135,7 @@ void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows)
 void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows)
 {
     memcpy(s->M, saved, TRIANGLE_BYTES);
-    memset(s->mom, 0, 216 * sizeof(double)); /* saved after a flush */
+    memset(s->mom, 0, (216 + 96) * sizeof(double)); /* saved after a flush */
     s->rows = saved_rows;
     s->blk_used = 0;
 }

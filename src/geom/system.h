@@ -41,6 +41,7 @@ typedef struct tfti_sys {
     int mode;
     double *M;          /* G, or R (QR) */
     double *mom;        /* GRAM: moments not yet in G (gram.c) */
+    double *pmom;       /* GRAM: reduced moments of eq. 11 points */
     size_t rows;        /* rows of A folded or added */
     double *blk, *work; /* QR: the block being filled, dtpqrt workspace */
     size_t blk_rows, blk_used;
@@ -97,7 +98,9 @@ int tfti_add_line_rows(tfti_sys *s, const double *t);
 void tfti_gram_point9(const double u1[3], const double u2[3],
                       const double u3[3], double mom[216]);
 void tfti_gram_point4(const double u1[3], const double u2[3],
-                      const double u3[3], double mom[216]);
+                      const double u3[3], double pm[96]);
+/* mom += the reduced moments of tfti_gram_point4 (then zeroed). */
+void tfti_moments_fold_pair(double pm[96], double mom[216]);
 void tfti_gram_line(const double q1[2][3], const double l2[3],
                     const double l3[3], double w, double mom[216]);
 void tfti_moments_expand(double mom[216], double *G);
