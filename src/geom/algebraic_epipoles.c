@@ -26,11 +26,18 @@
 #define RTOL 1e-12     /* stop when a step lowers |R t|^2 by less, */
 #define XTOL 1e-12     /* or moves the parameters by less */
 #define NP 22          /* 2 + 2 epipole coordinates, 18 of y */
+#if 27 * NP + 2 * NP * NP < TFTI_RECOMPUTE_SMALL_SCRATCH
+#error the start's scratch must fit the LM's matrices
+#endif
+
+/* The LM's matrices, one allocation (also the scratch of the start). */
+#define WORK_DOUBLES (27 * NP + 2 * NP * NP)
 
 typedef struct alg_ctx {
     const tfti_ctx *c;
-    const tfti_sys *s;  /* the system as built */
-    double R[27 * 27];  /* its triangle (column-major) */
+    const tfti_sys *s; /* the system as built */
+    const double *R;   /* its triangle (column-major) */
+    double *J, *N, *A; /* 27 x NP, NP x NP, NP x NP */
 } alg_ctx;
 
 /* r = R t (R upper triangular); returns |r|^2. */
@@ -108,10 +115,9 @@ static void tensor_direction(const alg_state *x, int q, double D[27])
 
 /* J (27 x NP, column-major) of R t / |t|: R (I - t t^T) dt/dp; then
  * N = J^T J (column-major) and g = J^T r. */
-static void normal_eq(const alg_ctx *c, const alg_state *x, double N[NP * NP],
-                      double g[NP])
+static void normal_eq(const alg_ctx *c, const alg_state *x, double g[NP])
 {
-    double J[27 * NP];
+    double *J = c->J, *N = c->N;
     for (int q = 0; q < NP; q++) {
         double D[27], td = 0.0;
         tensor_direction(x, q, D);
@@ -168,15 +174,15 @@ static void damp(const double N[NP * NP], double lambda, double A[NP * NP])
  * 0 when none does, or the step was below RTOL or XTOL. */
 static int iterate(const alg_ctx *c, alg_state *x)
 {
-    double N[NP * NP], g[NP];
-    normal_eq(c, x, N, g);
+    double g[NP];
+    normal_eq(c, x, g);
     for (int tries = 0; tries < MAX_TRIES; tries++, x->lambda *= 10.0) {
         alg_state y;
-        double A[NP * NP], d[NP];
-        damp(N, x->lambda, A);
+        double d[NP];
+        damp(c->N, x->lambda, c->A);
         for (int a = 0; a < NP; a++)
             d[a] = -g[a];
-        if (tfti_spd_solve(NP, A, d) != TFT_OK || !step_to(c, x, d, &y))
+        if (tfti_spd_solve(NP, c->A, d) != TFT_OK || !step_to(c, x, d, &y))
             continue;
         if (y.phi < x->phi) {
             int more = y.phi < (1.0 - RTOL) * x->phi && tfti_norm(d, NP) > XTOL;
@@ -193,7 +199,7 @@ static int start_at(const alg_ctx *c, const double e[6], alg_state *x)
 {
     memcpy(x->e, e, sizeof x->e);
     x->lambda = 1e-3;
-    int rc = tfti_recompute_small(c->R, x->e, x->e + 3, NULL, x->t, x->y);
+    int rc = tfti_recompute_small(c->R, x->e, x->e + 3, c->J, x->t, x->y);
     if (rc)
         return rc;
     return settle(c, x) ? TFT_OK : TFT_ERR_DEGENERATE;
@@ -217,30 +223,48 @@ static double scale_of(const alg_ctx *c)
  * Proposition 2's; a smaller one is not worth the risk. */
 #define GAIN 1e-9
 
+/* The minimisation from e0 (unit epipoles) into e; TFT_ERR_NOMEM, or a
+ * failed start (then e = e0). */
+static int minimise_from(alg_ctx *c, const double e0[6], double e[6])
+{
+    alg_state x;
+    int rc = start_at(c, e0, &x);
+    double phi0 = x.phi, tiny = 1e-12 * scale_of(c);
+    if (!rc && phi0 > tiny * tiny) /* exact data: nothing to gain */
+        minimise(c, &x);
+    if (rc || !(x.phi < (1.0 - GAIN) * phi0)) /* keep Proposition 2's */
+        memcpy(x.e, e0, 6 * sizeof(double));
+    memcpy(e, x.e, 6 * sizeof(double));
+    return rc;
+}
+
 int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
                             double a4[3], double b4[3], double err[2])
 {
-    alg_ctx c = {ctx, s, {0.0}};
-    alg_state x;
-    double e0[6];
+    alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
+    double e0[6], e[6];
     for (int i = 0; i < 3; i++) {
         e0[i] = a4[i];
         e0[3 + i] = b4[i];
     }
     tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
     tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
-    memcpy(c.R, tfti_sys_matrix(s), sizeof c.R);
-    int rc = start_at(&c, e0, &x);
-    double phi0 = x.phi, tiny = 1e-12 * scale_of(&c);
-    if (!rc && phi0 > tiny * tiny) /* exact data: nothing to gain */
-        minimise(&c, &x);
-    if (rc || !(x.phi < (1.0 - GAIN) * phi0)) /* keep Proposition 2's */
-        memcpy(x.e, e0, sizeof e0);
+    if (!(c.J = tfti_alloc(ctx, WORK_DOUBLES * sizeof(double))))
+        return TFT_ERR_NOMEM;
+    c.N = c.J + 27 * NP;
+    c.A = c.N + NP * NP;
+    int rc = minimise_from(&c, e0, e);
+    tfti_free(ctx, c.J, WORK_DOUBLES * sizeof(double));
     if (rc == TFT_ERR_NOMEM)
         return rc;
-    memcpy(a4, x.e, 3 * sizeof(double));
-    memcpy(b4, x.e + 3, 3 * sizeof(double));
+    memcpy(a4, e, 3 * sizeof(double));
+    memcpy(b4, e + 3, 3 * sizeof(double));
     if (err && (rc = exact_error(&c, e0, &err[0])) == TFT_OK)
-        rc = exact_error(&c, x.e, &err[1]);
+        rc = exact_error(&c, e, &err[1]);
     return err ? rc : TFT_OK;
+}
+
+void tfti_algebraic_epipoles_workspace(tfti_wsum *w)
+{
+    tfti_wsum_doubles(w, WORK_DOUBLES);
 }

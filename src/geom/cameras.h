@@ -24,13 +24,14 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
                            double P2[12], double P3[12]);
 /* Bytes tfti_cameras_recompute holds. */
 void tfti_recompute_workspace(tfti_wsum *w);
-/* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|), stack only:
- * the unit valid tensor t(a4, b4) minimising |R t| (unit epipoles); ref
- * (may be NULL), a unit tensor near the answer, speeds it up. y (may be
- * NULL) gets the cameras' coefficients, t = H y (tfti_h_apply). */
+/* Section 5.2 on a 27 x 27 upper triangle R (column-major, |R t| = |A
+ * t|): the unit-norm valid tensor t(a4, b4) minimising |R t| (unit
+ * epipoles) and the cameras' coefficients y, t = H y (tfti_h_apply);
+ * scratch holds TFTI_RECOMPUTE_SMALL_SCRATCH doubles. */
+#define TFTI_RECOMPUTE_SMALL_SCRATCH (27 * 15 + 15 * 15 + 120 + 15 * 15 + 15)
 int tfti_recompute_small(const double R[27 * 27], const double a4[3],
-                         const double b4[3], const double *ref,
-                         double t[27], double *y);
+                         const double b4[3], double *scratch, double t[27],
+                         double y[18]);
 /* Hartley & Zisserman Algorithm 16.2: a4, b4 (Proposition 2's on entry)
  * replaced by the epipoles minimising the algebraic error |A t| of the
  * tensor t recomputed from them (Section 5.2) over the system s. The
@@ -38,6 +39,8 @@ int tfti_recompute_small(const double R[27 * 27], const double a4[3],
  * tensor before and after (two more recomputations: for tests). */
 int tfti_algebraic_epipoles(const tfti_ctx *c, const tfti_sys *s,
                             double a4[3], double b4[3], double err[2]);
+/* Bytes tfti_algebraic_epipoles holds (freed before its recomputations). */
+void tfti_algebraic_epipoles_workspace(tfti_wsum *w);
 int tfti_cameras_closed_form(const double t[27], const double a4[3],
                              const double b4[3], double P2[12],
                              double P3[12]);

@@ -7,10 +7,13 @@
 #include <lapacke.h>
 #include "linalg/linalg.h"
 
-/* Stack work of the small calls (7 KiB, inside the stack-frame bound of
- * .ci/footprint.sh): at least the optimal lwork of every size the core
- * uses (OpenBLAS: 810 for dgesvd 24 x 6, the largest; dgels 27 x 15: 495). */
-#define SMALL_WORK 896
+/* Stack work of the small calls (1.25 KiB, inside the 4 KiB frame bound
+ * of .ci/footprint.sh): above LAPACK's minimum lwork for every size the
+ * core uses (dgesvd: max(3 min(m,n) + max(m,n), 5 min(m,n)), 75 at 15 x
+ * 15, 42 at 24 x 6; dgels 27 x 15: 16). Below the optimal (blocked) lwork,
+ * which at these sizes buys nothing: the instruction count of a 7-point
+ * solve is the same with 896. */
+#define SMALL_WORK 160
 
 /* dgesvd's dbdsqr can loop for ever on a NaN or Inf (found by
  * tests/fuzz), so the SVDs refuse such input. */
