@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # footprint.sh BUILD_DIR - the core as an embedded build compiles it.
 #
-# The sources of src/api, geom, linalg, lm, mem and robust are compiled
+# The sources of src/base, mem, linalg, geom, lm, pipeline, robust and api
+# (everything but the CLI) are compiled
 # alone with -Os -ffunction-sections -fdata-sections -fstack-usage into
 # BUILD_DIR/libtrifocal_core.a, then:
 #  1. no object may reference stdio or process exit (nm -u: the printf
@@ -31,7 +32,7 @@ mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 OBJ="$OUT/footprint-obj"
 LIB="$OUT/libtrifocal_core.a"
-CORE_DIRS="api geom linalg lm mem robust"
+CORE_DIRS="base mem linalg geom lm pipeline robust api"
 FLAGS=(-std=c99 -Os -ffunction-sections -fdata-sections -fstack-usage
        -fvisibility=hidden -DTFT_BUILDING -DNDEBUG -Wall
        -I"$ROOT/include" -I"$ROOT/src")

@@ -37,8 +37,6 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
     *bytes = 0;
     if (flags & ~(TFT_WORK_REFINE | TFT_WORK_ROBUST))
         return TFT_ERR_INVALID_ARGUMENT;
-    if (tfti_svd_vt_lwork(27, 27) == 0 || tfti_svd_vt_lwork(27, 15) == 0)
-        return TFT_ERR_LAPACK;
     tfti_wsum_add(&total, tfti_arena_overhead(sizeof(tft_problem)));
     tfti_input_workspace(&total, n_points, n_lines);
     tfti_solve_workspace(&solve, n_points, n_lines);

@@ -1,31 +1,39 @@
 /* direct.c - Section 5.1, the direct method: least-squares solution of
- * t = H y, restricted to the gauge C y = 0 (y = V' y') so it is unique. */
+ * t = H y, restricted to the gauge C y = 0 (y = V' y') so it is unique.
+ * With unit epipoles and the orthonormal V' of tfti_constraint_basis, H V'
+ * has orthonormal columns (|H y|^2 = sum_i |a_i|^2 + |b_i|^2 when every
+ * a_i is orthogonal to a4), so the least-squares y' is (H V')^T t: no
+ * factorisation is needed. */
+#include <math.h>
 #include "geom/cameras.h"
+
+static int unit(const double v[3], double u[3])
+{
+    double n = tfti_norm(v, 3);
+    if (!(n > 0.0) || !isfinite(n))
+        return 0;
+    for (int i = 0; i < 3; i++)
+        u[i] = v[i] / n;
+    return 1;
+}
 
 int tfti_cameras_direct(const double t[27], const double a4[3],
                         const double b4[3], double P2[12], double P3[12])
 {
-    double Vp[18 * 15], HV[27 * 15], rhs[27], yp[15], y[18];
-    int rc = tfti_constraint_basis(a4, Vp);
+    double a[3], b[3], Vp[18 * 15], y[18] = {0.0};
+    if (!unit(a4, a) || !unit(b4, b))
+        return TFT_ERR_DEGENERATE;
+    int rc = tfti_constraint_basis(a, Vp);
     if (rc)
         return rc;
-    for (int c = 0; c < 15; c++) { /* column c of H V' */
-        double yc[18], tc[27];
-        for (int r = 0; r < 18; r++)
-            yc[r] = Vp[r + 18 * c];
-        tfti_h_apply(a4, b4, yc, tc);
+    for (int c = 0; c < 15; c++) { /* y += (column c of H V' . t) V'_c */
+        double tc[27], yp = 0.0;
+        tfti_h_apply(a, b, Vp + 18 * c, tc);
         for (int r = 0; r < 27; r++)
-            HV[r + 27 * c] = tc[r];
+            yp += tc[r] * t[r];
+        for (int r = 0; r < 18; r++)
+            y[r] += yp * Vp[r + 18 * c];
     }
-    for (int r = 0; r < 27; r++)
-        rhs[r] = t[r];
-    if ((rc = tfti_lstsq_small(27, 15, HV, rhs, yp)) != TFT_OK)
-        return rc;
-    for (int r = 0; r < 18; r++) {
-        y[r] = 0.0;
-        for (int c = 0; c < 15; c++)
-            y[r] += Vp[r + 18 * c] * yp[c];
-    }
-    tfti_cameras_from_y(a4, b4, y, P2, P3);
+    tfti_cameras_from_y(a, b, y, P2, P3);
     return TFT_OK;
 }

@@ -8,31 +8,31 @@
 #include <string.h>
 #include "geom/system.h"
 
-#define SNAPSHOT_BYTES (2 * 27 * 27 * sizeof(double))
-
-/* SVD of the triangle R; t = last right singular vector. With R from the
- * normal matrix, t is then refined against the equations and
- * sv[26] = |A t| exactly. */
+/* SVD of the triangle R (a copy, and V^T, on the heap: 11.7 KB is too
+ * much stack for small embedded threads); t = last right singular vector.
+ * With R from the normal matrix, t is then refined against the equations
+ * and sv[26] = |A t| exactly. */
 static int null_vector(const tfti_ctx *c, const tfti_sys *s, double t[27],
                        double sv[27])
 {
-    double Vt[27 * 27], *A = tfti_alloc(c, 27 * 27 * sizeof(double));
-    double e = 0.0;
+    size_t bytes = 2 * 27 * 27 * sizeof(double);
+    double *A = tfti_alloc(c, bytes), *Vt, e = 0.0;
     int rc;
     if (!A)
         return TFT_ERR_NOMEM;
+    Vt = A + 27 * 27;
     memcpy(A, tfti_sys_matrix(s), 27 * 27 * sizeof(double));
     rc = tfti_svd_vt(c, 27, 27, A, sv, Vt);
-    tfti_free(c, A, 27 * 27 * sizeof(double));
     for (int k = 0; k < 27; k++)
         t[k] = Vt[26 + 27 * k];
-    if (rc || s->mode != TFTI_SYS_GRAM)
-        return rc;
-    tfti_refine_null(s, sv, Vt, t, &e);
-    for (int i = 0; i < 26; i++) /* singular values of A, not of R */
-        sv[i] = sqrt(fmax(sv[i] * sv[i] - s->shift, 0.0));
-    sv[26] = sqrt(e);
-    return TFT_OK;
+    if (!rc && s->mode == TFTI_SYS_GRAM) {
+        tfti_refine_null(s, sv, Vt, t, &e);
+        for (int i = 0; i < 26; i++) /* singular values of A, not of R */
+            sv[i] = sqrt(fmax(sv[i] * sv[i] - s->shift, 0.0));
+        sv[26] = sqrt(e);
+    }
+    tfti_free(c, A, bytes);
+    return rc;
 }
 
 static int build(tfti_sys *s, const double *t)
@@ -41,54 +41,41 @@ static int build(tfti_sys *s, const double *t)
     return rc ? rc : tfti_sys_flush(s);
 }
 
+/* The point rows (weighted by tp, or not) and the flush that completes
+ * them. */
+static int add_points(tfti_sys *s, const double *tp)
+{
+    int rc = tfti_add_point_rows(s, tp);
+    return rc ? rc : tfti_sys_flush(s);
+}
+
 /* Section 4 re-weighting, for lines (the paper's) and points (towards a
  * geometric distance, point_weights.c): pass k > 0 weights the line rows
- * for k <= line_reweight, and rebuilds the point rows weighted for
- * k <= point_reweight, by the estimate of pass k - 1; a weighting whose
- * passes are over keeps its last weights. */
+ * for k <= line_reweight, and the point rows for k <= point_reweight, by
+ * the estimate of pass k - 1; a weighting whose passes are over keeps its
+ * last weights. Each pass rebuilds the system from the zero state (no
+ * snapshot of it is kept: the memory a re-weighting would need otherwise
+ * is counted by every workspace bound, re-weighting or not). */
 static int solve_in(const tfti_ctx *c, const tfti_linear_opts *o,
                     tfti_sys *s, double t[27], double sv[27])
 {
-    double tp[27], tl[27], *empty, *saved;
-    size_t empty_rows = 0, saved_rows = 0;
+    double tp[27], tl[27];
     int rc = TFT_OK;
     int np = s->in->n > 0 ? o->point_reweight : 0;
     int nl = s->in->m > 0 ? o->line_reweight : 0;
-    if (np == 0 && nl == 0) { /* one pass, nothing to restore */
-        rc = tfti_add_point_rows(s, NULL);
-        if (!rc)
-            rc = tfti_sys_flush(s);
-        if (!rc)
-            rc = build(s, NULL);
-        return rc ? rc : null_vector(c, s, t, sv);
-    }
-    /* the two snapshots of the system live on the heap: 11.7 KB of stack
-     * is too much for small embedded threads */
-    if (!(empty = tfti_alloc(c, SNAPSHOT_BYTES)))
-        return TFT_ERR_NOMEM;
-    saved = empty + 27 * 27;
-    tfti_sys_mark(s, empty, &empty_rows);
     for (int k = 0; !rc && k <= (np > nl ? np : nl); k++) {
         if (k > 0 && k <= nl)
             memcpy(tl, t, sizeof tl);
-        if (k <= np) {
-            if (k > 0) {
-                memcpy(tp, t, sizeof tp);
-                tfti_sys_reset(s, empty, empty_rows);
-            }
-            rc = tfti_add_point_rows(s, k > 0 ? tp : NULL);
-            if (!rc)
-                rc = tfti_sys_flush(s);
-            tfti_sys_mark(s, saved, &saved_rows);
-        } else {
-            tfti_sys_reset(s, saved, saved_rows);
-        }
+        if (k > 0 && k <= np)
+            memcpy(tp, t, sizeof tp);
+        if (k > 0)
+            tfti_sys_clear(s);
+        rc = add_points(s, k > 0 && np > 0 ? tp : NULL);
         if (!rc)
             rc = build(s, k > 0 && nl > 0 ? tl : NULL);
         if (!rc)
             rc = null_vector(c, s, t, sv);
     }
-    tfti_free(c, empty, SNAPSHOT_BYTES);
     return rc;
 }
 
@@ -120,11 +107,9 @@ int tfti_linear_tensor(const tfti_ctx *c, const tfti_input *in,
     return rc ? rc : solve_in(c, o, s, t, sv);
 }
 
-/* Snapshots (with re-weighting; counted always, the bound does not know
- * the options), then the SVD's copy of R and its work. */
+/* The SVD's copy of R and its V^T, and its work. */
 void tfti_linear_tensor_workspace(tfti_wsum *w)
 {
-    tfti_wsum_block(w, SNAPSHOT_BYTES);
-    tfti_wsum_doubles(w, 27 * 27);
+    tfti_wsum_doubles(w, 2 * 27 * 27);
     tfti_wsum_doubles(w, tfti_svd_vt_lwork(27, 27));
 }

@@ -93,35 +93,39 @@ static void refine_yp(const tfti_sys *s, const double a4[3],
     }
 }
 
+/* The heap block: R H V' and R H (27 x 15, 27 x 18), V' (18 x 15) and the
+ * SVD's V^T (15 x 15); 11 KB that embedded threads' stacks need not hold. */
+#define BLOCK_DOUBLES (R_ROWS * 33 + 18 * 15 + 15 * 15)
+
 int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
                            const double a4[3], const double b4[3],
                            double P2[12], double P3[12])
 {
-    double Vp[18 * 15], sv[15], Wt[15 * 15], yp[15], y[18], t[27];
+    double sv[15], yp[15], y[18], t[27], *buf, *Vp, *Wt;
     size_t h = R_ROWS;
-    int rc = tfti_constraint_basis(a4, Vp);
-    if (rc)
-        return rc;
-    size_t bytes = tfti_mul(h, 33 * sizeof(double));
-    double *buf = tfti_alloc(c, bytes);
-    if (!buf)
+    if (!(buf = tfti_alloc(c, BLOCK_DOUBLES * sizeof(double))))
         return TFT_ERR_NOMEM;
-    form_mhv(s, a4, b4, Vp, buf, buf + 15 * h);
-    rc = tfti_svd_vt(c, (int)h, 15, buf, sv, Wt); /* step 6, jobu = 'N' */
-    tfti_free(c, buf, bytes);
-    if (rc)
-        return rc;
-    for (int k = 0; k < 15; k++)
-        yp[k] = Wt[14 + 15 * k];
-    if (s->mode == TFTI_SYS_GRAM)
-        refine_yp(s, a4, b4, Vp, sv, Wt, yp);
-    expand(a4, b4, Vp, yp, y, t); /* step 7: y = V' y' */
-    tfti_cameras_from_y(a4, b4, y, P2, P3);
-    return TFT_OK;
+    Vp = buf + h * 33;
+    Wt = Vp + 18 * 15;
+    int rc = tfti_constraint_basis(a4, Vp);
+    if (!rc) {
+        form_mhv(s, a4, b4, Vp, buf, buf + 15 * h);
+        rc = tfti_svd_vt(c, (int)h, 15, buf, sv, Wt); /* step 6, jobu='N' */
+    }
+    if (!rc) {
+        for (int k = 0; k < 15; k++)
+            yp[k] = Wt[14 + 15 * k];
+        if (s->mode == TFTI_SYS_GRAM)
+            refine_yp(s, a4, b4, Vp, sv, Wt, yp);
+        expand(a4, b4, Vp, yp, y, t); /* step 7: y = V' y' */
+        tfti_cameras_from_y(a4, b4, y, P2, P3);
+    }
+    tfti_free(c, buf, BLOCK_DOUBLES * sizeof(double));
+    return rc;
 }
 
 void tfti_recompute_workspace(tfti_wsum *w)
 {
-    tfti_wsum_doubles(w, (size_t)R_ROWS * 33);
+    tfti_wsum_doubles(w, BLOCK_DOUBLES);
     tfti_wsum_doubles(w, tfti_svd_vt_lwork(R_ROWS, 15));
 }

@@ -3,8 +3,14 @@
 #include <string.h>
 #include "geom/system.h"
 
-#define TRIANGLE_BYTES (27 * 27 * sizeof(double))
-#define M_BYTES ((27 * 27 + 216 + 96) * sizeof(double)) /* G or R, moments */
+#define M_DOUBLES (27 * 27 + 216 + 96) /* G or R, moments */
+
+/* The main block: M and the moments, and in GRAM mode the factor R. */
+static size_t main_bytes(int mode)
+{
+    return (M_DOUBLES + (mode == TFTI_SYS_GRAM ? 27 * 27 : 0)) *
+           sizeof(double);
+}
 
 /* Rows of the QR block: the input's own count when smaller, so that a
  * minimal problem does not hold a 110 KB block. */
@@ -32,14 +38,16 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
     s->eq = o->eq_per_point;
     s->pw_kind = o->point_weight_kind;
     s->mode = mode;
-    s->M = tfti_alloc(c, M_BYTES);
+    s->M = tfti_alloc(c, main_bytes(mode));
     if (!s->M)
         return TFT_ERR_NOMEM;
-    memset(s->M, 0, M_BYTES);
+    memset(s->M, 0, main_bytes(mode));
     s->mom = s->M + 27 * 27;
     s->pmom = s->mom + 216;
-    if (mode != TFTI_SYS_QR)
+    if (mode != TFTI_SYS_QR) {
+        s->R = s->M + M_DOUBLES;
         return TFT_OK;
+    }
     s->blk_rows = block_rows(total_rows);
     s->blk = tfti_alloc(c, block_bytes(s->blk_rows));
     s->work = tfti_alloc(c, work_bytes(s->blk_rows));
@@ -52,18 +60,21 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
 
 void tfti_sys_free(const tfti_ctx *c, tfti_sys *s)
 {
-    tfti_free(c, s->M, M_BYTES);
+    tfti_free(c, s->M, main_bytes(s->mode));
     tfti_free(c, s->blk, block_bytes(s->blk_rows));
     tfti_free(c, s->work, work_bytes(s->blk_rows));
-    s->M = s->blk = s->work = NULL;
+    s->M = s->blk = s->work = s->R = NULL;
 }
 
 void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
 {
     size_t b = block_rows(total_rows);
-    tfti_wsum_block(w, M_BYTES);
-    tfti_wsum_block(w, block_bytes(b)); /* QR holds more than GRAM */
-    tfti_wsum_block(w, work_bytes(b));
+    tfti_wsum gram = {0, 0}, qr = {0, 0};
+    tfti_wsum_block(&gram, main_bytes(TFTI_SYS_GRAM));
+    tfti_wsum_block(&qr, main_bytes(TFTI_SYS_QR));
+    tfti_wsum_block(&qr, block_bytes(b));
+    tfti_wsum_block(&qr, work_bytes(b));
+    tfti_wsum_add_max(w, &gram, &qr);
 }
 
 /* GRAM: symmetrise G from its lower triangle, then R = chol(G + shift I).
@@ -71,7 +82,7 @@ void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
  * the eigenvectors are those of G. */
 static int factor_gram(tfti_sys *s)
 {
-    double tr = 0.0, A[27 * 27];
+    double tr = 0.0;
     tfti_moments_fold_pair(s->pmom, s->mom);
     tfti_moments_expand(s->mom, s->M);
     for (int c = 0; c < 27; c++) {
@@ -80,17 +91,14 @@ static int factor_gram(tfti_sys *s)
         tr += s->M[c + 27 * c];
     }
     s->shift = 1e-13 * (tr / 27.0 + 1e-300);
-    memcpy(A, s->M, sizeof A);
+    memcpy(s->R, s->M, 27 * 27 * sizeof(double)); /* factored in place */
     for (int c = 0; c < 27; c++)
-        A[c + 27 * c] += s->shift;
-    int rc = tfti_cholesky_upper(27, A);
-    if (rc)
-        return rc;
-    memset(s->R, 0, sizeof s->R);
-    for (int c = 0; c < 27; c++)
-        for (int r = 0; r <= c; r++)
-            s->R[r + 27 * c] = A[r + 27 * c];
-    return TFT_OK;
+        s->R[c + 27 * c] += s->shift;
+    int rc = tfti_cholesky_upper(27, s->R);
+    for (int c = 0; c < 27; c++) /* the triangle only */
+        for (int r = c + 1; r < 27; r++)
+            s->R[r + 27 * c] = 0.0;
+    return rc;
 }
 
 int tfti_sys_flush(tfti_sys *s)
@@ -126,17 +134,10 @@ int tfti_sys_add(tfti_sys *s, const double *rows, int nrows)
     return TFT_OK;
 }
 
-void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows)
+void tfti_sys_clear(tfti_sys *s)
 {
-    memcpy(saved, s->M, TRIANGLE_BYTES);
-    *saved_rows = s->rows;
-}
-
-void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows)
-{
-    memcpy(s->M, saved, TRIANGLE_BYTES);
-    memset(s->mom, 0, (216 + 96) * sizeof(double)); /* saved after a flush */
-    s->rows = saved_rows;
+    memset(s->M, 0, M_DOUBLES * sizeof(double));
+    s->rows = 0;
     s->blk_used = 0;
 }
 

@@ -45,7 +45,7 @@ typedef struct tfti_sys {
     size_t rows;        /* rows of A folded or added */
     double *blk, *work; /* QR: the block being filled, dtpqrt workspace */
     size_t blk_rows, blk_used;
-    double R[27 * 27];  /* GRAM: R^T R = G + shift I */
+    double *R;          /* GRAM: R^T R = G + shift I (27 x 27) */
     double shift;       /* keeps R defined when G is singular (exact data) */
     const double *tw;   /* tensor weighting the line rows, or NULL */
     double twbuf[27];
@@ -68,9 +68,8 @@ int tfti_sys_add(tfti_sys *s, const double *rows, int nrows);
 int tfti_sys_flush(tfti_sys *s);
 /* The 27 x 27 triangle R (|R t| = |A t|) the solves use in place of A. */
 const double *tfti_sys_matrix(const tfti_sys *s);
-/* Save/restore the state after the point rows (re-weighting). */
-void tfti_sys_mark(const tfti_sys *s, double *saved, size_t *saved_rows);
-void tfti_sys_reset(tfti_sys *s, const double *saved, size_t saved_rows);
+/* Back to the state of tfti_sys_init (no rows), for a re-weighted pass. */
+void tfti_sys_clear(tfti_sys *s);
 
 /* Point rows; t (normalised tensor) non-NULL re-weights them as
  * s->pw_kind says (point_weights.c), else weight 1. */

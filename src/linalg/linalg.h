@@ -35,8 +35,8 @@ int tfti_chol_solve_small(int n, double *A, double *b);
  * (jobu = 'N'). */
 int tfti_svd_vt(const tfti_ctx *c, int m, int n, double *A, double *s,
                 double *Vt);
-/* Doubles of work tfti_svd_vt allocates for m x n (LAPACK's lwork query),
- * 0 if the query fails (the workspace bounds use it). */
+/* Doubles of work tfti_svd_vt allocates for m x n (LAPACK's minimum; the
+ * workspace bounds use it). */
 size_t tfti_svd_vt_lwork(int m, int n);
 /* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,

@@ -34,5 +34,6 @@ Suite *degeneracy_suite(void);
 Suite *algebraic_suite(void);
 Suite *options_suite(void);
 Suite *messages_suite(void);
+Suite *cameras_suite(void);
 
 #endif
