@@ -9,7 +9,8 @@
 # Consumers: find_package(trifocal_cpp) after `cmake --install build/cpp`,
 # or add_subdirectory(bindings/cpp), then link trifocal::trifocal_cpp.
 cmake_minimum_required(VERSION 3.16)
-project(trifocal_cpp VERSION 0.1.0 LANGUAGES CXX)
+# The binding's version is the version of the C API it wraps.
+project(trifocal_cpp VERSION 1.0.0 LANGUAGES CXX)
 
 option(TRIFOCAL_CPP_BUILD_TESTS "Build the tests and the example" ON)
 option(TRIFOCAL_CPP_SANITIZE "Build the tests with ASan + UBSan" OFF)
@@ -18,7 +19,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(trifocal REQUIRED)
+# 1.0: the API this header wraps (any later 1.x has it too, docs/ABI.md).
+find_package(trifocal 1.0 REQUIRED)
 message(STATUS "Found trifocal ${trifocal_VERSION} in ${trifocal_DIR}")
 
 include(GNUInstallDirs)
@@ -40,7 +42,7 @@ install(EXPORT trifocal_cppTargets NAMESPACE trifocal::
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/trifocal_cppConfig.cmake.in
 "@PACKAGE_INIT@
 include(CMakeFindDependencyMacro)
-find_dependency(trifocal)
+find_dependency(trifocal 1.0)
 include(\"\${CMAKE_CURRENT_LIST_DIR}/trifocal_cppTargets.cmake\")
 check_required_components(trifocal_cpp)
 ")
@@ -91,7 +93,7 @@ function(trifocal_cpp_program name source std)
 endfunction()
 
 foreach(std IN LISTS TRIFOCAL_CPP_STANDARDS)
-  foreach(t header results free errors oom raii robust)
+  foreach(t header results free errors oom raii robust options)
     trifocal_cpp_program(test_${t}_cxx${std} tests/test_${t}.cpp ${std})
     add_test(NAME cpp_${t}_cxx${std}
              COMMAND test_${t}_cxx${std} ${TRIFOCAL_CPP_DEMO_SCENE})
@@ -108,6 +110,13 @@ add_test(NAME cpp_demo_hex COMMAND demo --hex ${TRIFOCAL_CPP_DEMO_SCENE})
 string(REPEAT "-?0x[0-9a-f.]+p[+-][0-9]+\n" 27 TRIFOCAL_CPP_HEX27)
 set_tests_properties(cpp_demo_hex PROPERTIES PASS_REGULAR_EXPRESSION
   "^${TRIFOCAL_CPP_HEX27}$")
+# The README's example, as the README shows it.
+include(cmake/readme_example.cmake)
+trifocal_cpp_readme_example(${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+trifocal_cpp_program(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp 17)
+add_test(NAME cpp_readme_example COMMAND readme_example)
+set_tests_properties(cpp_readme_example PROPERTIES PASS_REGULAR_EXPRESSION
+  "T_3\\^\\{11\\} = [0-9.-]+, P2\\[0\\]\\[3\\] = [0-9.-]+, [0-9]+ iterations, point RMS")
 # A missing file: a message (and exit status 1), not a crash.
 add_test(NAME cpp_demo_bad_file COMMAND demo /nonexistent/scene.txt)
 set_tests_properties(cpp_demo_bad_file PROPERTIES PASS_REGULAR_EXPRESSION

@@ -7,6 +7,7 @@
  *                         any contiguous range whose data() is a T*
  *   trifocal::solve()     one call: correspondences in, a Result struct out
  *   trifocal::solve_robust()  the same through RANSAC (tft_solve_robust)
+ *   trifocal::options()   the library's option table; options by name
  *   free functions        tensor_from_cameras, transfer_point, transfer_line,
  *                         tensor_transform, epipoles_from_tensor,
  *                         fundamental_from_tensor, workspace_size
@@ -16,17 +17,15 @@
  *     throws std::invalid_argument naming the argument and both sizes;
  *   - a status != TFT_OK from the C library throws a subclass of
  *     trifocal::error (itself a std::runtime_error) with code(), kind(),
- *     function() (the C function) and line() (tft_add_text only); what() is
- *     the library's message. One subclass per status: invalid_argument_error,
- *     nonfinite_error (NaN / Inf input), zero_length_error, too_few_error,
- *     coincident_error, collinear_error, degenerate_error,
- *     no_convergence_error, out_of_memory_error, lapack_error, misuse_error,
- *     not_solved_error, parse_error, planar_error, concurrent_error,
- *     coincident_centres_error, bad_threshold_error, bad_confidence_error,
- *     no_good_sample_error. planar_error, concurrent_error,
- *     coincident_centres_error and no_good_sample_error derive from
- *     degenerate_error (which such scenes gave before the library named
- *     the cause), so a handler of degenerate_error catches them too;
+ *     base() (the family, tft_status_base), function() (the C function)
+ *     and line() (tft_add_text only); what() is the library's message.
+ *     One subclass per status, arranged as the library's families: codes
+ *     that refine an older one derive from its class (out_of_range_error,
+ *     bad_threshold_error and bad_confidence_error are
+ *     invalid_argument_errors; planar_error, concurrent_error,
+ *     coincident_centres_error and no_good_sample_error are
+ *     degenerate_errors), so a handler of the older code catches them;
+ *     see "exceptions" below for the whole tree;
  *   - using a Problem that was moved from or close()d throws
  *     std::logic_error;
  *   - Result::T(i, j, k) / tensor_at with an index outside 0..2 throws
@@ -50,6 +49,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <initializer_list>
 #include <iterator>
@@ -204,8 +204,17 @@ enum class status : int {
     coincident_centres = TFT_ERR_COINCIDENT_CENTRES,
     bad_threshold = TFT_ERR_BAD_THRESHOLD,
     bad_confidence = TFT_ERR_BAD_CONFIDENCE,
-    no_good_sample = TFT_ERR_NO_GOOD_SAMPLE
+    no_good_sample = TFT_ERR_NO_GOOD_SAMPLE,
+    out_of_range = TFT_ERR_OUT_OF_RANGE
 };
+
+/* The family of a code (tft_status_base): a code that refines an older
+ * one gives that one (planar -> degenerate, out_of_range ->
+ * invalid_argument), every other code itself. */
+inline status status_base(status code) noexcept
+{
+    return static_cast<status>(tft_status_base(static_cast<int>(code)));
+}
 
 enum class option : int {
     equations_per_point = TFT_OPT_EQUATIONS_PER_POINT,
@@ -296,15 +305,22 @@ enum class rinfo : int {
 };
 
 /* What a caller-owned buffer must serve (tft_work_flags), combined with |. */
-enum class work : unsigned {
+enum class work : int {
     solve = TFT_WORK_SOLVE,
     refine = TFT_WORK_REFINE,
     robust = TFT_WORK_ROBUST
 };
 constexpr work operator|(work a, work b) noexcept
 {
-    return static_cast<work>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+    return static_cast<work>(static_cast<int>(a) | static_cast<int>(b));
 }
+
+/* Kinds of option in the library's table (tft_option_type). */
+enum class option_type : int {
+    integer = TFT_OPTION_INT,
+    real = TFT_OPTION_REAL,
+    enumeration = TFT_OPTION_ENUM /* an integer naming a choice */
+};
 
 /* Summary of the last tft_refine(). Costs are sums of squares, pixels^2. */
 struct RefineSummary {
@@ -320,13 +336,13 @@ struct RefineSummary {
 
 /* Summary of the last tft_solve_robust(). */
 struct RobustSummary {
-    long long samples = 0;            /* samples drawn */
-    long long degenerate_samples = 0; /* samples that gave no model */
-    long long models = 0;             /* models scored */
+    std::size_t samples = 0;            /* samples drawn */
+    std::size_t degenerate_samples = 0; /* samples that gave no model */
+    std::size_t models = 0;             /* models scored */
     std::size_t inlier_points = 0;
     std::size_t inlier_lines = 0;
-    double score = 0.0;               /* MSAC score of the best model */
-    long long required_samples = 0;   /* adaptive bound at the end */
+    double score = 0.0;                 /* MSAC score of the best model */
+    std::size_t required_samples = 0;   /* adaptive bound at the end */
 };
 
 /* Inlier masks of the last robust solve (true = inlier). */
@@ -359,7 +375,26 @@ inline const char *to_string(termination t) noexcept
 /* English description of a status code (tft_strerror). */
 inline const char *strerror(int code) noexcept { return tft_strerror(code); }
 
-/* ---- exceptions ----------------------------------------------------------- */
+/* ---- exceptions -----------------------------------------------------------
+ * One class per status code. The classes follow the library's families
+ * (tft_status_base): a code that refines an older one derives from that
+ * one's class, so a handler written for the older code keeps catching it.
+ *
+ *   error (std::runtime_error)
+ *     invalid_argument_error
+ *       bad_threshold_error, bad_confidence_error, out_of_range_error
+ *     degenerate_error
+ *       planar_error, concurrent_error, coincident_centres_error,
+ *       no_good_sample_error
+ *     nonfinite_error, zero_length_error, too_few_error, coincident_error,
+ *     collinear_error, no_convergence_error, out_of_memory_error,
+ *     lapack_error, misuse_error, not_solved_error, parse_error
+ */
+
+namespace detail {
+[[noreturn]] inline void throw_as(int cls, int code, const std::string &message,
+                                  const char *function, std::size_t line);
+} // namespace detail
 
 class error : public std::runtime_error {
 public:
@@ -374,6 +409,8 @@ public:
     /* The tft_status value. */
     int code() const noexcept { return code_; }
     status kind() const noexcept { return static_cast<status>(code_); }
+    /* Its family (tft_status_base), e.g. status::degenerate for planar. */
+    status base() const noexcept { return status_base(kind()); }
     /* The C function that failed ("tft_solve", ...), or "". */
     const char *function() const noexcept { return function_; }
     /* 1-based line of the text given to add_text(), else 0. */
@@ -385,105 +422,107 @@ private:
     std::size_t line_;
 };
 
-#define TRIFOCAL_HPP_ERROR_(name, value)                                      \
-    class name : public error {                                               \
+/* The protected constructor takes another code of the class's family: a
+ * code newer than this header is thrown as the class of its base. */
+#define TRIFOCAL_HPP_ERROR_(name, parent, value)                              \
+    class name : public parent {                                              \
     public:                                                                   \
         explicit name(const std::string &message, const char *function = "", \
                       std::size_t line = 0)                                   \
-            : error(value, message, function, line)                           \
+            : parent(value, message, function, line)                          \
         {                                                                     \
         }                                                                     \
+                                                                              \
+    protected:                                                                \
+        name(int code, const std::string &message, const char *function,      \
+             std::size_t line)                                                \
+            : parent(code, message, function, line)                           \
+        {                                                                     \
+        }                                                                     \
+        friend void detail::throw_as(int, int, const std::string &,           \
+                                     const char *, std::size_t);              \
     };
-TRIFOCAL_HPP_ERROR_(invalid_argument_error, TFT_ERR_INVALID_ARGUMENT)
-TRIFOCAL_HPP_ERROR_(nonfinite_error, TFT_ERR_NONFINITE)
-TRIFOCAL_HPP_ERROR_(zero_length_error, TFT_ERR_ZERO_LENGTH)
-TRIFOCAL_HPP_ERROR_(too_few_error, TFT_ERR_TOO_FEW)
-TRIFOCAL_HPP_ERROR_(coincident_error, TFT_ERR_COINCIDENT)
-TRIFOCAL_HPP_ERROR_(collinear_error, TFT_ERR_COLLINEAR)
-TRIFOCAL_HPP_ERROR_(no_convergence_error, TFT_ERR_NO_CONVERGENCE)
-TRIFOCAL_HPP_ERROR_(out_of_memory_error, TFT_ERR_NOMEM)
-TRIFOCAL_HPP_ERROR_(lapack_error, TFT_ERR_LAPACK)
-TRIFOCAL_HPP_ERROR_(misuse_error, TFT_ERR_MISUSE)
-TRIFOCAL_HPP_ERROR_(not_solved_error, TFT_ERR_NOT_SOLVED)
-TRIFOCAL_HPP_ERROR_(parse_error, TFT_ERR_PARSE)
-TRIFOCAL_HPP_ERROR_(bad_threshold_error, TFT_ERR_BAD_THRESHOLD)
-TRIFOCAL_HPP_ERROR_(bad_confidence_error, TFT_ERR_BAD_CONFIDENCE)
+TRIFOCAL_HPP_ERROR_(invalid_argument_error, error, TFT_ERR_INVALID_ARGUMENT)
+TRIFOCAL_HPP_ERROR_(nonfinite_error, error, TFT_ERR_NONFINITE)
+TRIFOCAL_HPP_ERROR_(zero_length_error, error, TFT_ERR_ZERO_LENGTH)
+TRIFOCAL_HPP_ERROR_(too_few_error, error, TFT_ERR_TOO_FEW)
+TRIFOCAL_HPP_ERROR_(coincident_error, error, TFT_ERR_COINCIDENT)
+TRIFOCAL_HPP_ERROR_(collinear_error, error, TFT_ERR_COLLINEAR)
+TRIFOCAL_HPP_ERROR_(degenerate_error, error, TFT_ERR_DEGENERATE)
+TRIFOCAL_HPP_ERROR_(no_convergence_error, error, TFT_ERR_NO_CONVERGENCE)
+TRIFOCAL_HPP_ERROR_(out_of_memory_error, error, TFT_ERR_NOMEM)
+TRIFOCAL_HPP_ERROR_(lapack_error, error, TFT_ERR_LAPACK)
+TRIFOCAL_HPP_ERROR_(misuse_error, error, TFT_ERR_MISUSE)
+TRIFOCAL_HPP_ERROR_(not_solved_error, error, TFT_ERR_NOT_SOLVED)
+TRIFOCAL_HPP_ERROR_(parse_error, error, TFT_ERR_PARSE)
+TRIFOCAL_HPP_ERROR_(planar_error, degenerate_error, TFT_ERR_PLANAR)
+TRIFOCAL_HPP_ERROR_(concurrent_error, degenerate_error, TFT_ERR_CONCURRENT)
+TRIFOCAL_HPP_ERROR_(coincident_centres_error, degenerate_error,
+                    TFT_ERR_COINCIDENT_CENTRES)
+TRIFOCAL_HPP_ERROR_(bad_threshold_error, invalid_argument_error,
+                    TFT_ERR_BAD_THRESHOLD)
+TRIFOCAL_HPP_ERROR_(bad_confidence_error, invalid_argument_error,
+                    TFT_ERR_BAD_CONFIDENCE)
+TRIFOCAL_HPP_ERROR_(no_good_sample_error, degenerate_error,
+                    TFT_ERR_NO_GOOD_SAMPLE)
+TRIFOCAL_HPP_ERROR_(out_of_range_error, invalid_argument_error,
+                    TFT_ERR_OUT_OF_RANGE)
 #undef TRIFOCAL_HPP_ERROR_
 
-/* TFT_ERR_DEGENERATE, and the base of the named degeneracies below. */
-class degenerate_error : public error {
-public:
-    explicit degenerate_error(const std::string &message, const char *function = "",
-                              std::size_t line = 0)
-        : error(TFT_ERR_DEGENERATE, message, function, line)
-    {
+namespace detail {
+/* Throws the class of code cls carrying code. */
+[[noreturn]] inline void throw_as(int cls, int code, const std::string &m,
+                                  const char *f, std::size_t l)
+{
+    switch (cls) {
+    case TFT_ERR_INVALID_ARGUMENT: throw invalid_argument_error(code, m, f, l);
+    case TFT_ERR_NONFINITE: throw nonfinite_error(code, m, f, l);
+    case TFT_ERR_ZERO_LENGTH: throw zero_length_error(code, m, f, l);
+    case TFT_ERR_TOO_FEW: throw too_few_error(code, m, f, l);
+    case TFT_ERR_COINCIDENT: throw coincident_error(code, m, f, l);
+    case TFT_ERR_COLLINEAR: throw collinear_error(code, m, f, l);
+    case TFT_ERR_DEGENERATE: throw degenerate_error(code, m, f, l);
+    case TFT_ERR_NO_CONVERGENCE: throw no_convergence_error(code, m, f, l);
+    case TFT_ERR_NOMEM: throw out_of_memory_error(code, m, f, l);
+    case TFT_ERR_LAPACK: throw lapack_error(code, m, f, l);
+    case TFT_ERR_MISUSE: throw misuse_error(code, m, f, l);
+    case TFT_ERR_NOT_SOLVED: throw not_solved_error(code, m, f, l);
+    case TFT_ERR_PARSE: throw parse_error(code, m, f, l);
+    case TFT_ERR_PLANAR: throw planar_error(code, m, f, l);
+    case TFT_ERR_CONCURRENT: throw concurrent_error(code, m, f, l);
+    case TFT_ERR_COINCIDENT_CENTRES:
+        throw coincident_centres_error(code, m, f, l);
+    case TFT_ERR_BAD_THRESHOLD: throw bad_threshold_error(code, m, f, l);
+    case TFT_ERR_BAD_CONFIDENCE: throw bad_confidence_error(code, m, f, l);
+    case TFT_ERR_NO_GOOD_SAMPLE: throw no_good_sample_error(code, m, f, l);
+    case TFT_ERR_OUT_OF_RANGE: throw out_of_range_error(code, m, f, l);
+    default: break;
     }
-
-protected:
-    degenerate_error(int code, const std::string &message, const char *function,
-                     std::size_t line)
-        : error(code, message, function, line)
-    {
-    }
-};
-
-#define TRIFOCAL_HPP_DEGENERACY_(name, value)                                 \
-    class name : public degenerate_error {                                    \
-    public:                                                                   \
-        explicit name(const std::string &message, const char *function = "", \
-                      std::size_t line = 0)                                   \
-            : degenerate_error(value, message, function, line)                \
-        {                                                                     \
-        }                                                                     \
-    };
-TRIFOCAL_HPP_DEGENERACY_(planar_error, TFT_ERR_PLANAR)
-TRIFOCAL_HPP_DEGENERACY_(concurrent_error, TFT_ERR_CONCURRENT)
-TRIFOCAL_HPP_DEGENERACY_(coincident_centres_error, TFT_ERR_COINCIDENT_CENTRES)
-TRIFOCAL_HPP_DEGENERACY_(no_good_sample_error, TFT_ERR_NO_GOOD_SAMPLE)
-#undef TRIFOCAL_HPP_DEGENERACY_
+    /* A code this header does not know: a later 1.x library may add codes
+     * that refine one of the above; then its family's class is thrown. */
+    int base = tft_status_base(cls);
+    if (base != cls)
+        throw_as(base, code, m, f, l);
+    throw error(code, m, f, l);
+}
+} // namespace detail
 
 /*
  * Throws the trifocal::error subclass of a non-zero status code (a code the
- * header does not know gives a plain trifocal::error). An empty message is
- * replaced by tft_strerror(code). function must have static storage (a
- * string literal). code == TFT_OK throws std::logic_error.
+ * header does not know gives the class of its family, tft_status_base, or
+ * a plain trifocal::error). An empty message is replaced by
+ * tft_strerror(code). function must have static storage (a string
+ * literal). code == TFT_OK throws std::logic_error.
  */
 [[noreturn]] inline void throw_status(int code, std::string message = {},
                                       const char *function = "",
                                       std::size_t line = 0)
 {
+    if (code == TFT_OK)
+        throw std::logic_error("trifocal::throw_status: TFT_OK is not an error");
     if (message.empty())
         message = tft_strerror(code);
-    switch (code) {
-    case TFT_OK:
-        throw std::logic_error("trifocal::throw_status: TFT_OK is not an error");
-    case TFT_ERR_INVALID_ARGUMENT:
-        throw invalid_argument_error(message, function, line);
-    case TFT_ERR_NONFINITE: throw nonfinite_error(message, function, line);
-    case TFT_ERR_ZERO_LENGTH: throw zero_length_error(message, function, line);
-    case TFT_ERR_TOO_FEW: throw too_few_error(message, function, line);
-    case TFT_ERR_COINCIDENT: throw coincident_error(message, function, line);
-    case TFT_ERR_COLLINEAR: throw collinear_error(message, function, line);
-    case TFT_ERR_DEGENERATE: throw degenerate_error(message, function, line);
-    case TFT_ERR_NO_CONVERGENCE:
-        throw no_convergence_error(message, function, line);
-    case TFT_ERR_NOMEM: throw out_of_memory_error(message, function, line);
-    case TFT_ERR_LAPACK: throw lapack_error(message, function, line);
-    case TFT_ERR_MISUSE: throw misuse_error(message, function, line);
-    case TFT_ERR_NOT_SOLVED: throw not_solved_error(message, function, line);
-    case TFT_ERR_PARSE: throw parse_error(message, function, line);
-    case TFT_ERR_PLANAR: throw planar_error(message, function, line);
-    case TFT_ERR_CONCURRENT: throw concurrent_error(message, function, line);
-    case TFT_ERR_COINCIDENT_CENTRES:
-        throw coincident_centres_error(message, function, line);
-    case TFT_ERR_BAD_THRESHOLD:
-        throw bad_threshold_error(message, function, line);
-    case TFT_ERR_BAD_CONFIDENCE:
-        throw bad_confidence_error(message, function, line);
-    case TFT_ERR_NO_GOOD_SAMPLE:
-        throw no_good_sample_error(message, function, line);
-    default: throw error(code, message, function, line);
-    }
+    detail::throw_as(code, code, message, function, line);
 }
 
 namespace detail {
@@ -611,6 +650,119 @@ struct Result {
     double T(int i, int j, int k) const { return tensor_at(tensor, i, j, k); }
 };
 
+/* ---- the option table ------------------------------------------------------
+ * The library's own table (tft_option_*): names are the lower-case TFT_OPT_
+ * suffixes ("max_iterations"), enum values have names too ("closed-form");
+ * '-' and '_' match alike. Problem::set_option takes names as well as keys.
+ */
+
+struct OptionInfo {
+    option key{};
+    std::string_view name{}; /* static storage in the library */
+    option_type type = option_type::integer;
+    double min = 0.0, max = 0.0; /* max == HUGE_VAL: no upper bound */
+    bool min_excluded = false;   /* the range is (min, max] */
+    double default_value = 0.0;
+    std::string_view help{};               /* one line */
+    std::vector<std::string_view> values{}; /* an enum's value names, min.. */
+};
+
+/* Number of option keys: they are 1 .. option_count(). */
+inline int option_count() noexcept { return tft_option_count(); }
+
+/* The table's entry for key; invalid_argument_error for an unknown key. */
+inline OptionInfo option_info(option key)
+{
+    OptionInfo o;
+    const char *name = nullptr;
+    int type = 0, flags = 0;
+    int k = static_cast<int>(key);
+    detail::check(tft_option_info(k, &name, &type, &flags, &o.min, &o.max,
+                                  &o.default_value),
+                  "tft_option_info");
+    o.key = key;
+    o.name = name;
+    o.type = static_cast<option_type>(type);
+    o.min_excluded = (flags & TFT_OPTION_MIN_EXCLUDED) != 0;
+    const char *help = tft_option_help(k);
+    o.help = help ? help : "";
+    if (o.type == option_type::enumeration)
+        for (int v = static_cast<int>(o.min); v <= static_cast<int>(o.max); v++) {
+            const char *vn = tft_option_value_name(k, v);
+            o.values.emplace_back(vn ? vn : "");
+        }
+    return o;
+}
+
+/* Every option, in key order. */
+inline std::vector<OptionInfo> options()
+{
+    std::vector<OptionInfo> all;
+    for (int k = 1; k <= tft_option_count(); k++)
+        all.push_back(option_info(static_cast<option>(k)));
+    return all;
+}
+
+namespace detail {
+/* name as a C string; false when it holds a NUL (no name has one). */
+inline bool c_name(std::string_view name, std::string &out)
+{
+    out.assign(name.data(), name.size());
+    return name.find('\0') == std::string_view::npos;
+}
+
+/* name for a message: quoted, a NUL shown as \0. */
+inline std::string quoted(std::string_view name)
+{
+    std::string q = "\"";
+    for (char c : name)
+        q += c == '\0' ? std::string("\\0") : std::string(1, c);
+    return q + "\"";
+}
+} // namespace detail
+
+/* The key of the option called name; invalid_argument_error if none. */
+inline option option_key(std::string_view name)
+{
+    std::string c;
+    int key = 0;
+    if (!detail::c_name(name, c) || tft_option_key(c.c_str(), &key) != TFT_OK)
+        throw invalid_argument_error(std::string(tft_strerror(TFT_ERR_INVALID_ARGUMENT)) +
+                                         ": unknown option " + detail::quoted(name),
+                                     "tft_option_key");
+    return static_cast<option>(key);
+}
+
+/* The value of enum option key called value_name ("closed-form");
+ * invalid_argument_error naming the choices if it has none such. */
+inline double option_value(option key, std::string_view value_name)
+{
+    std::string c;
+    double v = 0.0;
+    if (detail::c_name(value_name, c) &&
+        tft_option_value(static_cast<int>(key), c.c_str(), &v) == TFT_OK)
+        return v;
+    OptionInfo o = option_info(key);
+    std::string msg = std::string(tft_strerror(TFT_ERR_INVALID_ARGUMENT)) +
+                      ": option " + std::string(o.name);
+    if (o.values.empty()) {
+        msg += " takes a number, not " + detail::quoted(value_name);
+    } else {
+        msg += " has no value " + detail::quoted(value_name) + " (";
+        for (std::size_t i = 0; i < o.values.size(); i++)
+            msg += (i ? ", " : "") + std::string(o.values[i]);
+        msg += ")";
+    }
+    throw invalid_argument_error(msg, "tft_option_value");
+}
+
+/* The name of value of enum option key ("" if it has none). */
+inline std::string_view option_value_name(option key, int value) noexcept
+{
+    const char *n = tft_option_value_name(static_cast<int>(key), value);
+    return n ? n : "";
+}
+
 /* ---- the problem handle --------------------------------------------------- */
 
 class Problem {
@@ -691,13 +843,13 @@ public:
         check(tft_add_point(p, d), "tft_add_point");
         return *this;
     }
-    /* n x 6 row-major. An empty range adds nothing. */
+    /* n x 6 row-major. An empty range adds nothing (and keeps the
+     * results). */
     Problem &add_points(span<const double> xy)
     {
         tft_problem *p = live();
         std::size_t n = detail::rows(xy, 6, "add_points: xy");
-        if (n)
-            check(tft_add_points(p, xy.data(), n), "tft_add_points");
+        check(tft_add_points(p, xy.data(), n), "tft_add_points");
         return *this;
     }
     Problem &add_points(span<const std::array<double, 6>> xy)
@@ -714,13 +866,13 @@ public:
         check(tft_add_line(p, d), "tft_add_line");
         return *this;
     }
-    /* m x 12 row-major. An empty range adds nothing. */
+    /* m x 12 row-major. An empty range adds nothing (and keeps the
+     * results). */
     Problem &add_lines(span<const double> seg)
     {
         tft_problem *p = live();
         std::size_t m = detail::rows(seg, 12, "add_lines: seg");
-        if (m)
-            check(tft_add_lines(p, seg.data(), m), "tft_add_lines");
+        check(tft_add_lines(p, seg.data(), m), "tft_add_lines");
         return *this;
     }
     Problem &add_lines(span<const std::array<double, 12>> seg)
@@ -729,8 +881,26 @@ public:
         return add_lines(span<const double>(detail::flatten<12>(seg)));
     }
 
-    /* A line given by >= 2 points on it in each view (Appendix C); each
-     * view is n_v x 2 row-major. */
+    /* A line given by points on it (Appendix C), as tft_add_line_points
+     * takes them: view v has n[v] >= 2 points, and xy holds the n[0]
+     * points of view 1, then those of view 2, then view 3 (x, y each). */
+    Problem &add_line_points(span<const double> xy,
+                             const std::array<std::size_t, 3> &n)
+    {
+        tft_problem *p = live();
+        /* no count can exceed the array, so the sum cannot wrap */
+        bool fits = n[0] <= xy.size() && n[1] <= xy.size() && n[2] <= xy.size();
+        if (!fits || xy.size() != 2 * (n[0] + n[1] + n[2]))
+            throw std::invalid_argument(
+                "trifocal: add_line_points: xy: " + std::to_string(xy.size()) +
+                " doubles, the counts need 2 * (" + std::to_string(n[0]) +
+                " + " + std::to_string(n[1]) + " + " + std::to_string(n[2]) +
+                ")");
+        check(tft_add_line_points(p, xy.data(), n.data()),
+              "tft_add_line_points");
+        return *this;
+    }
+    /* The same with one n_v x 2 row-major array per view. */
     Problem &add_line_points(span<const double> view1, span<const double> view2,
                              span<const double> view3)
     {
@@ -739,16 +909,18 @@ public:
                                              "add_line_points: view3"};
         tft_problem *p = live();
         const span<const double> v[3] = {view1, view2, view3};
-        const double *pts[3];
-        std::size_t n[3];
-        for (int i = 0; i < 3; i++) {
+        std::array<std::size_t, 3> n{};
+        std::vector<double> xy;
+        xy.reserve(view1.size() + view2.size() + view3.size());
+        for (std::size_t i = 0; i < 3; i++) {
             n[i] = detail::rows(v[i], 2, names[i]);
             if (n[i] < 2)
                 detail::bad_size(names[i], 4, v[i].size(),
                                  "doubles or more (2 points)");
-            pts[i] = v[i].data();
+            xy.insert(xy.end(), v[i].begin(), v[i].end());
         }
-        check(tft_add_line_points(p, pts, n), "tft_add_line_points");
+        check(tft_add_line_points(p, xy.data(), n.data()),
+              "tft_add_line_points");
         return *this;
     }
     Problem &add_line_points(span<const Vec2> view1, span<const Vec2> view2,
@@ -802,6 +974,25 @@ public:
               "tft_get_option");
         return v;
     }
+    /* By the table's name: set_option("max_iterations", 50). */
+    Problem &set_option(std::string_view name, double value)
+    {
+        live();
+        return set_option(option_key(name), value);
+    }
+    /* An enum option by the names of option and value:
+     * set_option("camera_method", "closed-form"). */
+    Problem &set_option(std::string_view name, std::string_view value)
+    {
+        live();
+        option key = option_key(name);
+        return set_option(key, option_value(key, value));
+    }
+    [[nodiscard]] double get_option(std::string_view name) const
+    {
+        live();
+        return get_option(option_key(name));
+    }
     Problem &set_equations_per_point(int n) /* 9 or 4 */
     {
         return set_option(option::equations_per_point, n);
@@ -854,9 +1045,9 @@ public:
     {
         return set_option(option::point_reweight, iterations);
     }
-    Problem &set_ransac_max_samples(long samples)
+    Problem &set_ransac_max_samples(int samples)
     {
-        return set_option(option::ransac_max_samples, static_cast<double>(samples));
+        return set_option(option::ransac_max_samples, samples);
     }
     Problem &set_ransac_sampler(sampler s)
     {
@@ -893,7 +1084,7 @@ public:
      * bad_threshold_error, bad_confidence_error, too_few_error,
      * no_good_sample_error and the errors of solve() and refine(). */
     RobustSummary solve_robust(double threshold_px = 2.0, double confidence = 0.999,
-                               unsigned long long seed = 1)
+                               std::uint64_t seed = 1)
     {
         check(tft_solve_robust(live(), threshold_px, confidence, seed),
               "tft_solve_robust");
@@ -922,8 +1113,7 @@ public:
     {
         tft_problem *p = live();
         const double *d = detail::exact(X, 4 * point_count(), "set_points_h: X");
-        double dummy[4] = {0, 0, 0, 1};
-        check(tft_set_points_h(p, X.empty() ? dummy : d), "tft_set_points_h");
+        check(tft_set_points_h(p, d), "tft_set_points_h");
         return *this;
     }
     Problem &set_points_h(span<const std::array<double, 4>> X)
@@ -936,8 +1126,7 @@ public:
     {
         tft_problem *p = live();
         const double *d = detail::exact(L, 8 * line_count(), "set_lines_h: L");
-        double dummy[8] = {0, 0, 0, 1, 0, 0, 0, 1};
-        check(tft_set_lines_h(p, L.empty() ? dummy : d), "tft_set_lines_h");
+        check(tft_set_lines_h(p, d), "tft_set_lines_h");
         return *this;
     }
     Problem &set_lines_h(span<const std::array<double, 8>> L)
@@ -998,20 +1187,17 @@ public:
     {
         tft_problem *p = live();
         out_size(xyz, 3 * point_count(), "points: xyz");
-        double dummy[3];
-        getter(tft_get_points(p, xyz.empty() ? dummy : xyz.data(), nullptr),
-               "tft_get_points");
+        getter(tft_get_points(p, xyz.data(), nullptr), "tft_get_points");
     }
     /* Whether each point is finite. */
     [[nodiscard]] std::vector<bool> points_finite() const
     {
         tft_problem *p = live();
         std::size_t n = point_count();
-        std::vector<double> xyz(3 * n + 3);
-        std::vector<int> fin(n + 1);
+        std::vector<double> xyz(3 * n);
+        std::vector<unsigned char> fin(n);
         getter(tft_get_points(p, xyz.data(), fin.data()), "tft_get_points");
-        return std::vector<bool>(fin.begin(), fin.begin() +
-                                                  static_cast<std::ptrdiff_t>(n));
+        return std::vector<bool>(fin.begin(), fin.end());
     }
     /* n x 4 homogeneous points, unit norm, last coordinate >= 0. */
     [[nodiscard]] std::vector<std::array<double, 4>> points_h() const
@@ -1022,9 +1208,7 @@ public:
     {
         tft_problem *p = live();
         out_size(X, 4 * point_count(), "points_h: X");
-        double dummy[4];
-        getter(tft_get_points_h(p, X.empty() ? dummy : X.data()),
-               "tft_get_points_h");
+        getter(tft_get_points_h(p, X.data()), "tft_get_points_h");
     }
     /* m x 6: two points (X1 Y1 Z1 X2 Y2 Z2) on each 3D line. */
     [[nodiscard]] std::vector<std::array<double, 6>> lines() const
@@ -1035,9 +1219,7 @@ public:
     {
         tft_problem *p = live();
         out_size(seg3d, 6 * line_count(), "lines: seg3d");
-        double dummy[6];
-        getter(tft_get_lines(p, seg3d.empty() ? dummy : seg3d.data()),
-               "tft_get_lines");
+        getter(tft_get_lines(p, seg3d.data()), "tft_get_lines");
     }
     /* m x 8: the same two points, homogeneous. */
     [[nodiscard]] std::vector<std::array<double, 8>> lines_h() const
@@ -1048,9 +1230,7 @@ public:
     {
         tft_problem *p = live();
         out_size(seg3d_h, 8 * line_count(), "lines_h: seg3d_h");
-        double dummy[8];
-        getter(tft_get_lines_h(p, seg3d_h.empty() ? dummy : seg3d_h.data()),
-               "tft_get_lines_h");
+        getter(tft_get_lines_h(p, seg3d_h.data()), "tft_get_lines_h");
     }
 
     /* RMS residuals (pixels); residual_kind::refined needs refine(). */
@@ -1077,24 +1257,23 @@ public:
         tft_problem *p = live();
         out_size(points_rms, point_count(), "feature_residuals: points_rms");
         out_size(lines_rms, line_count(), "feature_residuals: lines_rms");
-        double dp = 0.0, dl = 0.0;
-        getter(tft_get_feature_residuals(
-                   p, points_rms.empty() ? &dp : points_rms.data(),
-                   lines_rms.empty() ? &dl : lines_rms.data()),
+        getter(tft_get_feature_residuals(p, points_rms.data(), lines_rms.data()),
                "tft_get_feature_residuals");
     }
 
     /* Whether the current solution is a refined one. */
     [[nodiscard]] bool refined() const
     {
-        double v = 0.0;
-        int rc = tft_get_refine_info(live(), TFT_INFO_ITERATIONS, &v);
+        int v = 0;
+        int rc = tft_get_refine_count(live(), TFT_INFO_ITERATIONS, &v);
         if (rc == TFT_ERR_NOT_SOLVED)
             return false;
-        getter(rc, "tft_get_refine_info");
+        getter(rc, "tft_get_refine_count");
         return true;
     }
-    /* One figure of the last refinement (not_solved_error before one). */
+    /* A cost of the last refinement, info::initial_cost or
+     * info::final_cost (not_solved_error before one;
+     * invalid_argument_error for the integer figures: refine_count). */
     [[nodiscard]] double refine_info(info key) const
     {
         double v = 0.0;
@@ -1102,34 +1281,41 @@ public:
                "tft_get_refine_info");
         return v;
     }
+    /* An integer figure of the last refinement: iterations, steps,
+     * evaluations, or the termination (a termination value). */
+    [[nodiscard]] int refine_count(info key) const
+    {
+        int v = 0;
+        getter(tft_get_refine_count(live(), static_cast<int>(key), &v),
+               "tft_get_refine_count");
+        return v;
+    }
     [[nodiscard]] RefineSummary refine_summary() const
     {
         RefineSummary s;
-        s.iterations = static_cast<int>(refine_info(info::iterations));
-        s.successful_steps = static_cast<int>(refine_info(info::successful_steps));
-        s.unsuccessful_steps =
-            static_cast<int>(refine_info(info::unsuccessful_steps));
-        s.cost_evaluations = static_cast<int>(refine_info(info::cost_evaluations));
-        s.jacobian_evaluations =
-            static_cast<int>(refine_info(info::jacobian_evaluations));
+        s.iterations = refine_count(info::iterations);
+        s.successful_steps = refine_count(info::successful_steps);
+        s.unsuccessful_steps = refine_count(info::unsuccessful_steps);
+        s.cost_evaluations = refine_count(info::cost_evaluations);
+        s.jacobian_evaluations = refine_count(info::jacobian_evaluations);
         s.initial_cost = refine_info(info::initial_cost);
         s.final_cost = refine_info(info::final_cost);
-        s.reason = static_cast<termination>(
-            static_cast<int>(refine_info(info::termination)));
+        s.reason = static_cast<termination>(refine_count(info::termination));
         return s;
     }
 
     /* Whether the current solution comes from solve_robust(). */
     [[nodiscard]] bool robust() const
     {
-        double v = 0.0;
-        int rc = tft_get_robust_info(live(), TFT_RINFO_SAMPLES, &v);
+        std::size_t v = 0;
+        int rc = tft_get_robust_count(live(), TFT_RINFO_SAMPLES, &v);
         if (rc == TFT_ERR_NOT_SOLVED)
             return false;
-        getter(rc, "tft_get_robust_info");
+        getter(rc, "tft_get_robust_count");
         return true;
     }
-    /* One figure of the last robust solve (not_solved_error before one). */
+    /* The score of the last robust solve, rinfo::score (not_solved_error
+     * before one; invalid_argument_error for the counts: robust_count). */
     [[nodiscard]] double robust_info(rinfo key) const
     {
         double v = 0.0;
@@ -1137,18 +1323,25 @@ public:
                "tft_get_robust_info");
         return v;
     }
+    /* A count of the last robust solve: samples, degenerate_samples,
+     * models, inlier_points, inlier_lines, required_samples. */
+    [[nodiscard]] std::size_t robust_count(rinfo key) const
+    {
+        std::size_t v = 0;
+        getter(tft_get_robust_count(live(), static_cast<int>(key), &v),
+               "tft_get_robust_count");
+        return v;
+    }
     [[nodiscard]] RobustSummary robust_summary() const
     {
         RobustSummary s;
-        s.samples = static_cast<long long>(robust_info(rinfo::samples));
-        s.degenerate_samples =
-            static_cast<long long>(robust_info(rinfo::degenerate_samples));
-        s.models = static_cast<long long>(robust_info(rinfo::models));
-        s.inlier_points = static_cast<std::size_t>(robust_info(rinfo::inlier_points));
-        s.inlier_lines = static_cast<std::size_t>(robust_info(rinfo::inlier_lines));
+        s.samples = robust_count(rinfo::samples);
+        s.degenerate_samples = robust_count(rinfo::degenerate_samples);
+        s.models = robust_count(rinfo::models);
+        s.inlier_points = robust_count(rinfo::inlier_points);
+        s.inlier_lines = robust_count(rinfo::inlier_lines);
         s.score = robust_info(rinfo::score);
-        s.required_samples =
-            static_cast<long long>(robust_info(rinfo::required_samples));
+        s.required_samples = robust_count(rinfo::required_samples);
         return s;
     }
     /* Inlier masks of the last robust solve (not_solved_error before one). */
@@ -1171,9 +1364,7 @@ public:
         std::size_t k = point_count() + line_count();
         if (mask.size() != k)
             detail::bad_size("inliers: mask", k, mask.size(), "bytes");
-        unsigned char dummy = 0;
-        getter(tft_get_inliers(p, mask.empty() ? &dummy : mask.data()),
-               "tft_get_inliers");
+        getter(tft_get_inliers(p, mask.data()), "tft_get_inliers");
     }
 
     /* One degeneracy indicator of the last solve (also of one that failed
@@ -1274,7 +1465,7 @@ inline Result solve(Problem &p, bool refine = true)
 
 /* solve_robust() on p, then p.result() (with inliers and robust set). */
 inline Result solve_robust(Problem &p, double threshold_px = 2.0,
-                           double confidence = 0.999, unsigned long long seed = 1)
+                           double confidence = 0.999, std::uint64_t seed = 1)
 {
     p.solve_robust(threshold_px, confidence, seed);
     return p.result();
@@ -1305,8 +1496,8 @@ inline std::size_t workspace_size(std::size_t n_points, std::size_t n_lines,
                                   work flags = work::solve)
 {
     std::size_t bytes = 0;
-    detail::check(tft_workspace_size(n_points, n_lines,
-                                     static_cast<unsigned>(flags), &bytes),
+    detail::check(tft_workspace_size(n_points, n_lines, static_cast<int>(flags),
+                                     &bytes),
                   "tft_workspace_size");
     return bytes;
 }

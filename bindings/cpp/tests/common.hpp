@@ -50,10 +50,13 @@ struct c_results {
     int rc = 0; /* first failing status, 0 when all succeeded */
     double T[27], Tl[27], sv[27], P[36], e21[3], e31[3], F21[9], F31[9];
     std::vector<double> xyz, Xh, L, Lh, pres, lres;
-    std::vector<int> finite;
+    std::vector<unsigned char> finite;
     double lin_p = 0, lin_l = 0, ref_p = 0, ref_l = 0;
     bool refined = false;
-    double info[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    /* tft_get_refine_count of TFT_INFO_ITERATIONS .. _JACOBIAN_EVALUATIONS
+     * (the two cost slots stay 0), and the costs */
+    int count[TFT_INFO_JACOBIAN_EVALUATIONS + 1] = {};
+    double initial_cost = 0, final_cost = 0;
 };
 
 inline c_results gather(const tft_problem *p)
@@ -66,13 +69,13 @@ inline c_results gather(const tft_problem *p)
     };
     step(tft_point_count(p, &n));
     step(tft_line_count(p, &m));
-    c.xyz.resize(3 * n + 1);
-    c.Xh.resize(4 * n + 1);
-    c.finite.resize(n + 1);
-    c.L.resize(6 * m + 1);
-    c.Lh.resize(8 * m + 1);
-    c.pres.resize(n + 1);
-    c.lres.resize(m + 1);
+    c.xyz.resize(3 * n);
+    c.Xh.resize(4 * n);
+    c.finite.resize(n);
+    c.L.resize(6 * m);
+    c.Lh.resize(8 * m);
+    c.pres.resize(n);
+    c.lres.resize(m);
     step(tft_get_tensor(p, c.T));
     step(tft_get_tensor_linear(p, c.Tl));
     step(tft_get_singular_values(p, c.sv));
@@ -85,19 +88,16 @@ inline c_results gather(const tft_problem *p)
     step(tft_get_lines_h(p, c.Lh.data()));
     step(tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &c.lin_p, &c.lin_l));
     step(tft_get_feature_residuals(p, c.pres.data(), c.lres.data()));
-    c.xyz.pop_back();
-    c.Xh.pop_back();
-    c.finite.pop_back();
-    c.L.pop_back();
-    c.Lh.pop_back();
-    c.pres.pop_back();
-    c.lres.pop_back();
-    double it = 0;
-    if (tft_get_refine_info(p, TFT_INFO_ITERATIONS, &it) == TFT_OK) {
+    int it = 0;
+    if (tft_get_refine_count(p, TFT_INFO_ITERATIONS, &it) == TFT_OK) {
         c.refined = true;
         step(tft_get_residuals(p, TFT_RESIDUALS_REFINED, &c.ref_p, &c.ref_l));
-        for (int k = 1; k <= 8; k++)
-            step(tft_get_refine_info(p, k, &c.info[k - 1]));
+        for (int k : {TFT_INFO_ITERATIONS, TFT_INFO_SUCCESSFUL_STEPS,
+                      TFT_INFO_UNSUCCESSFUL_STEPS, TFT_INFO_TERMINATION,
+                      TFT_INFO_COST_EVALUATIONS, TFT_INFO_JACOBIAN_EVALUATIONS})
+            step(tft_get_refine_count(p, k, &c.count[k]));
+        step(tft_get_refine_info(p, TFT_INFO_INITIAL_COST, &c.initial_cost));
+        step(tft_get_refine_info(p, TFT_INFO_FINAL_COST, &c.final_cost));
     }
     return c;
 }

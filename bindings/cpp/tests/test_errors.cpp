@@ -117,11 +117,11 @@ TEST(nan_and_inf_throw_nonfinite_error)
     CHECK(p.point_count() == 1);
     CHECK(p.line_count() == 0);
 
-    /* a "nan" in text: nonfinite_error with the line */
+    /* text holds decimal numbers only: "nan" is a parse error, with the line */
     try {
         p.add_text("p 1 2 3 4 5 6\np 1 2 nan 4 5 6\n");
         CHECK(false);
-    } catch (const tf::nonfinite_error &e) {
+    } catch (const tf::parse_error &e) {
         CHECK(e.line() == 2);
         CHECK(std::string(e.function()) == "tft_add_text");
     }
@@ -217,14 +217,18 @@ TEST(library_statuses_map_to_subclasses)
     CHECK_TFT_ERROR(ns.feature_residuals(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.result(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.refine(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
-    CHECK_TFT_ERROR(ns.refine_info(tf::info::iterations), tf::not_solved_error,
+    CHECK_TFT_ERROR(ns.refine_count(tf::info::iterations), tf::not_solved_error,
+                    TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.refine_info(tf::info::final_cost), tf::not_solved_error,
                     TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.refine_summary(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK(!ns.refined());
     CHECK(!ns.robust());
     CHECK_TFT_ERROR(ns.inliers(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.robust_summary(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
-    CHECK_TFT_ERROR(ns.robust_info(tf::rinfo::samples), tf::not_solved_error,
+    CHECK_TFT_ERROR(ns.robust_count(tf::rinfo::samples), tf::not_solved_error,
+                    TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(ns.robust_info(tf::rinfo::score), tf::not_solved_error,
                     TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.diagnostics(), tf::not_solved_error, TFT_ERR_NOT_SOLVED);
     CHECK_TFT_ERROR(ns.diagnostic(tf::diag::null_gap), tf::not_solved_error,
@@ -291,6 +295,13 @@ TEST(library_statuses_map_to_subclasses)
                     tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
     rs.refine();
     CHECK_TFT_ERROR(rs.refine_info(static_cast<tf::info>(99)), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(rs.refine_count(static_cast<tf::info>(99)), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    /* costs and counts each have their getter */
+    CHECK_TFT_ERROR(rs.refine_info(tf::info::iterations), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(rs.refine_count(tf::info::final_cost), tf::invalid_argument_error,
                     TFT_ERR_INVALID_ARGUMENT);
     /* a NULL pointer with a size is caught by the library, not dereferenced */
     CHECK_TFT_ERROR(ia.add_point(tf::span<const double>(nullptr, 6)),
@@ -374,32 +385,43 @@ TEST(hierarchy)
 
 TEST(throw_status_maps_every_code)
 {
-    CHECK_TFT_ERROR(tf::throw_status(1), tf::invalid_argument_error, 1);
-    CHECK_TFT_ERROR(tf::throw_status(2), tf::nonfinite_error, 2);
-    CHECK_TFT_ERROR(tf::throw_status(3), tf::zero_length_error, 3);
-    CHECK_TFT_ERROR(tf::throw_status(4), tf::too_few_error, 4);
-    CHECK_TFT_ERROR(tf::throw_status(5), tf::coincident_error, 5);
-    CHECK_TFT_ERROR(tf::throw_status(6), tf::collinear_error, 6);
-    CHECK_TFT_ERROR(tf::throw_status(7), tf::degenerate_error, 7);
-    CHECK_TFT_ERROR(tf::throw_status(8), tf::no_convergence_error, 8);
-    CHECK_TFT_ERROR(tf::throw_status(9), tf::out_of_memory_error, 9);
-    CHECK_TFT_ERROR(tf::throw_status(10), tf::lapack_error, 10);
-    CHECK_TFT_ERROR(tf::throw_status(11), tf::misuse_error, 11);
-    CHECK_TFT_ERROR(tf::throw_status(12), tf::not_solved_error, 12);
-    CHECK_TFT_ERROR(tf::throw_status(13), tf::parse_error, 13);
-    CHECK_TFT_ERROR(tf::throw_status(14), tf::planar_error, 14);
-    CHECK_TFT_ERROR(tf::throw_status(15), tf::concurrent_error, 15);
-    CHECK_TFT_ERROR(tf::throw_status(16), tf::coincident_centres_error, 16);
-    CHECK_TFT_ERROR(tf::throw_status(17), tf::bad_threshold_error, 17);
-    CHECK_TFT_ERROR(tf::throw_status(18), tf::bad_confidence_error, 18);
-    CHECK_TFT_ERROR(tf::throw_status(19), tf::no_good_sample_error, 19);
-    /* the named degeneracies are caught as degenerate_error, with their code */
-    for (int code : {TFT_ERR_PLANAR, TFT_ERR_CONCURRENT, TFT_ERR_COINCIDENT_CENTRES,
-                     TFT_ERR_NO_GOOD_SAMPLE})
-        CHECK_TFT_ERROR(tf::throw_status(code), tf::degenerate_error, code);
-    CHECK_THROWS_EXACT(tf::throw_status(14), tf::planar_error);
-    CHECK_THROWS_EXACT(tf::throw_status(7), tf::degenerate_error);
-    /* every code the library has a text for has its subclass */
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_INVALID_ARGUMENT), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_NONFINITE), tf::nonfinite_error, TFT_ERR_NONFINITE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_ZERO_LENGTH), tf::zero_length_error,
+                    TFT_ERR_ZERO_LENGTH);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_TOO_FEW), tf::too_few_error, TFT_ERR_TOO_FEW);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_COINCIDENT), tf::coincident_error,
+                    TFT_ERR_COINCIDENT);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_COLLINEAR), tf::collinear_error, TFT_ERR_COLLINEAR);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_DEGENERATE), tf::degenerate_error,
+                    TFT_ERR_DEGENERATE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_NO_CONVERGENCE), tf::no_convergence_error,
+                    TFT_ERR_NO_CONVERGENCE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_NOMEM), tf::out_of_memory_error, TFT_ERR_NOMEM);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_LAPACK), tf::lapack_error, TFT_ERR_LAPACK);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_MISUSE), tf::misuse_error, TFT_ERR_MISUSE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_NOT_SOLVED), tf::not_solved_error,
+                    TFT_ERR_NOT_SOLVED);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_PARSE), tf::parse_error, TFT_ERR_PARSE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_PLANAR), tf::planar_error, TFT_ERR_PLANAR);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_CONCURRENT), tf::concurrent_error,
+                    TFT_ERR_CONCURRENT);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_COINCIDENT_CENTRES), tf::coincident_centres_error,
+                    TFT_ERR_COINCIDENT_CENTRES);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_BAD_THRESHOLD), tf::bad_threshold_error,
+                    TFT_ERR_BAD_THRESHOLD);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_BAD_CONFIDENCE), tf::bad_confidence_error,
+                    TFT_ERR_BAD_CONFIDENCE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_NO_GOOD_SAMPLE), tf::no_good_sample_error,
+                    TFT_ERR_NO_GOOD_SAMPLE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_OUT_OF_RANGE), tf::out_of_range_error,
+                    TFT_ERR_OUT_OF_RANGE);
+    CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_PLANAR), tf::planar_error);
+    CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_DEGENERATE), tf::degenerate_error);
+    CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_INVALID_ARGUMENT), tf::invalid_argument_error);
+    /* every code the library has a text for has its own subclass */
+    int last = TFT_OK;
     for (int code = 1; std::string(tft_strerror(code)) != "unknown status code"; code++) {
         bool typed = false;
         try {
@@ -408,9 +430,11 @@ TEST(throw_status_maps_every_code)
             typed = typeid(e) != typeid(tf::error) && e.code() == code;
         }
         CHECK(typed);
-        CHECK(code <= TFT_ERR_NO_GOOD_SAMPLE);
+        last = code;
     }
+    CHECK(last == TFT_ERR_OUT_OF_RANGE); /* the header's last code */
     CHECK_TFT_ERROR(tf::throw_status(99), tf::error, 99);
+    CHECK_THROWS_EXACT(tf::throw_status(99), tf::error);
     CHECK_THROWS(tf::throw_status(0), std::logic_error);
     try {
         tf::throw_status(TFT_ERR_LAPACK, "", "tft_solve", 0);
@@ -424,6 +448,123 @@ TEST(throw_status_maps_every_code)
         CHECK(std::string(e.what()) == "custom");
         CHECK(e.line() == 7);
     }
+}
+
+/* Which family class catches code: the hierarchy's answer. */
+static int caught_family(int code)
+{
+    try {
+        tf::throw_status(code);
+    } catch (const tf::invalid_argument_error &) {
+        return TFT_ERR_INVALID_ARGUMENT;
+    } catch (const tf::degenerate_error &) {
+        return TFT_ERR_DEGENERATE;
+    } catch (const tf::error &) {
+        return code;
+    }
+    return -1;
+}
+
+TEST(hierarchy_follows_tft_status_base)
+{
+    /* For every code: the family class that catches it is the one the
+     * library names (tft_status_base), and error::base() says so too. */
+    for (int code = 1; std::string(tft_strerror(code)) != "unknown status code"; code++) {
+        int base = tft_status_base(code);
+        CHECK(caught_family(code) ==
+              (base == TFT_ERR_INVALID_ARGUMENT || base == TFT_ERR_DEGENERATE ? base : code));
+        CHECK(static_cast<int>(tf::status_base(static_cast<tf::status>(code))) == base);
+        try {
+            tf::throw_status(code);
+        } catch (const tf::error &e) {
+            CHECK(static_cast<int>(e.base()) == base);
+        }
+    }
+    static_assert(std::is_base_of_v<tf::invalid_argument_error, tf::out_of_range_error>, "");
+    static_assert(std::is_base_of_v<tf::invalid_argument_error, tf::bad_threshold_error>, "");
+    static_assert(std::is_base_of_v<tf::invalid_argument_error, tf::bad_confidence_error>, "");
+    static_assert(std::is_base_of_v<tf::degenerate_error, tf::coincident_centres_error>, "");
+    static_assert(!std::is_base_of_v<tf::degenerate_error, tf::out_of_range_error>, "");
+    static_assert(!std::is_base_of_v<tf::invalid_argument_error, tf::nonfinite_error>, "");
+}
+
+TEST(out_of_range_coordinates)
+{
+    /* beyond +-1e100 px: out_of_range_error, an invalid_argument_error */
+    tf::Problem p;
+    CHECK_TFT_ERROR(p.add_point({1, 2, 3, 4, 5, 1e101}), tf::out_of_range_error,
+                    TFT_ERR_OUT_OF_RANGE);
+    CHECK_TFT_ERROR(p.add_points(std::vector<double>{1, 2, 3, 4, 5, 6, -2e100, 0, 0, 0, 0, 0}),
+                    tf::invalid_argument_error, TFT_ERR_OUT_OF_RANGE);
+    CHECK_TFT_ERROR(p.add_line({0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1e200, 1}),
+                    tf::out_of_range_error, TFT_ERR_OUT_OF_RANGE);
+    CHECK_TFT_ERROR(p.add_line_points({0, 0, 1, 1}, {0, 0, 1e101, 1}, {0, 0, 1, 1}),
+                    tf::out_of_range_error, TFT_ERR_OUT_OF_RANGE);
+    CHECK_NOTHROW(p.add_point({1, 2, 3, 4, 5, 1e100})); /* the bound itself is fine */
+    CHECK(p.point_count() == 1);
+    try {
+        p.add_text("p 1 2 3 4 5 6\np 1 2 3 4 5 1e150\n");
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(e.code() == TFT_ERR_OUT_OF_RANGE);
+        CHECK(e.kind() == tf::status::out_of_range);
+        CHECK(e.base() == tf::status::invalid_argument);
+        CHECK(e.line() == 2);
+        CHECK(std::string(e.what()).rfind(tft_strerror(TFT_ERR_OUT_OF_RANGE), 0) == 0);
+    }
+    CHECK(p.point_count() == 1);
+}
+
+TEST(option_messages_name_the_option)
+{
+    tf::Problem p;
+    try {
+        p.set_loss_scale(-1.0);
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(std::string(e.what()).find("loss_scale") != std::string::npos);
+        CHECK(std::string(e.function()) == "tft_set_option");
+    }
+    try {
+        p.set_option("max-iterations", 2.5); /* not an integer */
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(std::string(e.what()).find("max_iterations") != std::string::npos);
+    }
+    /* names the library does not know */
+    try {
+        p.set_option("no_such_option", 1.0);
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(std::string(e.what()).find("no_such_option") != std::string::npos);
+        CHECK(e.code() == TFT_ERR_INVALID_ARGUMENT);
+    }
+    CHECK_TFT_ERROR(p.get_option("bogus"), tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
+    try { /* a name with a NUL is no name, although its prefix is one */
+        p.set_option(std::string_view("loss\0x", 6), 1.0);
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(std::string(e.what()).find("\"loss\\0x\"") != std::string::npos);
+    }
+    try {
+        p.set_option("camera_method", "sideways");
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        std::string w = e.what();
+        CHECK(w.find("camera_method") != std::string::npos);
+        CHECK(w.find("sideways") != std::string::npos);
+        CHECK(w.find("closed-form") != std::string::npos); /* the choices */
+    }
+    try {
+        p.set_option("max_iterations", "many");
+        CHECK(false);
+    } catch (const tf::invalid_argument_error &e) {
+        CHECK(std::string(e.what()).find("takes a number") != std::string::npos);
+    }
+    CHECK_TFT_ERROR(tf::option_info(static_cast<tf::option>(tf::option_count() + 1)),
+                    tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
+    CHECK(p.get_option(tf::option::camera_method) ==
+          static_cast<double>(TFT_CAMERAS_RECOMPUTE)); /* unchanged */
 }
 
 /* ---- a dead handle that stays readable (out of memory: test_oom.cpp) ---- */

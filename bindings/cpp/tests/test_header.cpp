@@ -24,11 +24,14 @@ static_assert(static_cast<int>(trifocal::diag::image_collinearity) ==
                   TFT_DIAG_IMAGE_COLLINEARITY, "");
 static_assert(static_cast<int>(trifocal::rinfo::required_samples) ==
                   TFT_RINFO_REQUIRED_SAMPLES, "");
-static_assert(static_cast<unsigned>(trifocal::work::refine | trifocal::work::robust) ==
+static_assert(static_cast<int>(trifocal::work::refine | trifocal::work::robust) ==
                   (TFT_WORK_REFINE | TFT_WORK_ROBUST), "");
+static_assert(static_cast<int>(trifocal::status::out_of_range) == TFT_ERR_OUT_OF_RANGE, "");
+static_assert(static_cast<int>(trifocal::option_type::enumeration) == TFT_OPTION_ENUM, "");
 static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::planar_error>, "");
 static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::no_good_sample_error>, "");
 static_assert(!std::is_base_of_v<trifocal::degenerate_error, trifocal::bad_threshold_error>, "");
+static_assert(std::is_base_of_v<trifocal::invalid_argument_error, trifocal::out_of_range_error>, "");
 
 int main(int argc, char **argv)
 {

@@ -50,14 +50,14 @@ static void compare(const tf::Result &r, const th::c_results &c)
         CHECK_BITS(&r.residuals.refined->points_rms, &c.ref_p, 1);
         CHECK_BITS(&r.residuals.refined->lines_rms, &c.ref_l, 1);
         const tf::RefineSummary &s = *r.refinement;
-        CHECK(s.iterations == static_cast<int>(c.info[0]));
-        CHECK(s.successful_steps == static_cast<int>(c.info[1]));
-        CHECK(s.unsuccessful_steps == static_cast<int>(c.info[2]));
-        CHECK_BITS(&s.initial_cost, &c.info[3], 1);
-        CHECK_BITS(&s.final_cost, &c.info[4], 1);
-        CHECK(static_cast<int>(s.reason) == static_cast<int>(c.info[5]));
-        CHECK(s.cost_evaluations == static_cast<int>(c.info[6]));
-        CHECK(s.jacobian_evaluations == static_cast<int>(c.info[7]));
+        CHECK(s.iterations == c.count[TFT_INFO_ITERATIONS]);
+        CHECK(s.successful_steps == c.count[TFT_INFO_SUCCESSFUL_STEPS]);
+        CHECK(s.unsuccessful_steps == c.count[TFT_INFO_UNSUCCESSFUL_STEPS]);
+        CHECK_BITS(&s.initial_cost, &c.initial_cost, 1);
+        CHECK_BITS(&s.final_cost, &c.final_cost, 1);
+        CHECK(static_cast<int>(s.reason) == c.count[TFT_INFO_TERMINATION]);
+        CHECK(s.cost_evaluations == c.count[TFT_INFO_COST_EVALUATIONS]);
+        CHECK(s.jacobian_evaluations == c.count[TFT_INFO_JACOBIAN_EVALUATIONS]);
     }
 }
 
@@ -317,13 +317,15 @@ TEST(line_points_match_c)
     const double v1[] = {10, 20, 30, 41, 50, 59, 70, 81};
     const double v2[] = {15, 25, 35, 44, 55, 66};
     const double v3[] = {5, 5, 10, 11, 15, 14, 20, 21, 25, 26};
-    const double *pts[3] = {v1, v2, v3};
+    /* the three views end to end, as the C function takes them */
+    const double all[] = {10, 20, 30, 41, 50, 59, 70, 81, 15, 25, 35, 44, 55, 66,
+                          5,  5,  10, 11, 15, 14, 20, 21, 25, 26};
     const size_t cnt[3] = {4, 3, 5};
     tft_problem *c = nullptr;
     CHECK(tft_problem_create(&c) == TFT_OK);
     CHECK(tft_add_points(c, s.points.data(), s.points.size() / 6) == TFT_OK);
-    CHECK(tft_add_line_points(c, pts, cnt) == TFT_OK);
-    CHECK(tft_add_line_points(c, pts, cnt) == TFT_OK);
+    for (int k = 0; k < 3; k++)
+        CHECK(tft_add_line_points(c, all, cnt) == TFT_OK);
     CHECK(tft_solve(c) == TFT_OK);
     th::c_results cr = th::gather(c);
     tft_problem_destroy(c);
@@ -335,7 +337,8 @@ TEST(line_points_match_c)
     std::vector<tf::Vec2> w2 = {{15, 25}, {35, 44}, {55, 66}};
     std::vector<tf::Vec2> w3 = {{5, 5}, {10, 11}, {15, 14}, {20, 21}, {25, 26}};
     p.add_line_points(w1, w2, w3);
-    CHECK(p.line_count() == 2);
+    p.add_line_points(all, {4, 3, 5});
+    CHECK(p.line_count() == 3);
     p.solve();
     compare(p.result(), cr);
 }
@@ -387,11 +390,27 @@ TEST(points_only_and_lines_only)
     pts.set_lines_h(empty);
     CHECK(pts.residuals().lines_rms == 0.0);
 
+    tf::Problem mixed;
+    mixed.add_lines(s.lines);
+    mixed.add_points(tf::span<const double>(s.points.data(), 6 * 6));
+    mixed.solve();
+    CHECK(mixed.points().size() == 6);
+
+    /* no points at all: the empty outputs and inputs reach the library as
+     * NULL, which it takes for zero-length arrays */
     tf::Problem lns;
-    lns.add_lines(s.lines);
-    lns.add_points(tf::span<const double>(s.points.data(), 6 * 6));
-    lns.solve();
-    CHECK(lns.points().size() == 6);
+    lns.add_lines(s.lines).add_points(empty).solve();
+    CHECK(lns.point_count() == 0);
+    CHECK(lns.points().empty() && lns.points_h().empty() && lns.points_finite().empty());
+    lns.points(empty);
+    lns.points_h(empty);
+    lns.set_points_h(empty);
+    tf::Result r = lns.result();
+    CHECK(r.points.empty() && r.feature_residuals.points.empty());
+    CHECK(r.feature_residuals.lines.size() == lns.line_count());
+    CHECK(r.residuals.linear.points_rms == 0.0);
+    lns.refine();
+    CHECK(lns.refined());
 }
 
 TEST(tensor_accessor)

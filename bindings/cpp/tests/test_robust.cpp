@@ -88,7 +88,7 @@ TEST(robust_rejects_wrong_matches)
     CHECK(good_kept * 20 >= good * 19); /* at least 95 % of the good ones */
     CHECK(r.robust->inlier_points == np && r.robust->inlier_lines == nl);
     CHECK(r.robust->samples >= r.robust->required_samples && r.robust->required_samples >= 1);
-    CHECK(r.robust->models >= r.robust->samples - r.robust->degenerate_samples);
+    CHECK(r.robust->models + r.robust->degenerate_samples >= r.robust->samples);
     CHECK(r.residuals.refined && r.residuals.refined->points_rms < 1.0);
     CHECK(plain.residuals(tf::residual_kind::refined).points_rms > 5.0);
     /* a plain solve drops the robust results */
@@ -110,9 +110,13 @@ TEST(robust_matches_c)
     th::c_results cr = th::gather(h);
     std::vector<unsigned char> mask(c.bad_point.size() + c.bad_line.size());
     CHECK(tft_get_inliers(h, mask.data()) == TFT_OK);
-    double info[7];
-    for (int k = 0; k < 7; k++)
-        CHECK(tft_get_robust_info(h, TFT_RINFO_SAMPLES + k, &info[k]) == TFT_OK);
+    size_t count[TFT_RINFO_REQUIRED_SAMPLES + 1] = {};
+    double score = 0;
+    for (int k : {TFT_RINFO_SAMPLES, TFT_RINFO_DEGENERATE_SAMPLES, TFT_RINFO_MODELS,
+                  TFT_RINFO_INLIER_POINTS, TFT_RINFO_INLIER_LINES,
+                  TFT_RINFO_REQUIRED_SAMPLES})
+        CHECK(tft_get_robust_count(h, k, &count[k]) == TFT_OK);
+    CHECK(tft_get_robust_info(h, TFT_RINFO_SCORE, &score) == TFT_OK);
     tft_problem_destroy(h);
 
     tf::Problem p = loaded(c);
@@ -137,14 +141,20 @@ TEST(robust_matches_c)
     for (std::size_t i = 0; i < mask.size(); i++)
         CHECK((i < in.points.size() ? in.points[i] : in.lines[i - in.points.size()]) ==
               (mask[i] != 0));
-    CHECK(s.samples == static_cast<long long>(info[0]));
-    CHECK(s.degenerate_samples == static_cast<long long>(info[1]));
-    CHECK(s.models == static_cast<long long>(info[2]));
-    CHECK(s.inlier_points == static_cast<std::size_t>(info[3]));
-    CHECK(s.inlier_lines == static_cast<std::size_t>(info[4]));
-    CHECK_BITS(&s.score, &info[5], 1);
-    CHECK(s.required_samples == static_cast<long long>(info[6]));
-    CHECK(p.robust_info(tf::rinfo::score) == info[5]);
+    CHECK(s.samples == count[TFT_RINFO_SAMPLES]);
+    CHECK(s.degenerate_samples == count[TFT_RINFO_DEGENERATE_SAMPLES]);
+    CHECK(s.models == count[TFT_RINFO_MODELS]);
+    CHECK(s.inlier_points == count[TFT_RINFO_INLIER_POINTS]);
+    CHECK(s.inlier_lines == count[TFT_RINFO_INLIER_LINES]);
+    CHECK_BITS(&s.score, &score, 1);
+    CHECK(s.required_samples == count[TFT_RINFO_REQUIRED_SAMPLES]);
+    CHECK(p.robust_info(tf::rinfo::score) == score);
+    CHECK(p.robust_count(tf::rinfo::models) == count[TFT_RINFO_MODELS]);
+    /* each figure has one getter: a count is no score, the score no count */
+    CHECK_TFT_ERROR(p.robust_info(tf::rinfo::samples), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
+    CHECK_TFT_ERROR(p.robust_count(tf::rinfo::score), tf::invalid_argument_error,
+                    TFT_ERR_INVALID_ARGUMENT);
     /* deterministic: the same seed gives the same bits */
     tf::Problem q = loaded(c);
     q.set_ransac_sampler(tf::sampler::linear);
