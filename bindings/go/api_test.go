@@ -4,7 +4,7 @@ import (
 	"math"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 func TestVersionAndHeader(t *testing.T) {
@@ -16,9 +16,6 @@ func TestVersionAndHeader(t *testing.T) {
 	}
 	if trifocal.ABIVersion() != trifocal.HeaderABIVersion {
 		t.Errorf("ABI %d vs %d", trifocal.ABIVersion(), trifocal.HeaderABIVersion)
-	}
-	if bad := trifocal.HeaderConstantMismatches(); len(bad) > 0 {
-		t.Errorf("constants that differ from trifocal.h: %v", bad)
 	}
 }
 

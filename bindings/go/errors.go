@@ -8,61 +8,62 @@ import (
 	"strings"
 )
 
-// Status is a libtrifocal status code (tft_status). The values are fixed by
-// the C ABI and never renumbered.
+// Status is a libtrifocal status code (tft_status). The values are the C
+// header's (read by cgo), fixed by the ABI and never renumbered; later
+// codes refine earlier ones (Base).
 type Status int
 
 // The status codes of trifocal.h.
 const (
-	StatusOK              Status = 0  // TFT_OK
-	StatusInvalidArgument Status = 1  // NULL pointer, count 0, bad option value, wrong length
-	StatusNonFinite       Status = 2  // a NaN or Inf coordinate or value
-	StatusZeroLength      Status = 3  // a segment whose endpoints coincide
-	StatusTooFew          Status = 4  // 2*lines + 4*points < 26
-	StatusCoincident      Status = 5  // all points of one image are identical
-	StatusCollinear       Status = 6  // all points of one image lie on a line
-	StatusDegenerate      Status = 7  // tensor or cameras not determined
-	StatusNoConvergence   Status = 8  // an iteration did not converge
-	StatusNoMem           Status = 9  // the allocator returned NULL
-	StatusLapack          Status = 10 // LAPACK reported a failure
-	StatusMisuse          Status = 11 // not a live handle
-	StatusNotSolved       Status = 12 // a result was asked before Solve
-	StatusParse           Status = 13 // malformed correspondence text
-	// The named degeneracies: StatusDegenerate before the library told them
-	// apart (errors.Is(err, ErrDegenerate) matches them).
-	StatusPlanar            Status = 14 // all points on one plane, no line off it
-	StatusConcurrent        Status = 15 // all lines through one 3D point
-	StatusCoincidentCentres Status = 16 // two camera centres coincide
-	StatusBadThreshold      Status = 17 // robust threshold <= 0, NaN or Inf
-	StatusBadConfidence     Status = 18 // robust confidence outside (0, 1)
-	StatusNoGoodSample      Status = 19 // every robust sample was degenerate (matches ErrDegenerate too)
+	StatusOK              Status = C.TFT_OK
+	StatusInvalidArgument Status = C.TFT_ERR_INVALID_ARGUMENT // NULL pointer, bad option value, wrong length
+	StatusNonFinite       Status = C.TFT_ERR_NONFINITE        // a NaN or Inf coordinate or value
+	StatusZeroLength      Status = C.TFT_ERR_ZERO_LENGTH      // a segment whose endpoints coincide
+	StatusTooFew          Status = C.TFT_ERR_TOO_FEW          // 2*lines + 4*points < 26
+	StatusCoincident      Status = C.TFT_ERR_COINCIDENT       // all points of one image are identical
+	StatusCollinear       Status = C.TFT_ERR_COLLINEAR        // all points of one image lie on a line
+	StatusDegenerate      Status = C.TFT_ERR_DEGENERATE       // tensor or cameras not determined
+	StatusNoConvergence   Status = C.TFT_ERR_NO_CONVERGENCE   // an iteration did not converge
+	StatusNoMem           Status = C.TFT_ERR_NOMEM            // the allocator returned NULL
+	StatusLapack          Status = C.TFT_ERR_LAPACK           // LAPACK reported a failure
+	StatusMisuse          Status = C.TFT_ERR_MISUSE           // not a live handle
+	StatusNotSolved       Status = C.TFT_ERR_NOT_SOLVED       // a result was asked before Solve
+	StatusParse           Status = C.TFT_ERR_PARSE            // malformed correspondence text
+	// The named degeneracies and NoGoodSample belong to StatusDegenerate;
+	// BadThreshold, BadConfidence and OutOfRange to StatusInvalidArgument.
+	StatusPlanar            Status = C.TFT_ERR_PLANAR             // all points on one plane, no line off it
+	StatusConcurrent        Status = C.TFT_ERR_CONCURRENT         // all lines through one 3D point
+	StatusCoincidentCentres Status = C.TFT_ERR_COINCIDENT_CENTRES // two camera centres coincide
+	StatusBadThreshold      Status = C.TFT_ERR_BAD_THRESHOLD      // robust threshold <= 0, NaN or Inf
+	StatusBadConfidence     Status = C.TFT_ERR_BAD_CONFIDENCE     // robust confidence outside (0, 1)
+	StatusNoGoodSample      Status = C.TFT_ERR_NO_GOOD_SAMPLE     // no robust model reached enough inliers
+	StatusOutOfRange        Status = C.TFT_ERR_OUT_OF_RANGE       // a coordinate beyond +-1e100 pixels
 )
 
-var statusNames = [...]string{
-	"TFT_OK", "TFT_ERR_INVALID_ARGUMENT", "TFT_ERR_NONFINITE",
-	"TFT_ERR_ZERO_LENGTH", "TFT_ERR_TOO_FEW", "TFT_ERR_COINCIDENT",
-	"TFT_ERR_COLLINEAR", "TFT_ERR_DEGENERATE", "TFT_ERR_NO_CONVERGENCE",
-	"TFT_ERR_NOMEM", "TFT_ERR_LAPACK", "TFT_ERR_MISUSE",
-	"TFT_ERR_NOT_SOLVED", "TFT_ERR_PARSE", "TFT_ERR_PLANAR",
-	"TFT_ERR_CONCURRENT", "TFT_ERR_COINCIDENT_CENTRES", "TFT_ERR_BAD_THRESHOLD",
-	"TFT_ERR_BAD_CONFIDENCE", "TFT_ERR_NO_GOOD_SAMPLE",
+var statusNames = map[Status]string{
+	StatusOK: "TFT_OK", StatusInvalidArgument: "TFT_ERR_INVALID_ARGUMENT",
+	StatusNonFinite: "TFT_ERR_NONFINITE", StatusZeroLength: "TFT_ERR_ZERO_LENGTH",
+	StatusTooFew: "TFT_ERR_TOO_FEW", StatusCoincident: "TFT_ERR_COINCIDENT",
+	StatusCollinear: "TFT_ERR_COLLINEAR", StatusDegenerate: "TFT_ERR_DEGENERATE",
+	StatusNoConvergence: "TFT_ERR_NO_CONVERGENCE", StatusNoMem: "TFT_ERR_NOMEM",
+	StatusLapack: "TFT_ERR_LAPACK", StatusMisuse: "TFT_ERR_MISUSE",
+	StatusNotSolved: "TFT_ERR_NOT_SOLVED", StatusParse: "TFT_ERR_PARSE",
+	StatusPlanar: "TFT_ERR_PLANAR", StatusConcurrent: "TFT_ERR_CONCURRENT",
+	StatusCoincidentCentres: "TFT_ERR_COINCIDENT_CENTRES",
+	StatusBadThreshold:      "TFT_ERR_BAD_THRESHOLD", StatusBadConfidence: "TFT_ERR_BAD_CONFIDENCE",
+	StatusNoGoodSample: "TFT_ERR_NO_GOOD_SAMPLE", StatusOutOfRange: "TFT_ERR_OUT_OF_RANGE",
 }
 
-// degenerate reports whether the code says the tensor or the cameras are not
-// determined: StatusDegenerate or one of its named causes.
-func (s Status) degenerate() bool {
-	switch s {
-	case StatusDegenerate, StatusPlanar, StatusConcurrent, StatusCoincidentCentres,
-		StatusNoGoodSample:
-		return true
-	}
-	return false
-}
+// Base is the family of the code (tft_status_base): the older code it
+// refines (StatusDegenerate for StatusPlanar, StatusInvalidArgument for
+// StatusOutOfRange), else the code itself. The library answers, so a code
+// newer than this package still finds its family.
+func (s Status) Base() Status { return Status(C.tft_status_base(C.int(s))) }
 
 // String gives the C name of the code, e.g. "TFT_ERR_TOO_FEW".
 func (s Status) String() string {
-	if s >= 0 && int(s) < len(statusNames) {
-		return statusNames[s]
+	if n, ok := statusNames[s]; ok {
+		return n
 	}
 	return fmt.Sprintf("Status(%d)", int(s))
 }
@@ -78,10 +79,11 @@ func (s Status) Text() string {
 // AddText, else 0.
 //
 // Compare with the sentinels through errors.Is: errors.Is(err, ErrTooFew) is
-// true for every error whose Code is StatusTooFew. ErrDegenerate also
-// matches the named degeneracies (ErrPlanar, ErrConcurrent,
-// ErrCoincidentCentres) and ErrNoGoodSample, which the library reported as
-// StatusDegenerate before it named the cause. errors.As gives the fields.
+// true for every error whose Code is StatusTooFew, and the sentinel of a
+// family matches the codes that refine it (Status.Base, tft_status_base):
+// ErrDegenerate matches ErrPlanar, ErrConcurrent, ErrCoincidentCentres and
+// ErrNoGoodSample; ErrInvalidArgument matches ErrBadThreshold,
+// ErrBadConfidence and ErrOutOfRange. errors.As gives the fields.
 type Error struct {
 	Code    Status
 	Message string
@@ -107,9 +109,9 @@ func (e *Error) Error() string {
 }
 
 // Is reports whether target is an *Error of the same code (so every sentinel
-// matches the errors of its code), or ErrDegenerate's code and e a named
-// degeneracy. ErrClosed is matched only by the errors of calls on a closed
-// Problem, which also match ErrMisuse.
+// matches the errors of its code) or of the family of e's code. ErrClosed is
+// matched only by the errors of calls on a closed Problem, which also match
+// ErrMisuse.
 func (e *Error) Is(target error) bool {
 	t, ok := target.(*Error)
 	if !ok || t == nil {
@@ -118,7 +120,7 @@ func (e *Error) Is(target error) bool {
 	if t.closed {
 		return e.closed
 	}
-	return t.Code == e.Code || (t.Code == StatusDegenerate && e.Code.degenerate())
+	return t.Code == e.Code || t.Code == e.Code.Base()
 }
 
 func sentinel(s Status) *Error {
@@ -146,6 +148,7 @@ var (
 	ErrBadThreshold      = sentinel(StatusBadThreshold)
 	ErrBadConfidence     = sentinel(StatusBadConfidence)
 	ErrNoGoodSample      = sentinel(StatusNoGoodSample)
+	ErrOutOfRange        = sentinel(StatusOutOfRange)
 
 	// ErrClosed is returned by every method of a Problem after Close. Its
 	// Code is StatusMisuse (errors.Is(err, ErrMisuse) holds too); the

@@ -7,7 +7,7 @@ import (
 	"strings"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // wantErr checks that err matches the sentinel and is a *trifocal.Error with
@@ -50,15 +50,26 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		trifocal.ErrLapack, trifocal.ErrMisuse, trifocal.ErrNotSolved, trifocal.ErrParse,
 		trifocal.ErrPlanar, trifocal.ErrConcurrent, trifocal.ErrCoincidentCentres,
 		trifocal.ErrBadThreshold, trifocal.ErrBadConfidence, trifocal.ErrNoGoodSample,
+		trifocal.ErrOutOfRange,
 	}
-	// the named degeneracies also match ErrDegenerate (and nothing else)
-	family := map[*trifocal.Error]bool{
-		trifocal.ErrPlanar: true, trifocal.ErrConcurrent: true,
-		trifocal.ErrCoincidentCentres: true, trifocal.ErrNoGoodSample: true,
+	// the codes that refine an older one also match its sentinel (and
+	// nothing else): the families of tft_status_base
+	family := map[*trifocal.Error]*trifocal.Error{
+		trifocal.ErrPlanar: trifocal.ErrDegenerate, trifocal.ErrConcurrent: trifocal.ErrDegenerate,
+		trifocal.ErrCoincidentCentres: trifocal.ErrDegenerate, trifocal.ErrNoGoodSample: trifocal.ErrDegenerate,
+		trifocal.ErrBadThreshold: trifocal.ErrInvalidArgument, trifocal.ErrBadConfidence: trifocal.ErrInvalidArgument,
+		trifocal.ErrOutOfRange: trifocal.ErrInvalidArgument,
 	}
 	for i, a := range all {
 		if int(a.Code) != i+1 {
 			t.Errorf("sentinel %d has code %d", i, a.Code)
+		}
+		base := a
+		if f, ok := family[a]; ok {
+			base = f
+		}
+		if a.Code.Base() != base.Code {
+			t.Errorf("%v: Base() = %v, want %v", a.Code, a.Code.Base(), base.Code)
 		}
 		if a.Message != a.Code.Text() || a.Message == "" || a.Code.String() == "" {
 			t.Errorf("sentinel %v: message %q", a.Code, a.Message)
@@ -67,19 +78,28 @@ func TestSentinelsAreDistinct(t *testing.T) {
 			t.Errorf("code %d has no name", a.Code)
 		}
 		for j, b := range all {
-			want := i == j || (b == trifocal.ErrDegenerate && family[a])
+			want := i == j || b == family[a]
 			if want != errors.Is(a, b) {
 				t.Errorf("errors.Is(%v, %v) = %v", a.Code, b.Code, errors.Is(a, b))
 			}
 		}
 	}
-	// every code the library has a text for has its sentinel
+	// every code the library has a text for has its sentinel, and no other
 	unknown := trifocal.Status(-1).Text()
+	last := 0
 	for c := 1; trifocal.Status(c).Text() != unknown; c++ {
 		if c > len(all) {
 			t.Errorf("library code %d (%s) has no sentinel", c, trifocal.Status(c).Text())
 			break
 		}
+		last = c
+	}
+	if last != len(all) {
+		t.Errorf("the library knows %d codes, the binding %d", last, len(all))
+	}
+	// a code newer than the binding finds its family through the library
+	if trifocal.Status(99).Base() != 99 || errors.Is(&trifocal.Error{Code: 99}, trifocal.ErrDegenerate) {
+		t.Error("an unknown code has no family")
 	}
 	if errors.Is(trifocal.ErrMisuse, trifocal.ErrClosed) {
 		t.Error("a plain misuse error matches ErrClosed")
@@ -170,6 +190,10 @@ func TestNonFinite(t *testing.T) {
 	if n, m := count(t, p); n != 0 || m != 0 {
 		t.Errorf("%d points, %d lines added on error", n, m)
 	}
+	wantErr(t, "AddPoint far", p.AddPoint([6]float64{1, 2, 3, -2e100, 5, 6}), trifocal.ErrOutOfRange)
+	wantErr(t, "AddLine far", p.AddLine([12]float64{0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1e300, 1}), trifocal.ErrOutOfRange)
+	must(t, p.AddPoint([6]float64{1, 2, 3, 1e100, 5, 6})) // the bound itself is fine
+	must(t, p.Clear())
 	wantErr(t, "SetOption", p.SetOption(trifocal.OptLossScale, math.NaN()), trifocal.ErrNonFinite)
 	wantErr(t, "SetOption", p.SetOption(trifocal.OptInitialDamping, math.Inf(1)), trifocal.ErrNonFinite)
 
@@ -230,8 +254,23 @@ func TestZeroLengthSegment(t *testing.T) {
 	ok := [][2]float64{{0, 0}, {1, 1}, {2, 2}}
 	same := [][2]float64{{4, 4}, {4, 4}, {4, 4}}
 	wantErr(t, "AddLinePoints equal", p.AddLinePoints([3][][2]float64{ok, same, ok}), trifocal.ErrZeroLength)
-	wantErr(t, "AddLinePoints 1 point", p.AddLinePoints([3][][2]float64{ok, ok[:1], ok}), trifocal.ErrInvalidArgument)
+	// the library's message names the view at fault
+	for v, views := range [][3][][2]float64{{ok, same, ok}, {ok, ok, same}} {
+		e := wantErr(t, "AddLinePoints equal", p.AddLinePoints(views), trifocal.ErrZeroLength)
+		if want := fmt.Sprintf("view %d", v+2); !strings.Contains(e.Message, want) {
+			t.Errorf("message %q does not name %s", e.Message, want)
+		}
+	}
+	e = wantErr(t, "AddLinePoints 1 point", p.AddLinePoints([3][][2]float64{ok, ok[:1], ok}), trifocal.ErrInvalidArgument)
+	if !strings.Contains(e.Message, "view 2") {
+		t.Errorf("message %q does not name view 2", e.Message)
+	}
 	wantErr(t, "AddLinePoints no points", p.AddLinePoints([3][][2]float64{ok, ok, nil}), trifocal.ErrInvalidArgument)
+	wantErr(t, "AddLinePoints none at all", p.AddLinePoints([3][][2]float64{}), trifocal.ErrInvalidArgument)
+	e = wantErr(t, "AddLinePoints far", p.AddLinePoints([3][][2]float64{ok, {{0, 0}, {1e101, 1}}, ok}), trifocal.ErrOutOfRange)
+	if !errors.Is(e, trifocal.ErrInvalidArgument) {
+		t.Errorf("%v is no invalid argument", e)
+	}
 	if _, m := count(t, p); m != 0 {
 		t.Errorf("%d lines added on error", m)
 	}
@@ -264,9 +303,17 @@ func TestBadTextLines(t *testing.T) {
 			t.Errorf("%q: %d points added on error", c.bad, n)
 		}
 	}
-	e := wantErr(t, "nan", p.AddText("p 1 2 3 4 nan 6\n"), trifocal.ErrNonFinite)
-	if e.Line != 1 {
-		t.Errorf("nan: line %d", e.Line)
+	// the text holds decimal numbers only: nan, inf and hex floats do not parse
+	for _, bad := range []string{"nan", "inf", "0x1p3"} {
+		e := wantErr(t, bad, p.AddText("p 1 2 3 4 "+bad+" 6\n"), trifocal.ErrParse)
+		if e.Line != 1 {
+			t.Errorf("%s: line %d", bad, e.Line)
+		}
+	}
+	// beyond +-1e100 px: out of range (an invalid argument), with the line
+	e := wantErr(t, "1e101", p.AddText("p 1 2 3 4 5 6\np 1 2 3 4 1e101 6\n"), trifocal.ErrOutOfRange)
+	if e.Line != 2 || !errors.Is(e, trifocal.ErrInvalidArgument) {
+		t.Errorf("1e101: line %d, %v", e.Line, e)
 	}
 	wantErr(t, "bytes", p.AddTextBytes([]byte("p 1 2 \xff\xfe\n")), trifocal.ErrParse)
 	wantErr(t, "NUL", p.AddText("p 1 2 3\x00 4 5 6\n"), trifocal.ErrParse)
@@ -375,8 +422,13 @@ func TestBadOptions(t *testing.T) {
 	} {
 		before, _ := p.GetOption(c.key)
 		e := wantErr(t, fmt.Sprintf("%v = %v", c.key, c.v), p.SetOption(c.key, c.v), trifocal.ErrInvalidArgument)
-		if !strings.Contains(e.Message, c.key.String()) {
-			t.Errorf("message %q does not name the option", e.Message)
+		// the library's message names the option (or the unknown key)
+		name := c.key.String()
+		if _, err := c.key.Info(); err != nil {
+			name = fmt.Sprint(int(c.key))
+		}
+		if !strings.Contains(e.Message, "option") || !strings.Contains(e.Message, name) {
+			t.Errorf("message %q does not name the option %s", e.Message, name)
 		}
 		if after, _ := p.GetOption(c.key); after != before {
 			t.Errorf("%v changed from %v to %v on error", c.key, before, after)
@@ -436,12 +488,13 @@ func TestWrongLengths(t *testing.T) {
 	for _, n := range []int{1, 11, 13, 25} {
 		wantErr(t, fmt.Sprint("AddLinesFlat ", n), p.AddLinesFlat(make([]float64, n)), trifocal.ErrInvalidArgument)
 	}
-	// empty input is an invalid argument too (the C library's rule)
-	wantErr(t, "AddPoints(nil)", p.AddPoints(nil), trifocal.ErrInvalidArgument)
-	wantErr(t, "AddPoints(empty)", p.AddPoints([][6]float64{}), trifocal.ErrInvalidArgument)
-	wantErr(t, "AddPointsFlat(nil)", p.AddPointsFlat(nil), trifocal.ErrInvalidArgument)
-	wantErr(t, "AddLines(nil)", p.AddLines(nil), trifocal.ErrInvalidArgument)
-	wantErr(t, "AddLinesFlat(empty)", p.AddLinesFlat([]float64{}), trifocal.ErrInvalidArgument)
+	// empty input adds nothing (the library takes n == 0 as a no-op)
+	must(t, p.AddPoints(nil))
+	must(t, p.AddPoints([][6]float64{}))
+	must(t, p.AddPointsFlat(nil))
+	must(t, p.AddLines(nil))
+	must(t, p.AddLinesFlat([]float64{}))
+	must(t, p.AddPointRows(nil))
 	for _, n := range []int{0, 12, 35, 37} {
 		wantErr(t, fmt.Sprint("SetCamerasFlat ", n), p.SetCamerasFlat(make([]float64, n)), trifocal.ErrInvalidArgument)
 	}
@@ -451,7 +504,6 @@ func TestWrongLengths(t *testing.T) {
 		t.Errorf("message %q", e.Message)
 	}
 	wantErr(t, "AddLineRows", p.AddLineRows([][]float64{make([]float64, 13)}), trifocal.ErrInvalidArgument)
-	wantErr(t, "AddPointRows(nil)", p.AddPointRows(nil), trifocal.ErrInvalidArgument)
 	if n, m := count(t, p); n != 0 || m != 0 {
 		t.Errorf("%d points, %d lines added on error", n, m)
 	}
@@ -472,6 +524,12 @@ func TestWrongLengths(t *testing.T) {
 	wantErr(t, "SetPointsH short", q.SetPointsH(X[:len(X)-1]), trifocal.ErrInvalidArgument)
 	wantErr(t, "SetPointsH long", q.SetPointsH(append(X, X[0])), trifocal.ErrInvalidArgument)
 	wantErr(t, "SetPointsH nil", q.SetPointsH(nil), trifocal.ErrInvalidArgument)
+	// empty input keeps the results (no discard)
+	must(t, q.AddPoints(nil))
+	must(t, q.AddLinesFlat(nil))
+	if _, err := q.Tensor(); err != nil {
+		t.Errorf("results gone after empty input: %v", err)
+	}
 	wantErr(t, "SetLinesH short", q.SetLinesH(L[1:]), trifocal.ErrInvalidArgument)
 	X[3][1] = math.NaN()
 	wantErr(t, "SetPointsH NaN", q.SetPointsH(X), trifocal.ErrNonFinite)

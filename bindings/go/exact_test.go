@@ -7,7 +7,7 @@ import (
 	"path/filepath"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 func trueTensor(t *testing.T, cams [3][12]float64) [27]float64 {
@@ -140,6 +140,44 @@ func TestExactVectors(t *testing.T) {
 			if d := maxDiffUpToSign(got[:], e.Tensor); d > 1e-9 {
 				t.Errorf("%s: tensor differs from the expected one by %g", name, d)
 			}
+		}
+	}
+}
+
+// TestExactLinePoints: lines given by 3, 4 and 6 exact points in views 1, 2
+// and 3 (Appendix C; the library takes the views end to end, so a mix-up of
+// the counts would tear the lines apart) give the true tensor with the
+// points, and residuals of zero.
+func TestExactLinePoints(t *testing.T) {
+	cams := testCameras()
+	want := trueTensor(t, cams)
+	p := newProblem(t)
+	must(t, p.AddPoints(genPoints(cams, 5, 31)))
+	r := lcg(32)
+	perView := [3]int{3, 4, 6}
+	for k := 0; k < 4; k++ {
+		a, b := randomPoint(&r), randomPoint(&r)
+		var views [3][][2]float64
+		for v := 0; v < 3; v++ {
+			for i := 0; i < perView[v]; i++ {
+				s := r.rng(-0.3, 1.3)
+				x := [3]float64{a[0] + s*(b[0]-a[0]), a[1] + s*(b[1]-a[1]), a[2] + s*(b[2]-a[2])}
+				views[v] = append(views[v], project(cams[v], x))
+			}
+		}
+		must(t, p.AddLinePoints(views))
+	}
+	must(t, p.Solve())
+	got, err := p.Tensor()
+	must(t, err)
+	if d := maxDiffUpToSign(got[:], want[:]); d > 1e-8 {
+		t.Errorf("tensor differs by %g", d)
+	}
+	_, lr, err := p.FeatureResiduals()
+	must(t, err)
+	for j, v := range lr {
+		if v > 1e-6 {
+			t.Errorf("line %d: residual %g px", j, v)
 		}
 	}
 }

@@ -5,7 +5,7 @@ import (
 	"fmt"
 	"os"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // Solve and refine the bundled demo scene, and print the residuals.

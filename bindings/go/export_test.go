@@ -5,6 +5,3 @@ package trifocal
 
 // LiveHandles is the number of C handles created and not yet destroyed.
 func LiveHandles() int64 { return liveHandles.Load() }
-
-// HeaderConstantMismatches lists Go constants that differ from trifocal.h.
-func HeaderConstantMismatches() []string { return headerConstantMismatches() }

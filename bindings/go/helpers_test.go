@@ -9,7 +9,7 @@ import (
 	"strings"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // lcg gives deterministic pseudo-random numbers (64-bit LCG, top 53 bits),

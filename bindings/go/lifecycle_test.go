@@ -7,7 +7,7 @@ import (
 	"testing"
 	"time"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // waitForHandles runs the garbage collector until at most want C handles

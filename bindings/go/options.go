@@ -1,120 +1,249 @@
 package trifocal
 
-import "fmt"
+/*
+#include <stdlib.h>
+#include <trifocal.h>
+*/
+import "C"
+
+import (
+	"fmt"
+	"strings"
+	"unsafe"
+)
 
 // Option is the key of a solver or refinement option (tft_option), for
 // Problem.SetOption and Problem.GetOption. Every value is a float64, as in
 // the C API; the library checks the ranges (a value out of range gives
 // ErrInvalidArgument, NaN or Inf gives ErrNonFinite, and the option keeps
-// its previous value).
+// its previous value). The library's option table (Options, OptionInfo)
+// names every option: String gives that name, OptionByName the key, and
+// Problem.SetOptionByName takes names for options and enum values.
+//
+// The values of these constants, like every constant of this package, are
+// the C header's, read by cgo.
 type Option int
 
 const (
-	// OptEquationsPerPoint: 9 (eq. 8/9) or 4 (eq. 11); GetOption tells the
-	// library's default.
-	OptEquationsPerPoint Option = 1
+	// OptEquationsPerPoint: 4 (eq. 11, the default) or 9 (eq. 8/9, the
+	// paper's).
+	OptEquationsPerPoint Option = C.TFT_OPT_EQUATIONS_PER_POINT
 	// OptCameraMethod: CamerasRecompute (default), CamerasClosedForm or
 	// CamerasDirect.
-	OptCameraMethod Option = 2
+	OptCameraMethod Option = C.TFT_OPT_CAMERA_METHOD
 	// OptLineReweight: iterations of the Section 4 re-weighting of the line
 	// equations; 0 (default) = off.
-	OptLineReweight Option = 3
+	OptLineReweight Option = C.TFT_OPT_LINE_REWEIGHT
 	// OptTriangulationIterations: Gauss-Newton iterations of each point's
 	// triangulation with the cameras fixed (default 20; 0 = linear only).
-	OptTriangulationIterations Option = 4
+	OptTriangulationIterations Option = C.TFT_OPT_TRIANGULATION_ITERATIONS
 	// OptMaxIterations: refinement iteration limit (default 500).
-	OptMaxIterations Option = 5
+	OptMaxIterations Option = C.TFT_OPT_MAX_ITERATIONS
 	// OptFunctionTolerance: stop when the cost decreases by less than this
 	// fraction (default 1e-12).
-	OptFunctionTolerance Option = 6
+	OptFunctionTolerance Option = C.TFT_OPT_FUNCTION_TOLERANCE
 	// OptParameterTolerance: stop when |step| < tol * (|x| + tol) (1e-12).
-	OptParameterTolerance Option = 7
+	OptParameterTolerance Option = C.TFT_OPT_PARAMETER_TOLERANCE
 	// OptGradientTolerance: stop when the largest gradient entry is below
 	// this (1e-14).
-	OptGradientTolerance Option = 8
+	OptGradientTolerance Option = C.TFT_OPT_GRADIENT_TOLERANCE
 	// OptInitialDamping: initial Levenberg-Marquardt damping, relative to
 	// diag(J^T J) (1e-4).
-	OptInitialDamping Option = 9
+	OptInitialDamping Option = C.TFT_OPT_INITIAL_DAMPING
 	// OptLoss: LossNone (default), LossHuber or LossCauchy.
-	OptLoss Option = 10
+	OptLoss Option = C.TFT_OPT_LOSS
 	// OptLossScale: scale of the robust loss in pixels (default 1).
-	OptLossScale Option = 11
+	OptLossScale Option = C.TFT_OPT_LOSS_SCALE
 	// OptRansacMaxSamples: most samples a robust solve draws (default
 	// 100000; the adaptive rule usually stops far earlier).
-	OptRansacMaxSamples Option = 12
+	OptRansacMaxSamples Option = C.TFT_OPT_RANSAC_MAX_SAMPLES
 	// OptRansacSampler: SamplerLinear, SamplerSixPoint or SamplerAuto
 	// (default).
-	OptRansacSampler Option = 13
+	OptRansacSampler Option = C.TFT_OPT_RANSAC_SAMPLER
 	// OptRansacLocalRounds: local-optimisation rounds on the inliers of each
 	// new best model (default 4; 0 = off).
-	OptRansacLocalRounds Option = 14
+	OptRansacLocalRounds Option = C.TFT_OPT_RANSAC_LOCAL_ROUNDS
 	// OptEpipoles: EpipolesPaper (Proposition 2) or EpipolesAlgebraic
-	// (Hartley & Zisserman Algorithm 16.2).
-	OptEpipoles Option = 15
+	// (Hartley & Zisserman Algorithm 16.2, the default).
+	OptEpipoles Option = C.TFT_OPT_EPIPOLES
 	// OptPointReweight: iterations of a re-weighting of each point equation
 	// towards a geometric distance (0 = off).
-	OptPointReweight Option = 16
+	OptPointReweight Option = C.TFT_OPT_POINT_REWEIGHT
 )
 
-var optionNames = map[Option]string{
-	OptEquationsPerPoint:       "EquationsPerPoint",
-	OptCameraMethod:            "CameraMethod",
-	OptLineReweight:            "LineReweight",
-	OptTriangulationIterations: "TriangulationIterations",
-	OptMaxIterations:           "MaxIterations",
-	OptFunctionTolerance:       "FunctionTolerance",
-	OptParameterTolerance:      "ParameterTolerance",
-	OptGradientTolerance:       "GradientTolerance",
-	OptInitialDamping:          "InitialDamping",
-	OptLoss:                    "Loss",
-	OptLossScale:               "LossScale",
-	OptRansacMaxSamples:        "RansacMaxSamples",
-	OptRansacSampler:           "RansacSampler",
-	OptRansacLocalRounds:       "RansacLocalRounds",
-	OptEpipoles:                "Epipoles",
-	OptPointReweight:           "PointReweight",
-}
-
+// String is the option's name in the library's table
+// ("equations_per_point"), or Option(N) for a key the library does not
+// know.
 func (o Option) String() string {
-	if s, ok := optionNames[o]; ok {
-		return s
+	var name *C.char
+	if C.tft_option_info(C.int(o), &name, nil, nil, nil, nil, nil) == C.TFT_OK && name != nil {
+		return C.GoString(name)
 	}
 	return fmt.Sprintf("Option(%d)", int(o))
 }
 
 // Values of OptCameraMethod (tft_camera_method).
 const (
-	CamerasRecompute  = 0 // Section 5.2 recomputation, also yields T_hat = H y
-	CamerasClosedForm = 1 // Appendix B, eq. 16
-	CamerasDirect     = 2 // Section 5.1, least squares t = H y
+	CamerasRecompute  = C.TFT_CAMERAS_RECOMPUTE   // Section 5.2 recomputation, also yields T_hat = H y
+	CamerasClosedForm = C.TFT_CAMERAS_CLOSED_FORM // Appendix B, eq. 16
+	CamerasDirect     = C.TFT_CAMERAS_DIRECT      // Section 5.1, least squares t = H y
 )
 
 // Values of OptRansacSampler (tft_sampler).
 const (
-	SamplerLinear   = 0 // minimal linear samples mixing points and lines
-	SamplerSixPoint = 1 // the 6-point solver, points only
-	SamplerAuto     = 2 // the library's choice from the data
+	SamplerLinear   = C.TFT_SAMPLER_LINEAR    // minimal linear samples mixing points and lines
+	SamplerSixPoint = C.TFT_SAMPLER_SIX_POINT // the 6-point solver, points only
+	SamplerAuto     = C.TFT_SAMPLER_AUTO      // the library's choice from the data
 )
 
 // Values of OptEpipoles (tft_epipole_method).
 const (
-	EpipolesPaper     = 0 // Proposition 2
-	EpipolesAlgebraic = 1 // Hartley & Zisserman Algorithm 16.2
+	EpipolesPaper     = C.TFT_EPIPOLES_PAPER     // Proposition 2
+	EpipolesAlgebraic = C.TFT_EPIPOLES_ALGEBRAIC // Hartley & Zisserman Algorithm 16.2
 )
 
 // Values of OptLoss (tft_loss).
 const (
-	LossNone   = 0
-	LossHuber  = 1
-	LossCauchy = 2
+	LossNone   = C.TFT_LOSS_NONE
+	LossHuber  = C.TFT_LOSS_HUBER
+	LossCauchy = C.TFT_LOSS_CAUCHY
 )
+
+// OptionType is the kind of value an option takes (tft_option_type).
+type OptionType int
+
+const (
+	OptionInt  OptionType = C.TFT_OPTION_INT  // an integer
+	OptionReal OptionType = C.TFT_OPTION_REAL // any float64 in the range
+	OptionEnum OptionType = C.TFT_OPTION_ENUM // an integer naming a choice
+)
+
+func (t OptionType) String() string {
+	switch t {
+	case OptionInt:
+		return "int"
+	case OptionReal:
+		return "real"
+	case OptionEnum:
+		return "enum"
+	}
+	return fmt.Sprintf("OptionType(%d)", int(t))
+}
+
+// OptionInfo is one entry of the library's option table (tft_option_info).
+type OptionInfo struct {
+	Key     Option
+	Name    string // "equations_per_point": the lower-case TFT_OPT_ suffix
+	Type    OptionType
+	Min     float64 // the range; Max is +Inf when there is no upper bound
+	Max     float64
+	MinOpen bool // the range is (Min, Max]
+	Default float64
+	Help    string   // one line
+	Values  []string // an enum option's value names, for Min .. Max
+}
+
+// OptionCount is the number of option keys: they are 1 .. OptionCount().
+func OptionCount() int { return int(C.tft_option_count()) }
+
+// Options is the library's option table, in key order.
+func Options() []OptionInfo {
+	all := make([]OptionInfo, 0, OptionCount())
+	for k := 1; k <= OptionCount(); k++ {
+		if o, err := Option(k).Info(); err == nil {
+			all = append(all, o)
+		}
+	}
+	return all
+}
+
+// Info is the option's entry in the library's table; ErrInvalidArgument for
+// a key the library does not know.
+func (o Option) Info() (OptionInfo, error) {
+	var name *C.char
+	var typ, flags C.int
+	var lo, hi, def C.double
+	if rc := C.tft_option_info(C.int(o), &name, &typ, &flags, &lo, &hi, &def); rc != C.TFT_OK {
+		return OptionInfo{}, &Error{Code: Status(rc),
+			Message: fmt.Sprintf("%s: unknown option key %d", Status(rc).Text(), int(o)), Op: "Option.Info"}
+	}
+	info := OptionInfo{
+		Key: o, Name: C.GoString(name), Type: OptionType(typ),
+		Min: float64(lo), Max: float64(hi), MinOpen: flags&C.TFT_OPTION_MIN_EXCLUDED != 0,
+		Default: float64(def),
+	}
+	if h := C.tft_option_help(C.int(o)); h != nil {
+		info.Help = C.GoString(h)
+	}
+	if info.Type == OptionEnum {
+		for v := int(info.Min); v <= int(info.Max); v++ {
+			info.Values = append(info.Values, C.GoString(C.tft_option_value_name(C.int(o), C.int(v))))
+		}
+	}
+	return info, nil
+}
+
+// cString is s as a C string for a call (freed by the caller), or false
+// when s holds a NUL: no name in the table does.
+func cString(s string) (*C.char, bool) {
+	if strings.IndexByte(s, 0) >= 0 {
+		return nil, false
+	}
+	return C.CString(s), true
+}
+
+// OptionByName is the key of the option called name ('-' and '_' alike:
+// "max-iterations" is OptMaxIterations); ErrInvalidArgument if there is
+// none.
+func OptionByName(name string) (Option, error) {
+	var key C.int
+	cs, ok := cString(name)
+	if ok {
+		defer C.free(unsafe.Pointer(cs))
+		if C.tft_option_key(cs, &key) == C.TFT_OK {
+			return Option(key), nil
+		}
+	}
+	return 0, invalid("OptionByName", "unknown option %q", name)
+}
+
+// Value is the number of the enum value called name ("closed-form" for
+// OptCameraMethod is CamerasClosedForm); ErrInvalidArgument naming the
+// choices if the option has no such value, or is no enum.
+func (o Option) Value(name string) (float64, error) {
+	var v C.double
+	cs, ok := cString(name)
+	if ok {
+		defer C.free(unsafe.Pointer(cs))
+		if C.tft_option_value(C.int(o), cs, &v) == C.TFT_OK {
+			return float64(v), nil
+		}
+	}
+	info, err := o.Info()
+	switch {
+	case err != nil:
+		return 0, err
+	case len(info.Values) == 0:
+		return 0, invalid("Option.Value", "option %s takes a number, not %q", info.Name, name)
+	}
+	return 0, invalid("Option.Value", "option %s has no value %q (%s)", info.Name, name,
+		strings.Join(info.Values, ", "))
+}
+
+// ValueName is the name of an enum option's value v ("" if it has none).
+func (o Option) ValueName(v int) string {
+	if n := C.tft_option_value_name(C.int(o), C.int(v)); n != nil {
+		return C.GoString(n)
+	}
+	return ""
+}
 
 // ResidualKind selects the residuals read by Problem.Residuals.
 type ResidualKind int
 
 const (
-	ResidualsLinear  ResidualKind = 0 // after the linear pipeline
-	ResidualsRefined ResidualKind = 1 // after Refine (else ErrNotSolved)
+	ResidualsLinear  ResidualKind = C.TFT_RESIDUALS_LINEAR  // after the linear pipeline
+	ResidualsRefined ResidualKind = C.TFT_RESIDUALS_REFINED // after Refine (else ErrNotSolved)
 )
 
 func (k ResidualKind) String() string {
@@ -132,13 +261,13 @@ func (k ResidualKind) String() string {
 type Diagnostic int
 
 const (
-	DiagNullGap           Diagnostic = 1 // s26 / s1 (0: tensor not determined)
-	DiagSVRatio           Diagnostic = 2 // s27 / s26
-	DiagHomography12      Diagnostic = 3 // RMS px of the best homography, views 1-2
-	DiagHomography13      Diagnostic = 4 // ... views 1-3
-	DiagHomography23      Diagnostic = 5 // ... views 2-3
-	DiagLineConcurrency   Diagnostic = 6 // RMS px of the lines to their best common point
-	DiagImageCollinearity Diagnostic = 7 // RMS px of an image to its best common line
+	DiagNullGap           Diagnostic = C.TFT_DIAG_NULL_GAP           // s26 / s1 (0: tensor not determined)
+	DiagSVRatio           Diagnostic = C.TFT_DIAG_SV_RATIO           // s27 / s26
+	DiagHomography12      Diagnostic = C.TFT_DIAG_HOMOGRAPHY_12      // RMS px of the best homography, views 1-2
+	DiagHomography13      Diagnostic = C.TFT_DIAG_HOMOGRAPHY_13      // ... views 1-3
+	DiagHomography23      Diagnostic = C.TFT_DIAG_HOMOGRAPHY_23      // ... views 2-3
+	DiagLineConcurrency   Diagnostic = C.TFT_DIAG_LINE_CONCURRENCY   // RMS px of the lines to their best common point
+	DiagImageCollinearity Diagnostic = C.TFT_DIAG_IMAGE_COLLINEARITY // RMS px of an image to its best common line
 )
 
 // Diagnostics are every degeneracy indicator of the last Solve.
@@ -154,15 +283,16 @@ type Diagnostics struct {
 
 // Work says what a caller-owned buffer must serve (tft_work_flags), for
 // WorkspaceSize and NewProblemInBuffer; combine with |.
-type Work uint
+type Work int
 
 const (
-	WorkSolve  Work = 0 // Solve
-	WorkRefine Work = 1 // Refine on top of Solve
-	WorkRobust Work = 2 // SolveRobust on top of Solve
+	WorkSolve  Work = C.TFT_WORK_SOLVE  // Solve
+	WorkRefine Work = C.TFT_WORK_REFINE // Refine on top of Solve
+	WorkRobust Work = C.TFT_WORK_ROBUST // SolveRobust on top of Solve
 )
 
-// RobustInfo is the report of the last robust solve (tft_get_robust_info).
+// RobustInfo is the report of the last robust solve: the counts of
+// tft_get_robust_count and the score of tft_get_robust_info.
 type RobustInfo struct {
 	Samples           int // samples drawn
 	DegenerateSamples int // samples that gave no model
@@ -177,9 +307,9 @@ type RobustInfo struct {
 type Termination int
 
 const (
-	TermConvergence   Termination = 0 // a tolerance was met
-	TermNoConvergence Termination = 1 // the iteration limit was reached (not an error)
-	TermFailure       Termination = 2 // no step could lower the cost
+	TermConvergence   Termination = C.TFT_TERM_CONVERGENCE    // a tolerance was met
+	TermNoConvergence Termination = C.TFT_TERM_NO_CONVERGENCE // the iteration limit was reached (not an error)
+	TermFailure       Termination = C.TFT_TERM_FAILURE        // no step could lower the cost
 )
 
 func (t Termination) String() string {
@@ -205,7 +335,8 @@ type Residuals struct {
 	LinesRMS float64
 }
 
-// RefineInfo is the report of the last refinement (tft_get_refine_info).
+// RefineInfo is the report of the last refinement: the counts of
+// tft_get_refine_count and the costs of tft_get_refine_info.
 type RefineInfo struct {
 	Iterations          int
 	SuccessfulSteps     int

@@ -12,25 +12,13 @@ static void *tftgo_buffer(size_t size)
     void *p = NULL;
     return posix_memalign(&p, 64, size ? size : 1) == 0 ? p : NULL;
 }
-
-// tft_add_line_points takes an array of three pointers; building it on the
-// C side keeps Go pointers out of memory that C reads (cgo pointer rules).
-static int tftgo_add_line_points(tft_problem *p, const double *a, size_t na,
-                                 const double *b, size_t nb,
-                                 const double *c, size_t nc)
-{
-    const double *pts[3];
-    size_t n[3];
-    pts[0] = a; pts[1] = b; pts[2] = c;
-    n[0] = na; n[1] = nb; n[2] = nc;
-    return tft_add_line_points(p, pts, n);
-}
 */
 import "C"
 
 import (
 	"fmt"
 	"runtime"
+	"strconv"
 	"strings"
 	"sync"
 	"sync/atomic"
@@ -98,7 +86,7 @@ func WorkspaceSize(nPoints, nLines int, work Work) (int, error) {
 		return 0, invalid("WorkspaceSize", "negative count (%d points, %d lines)", nPoints, nLines)
 	}
 	var b C.size_t
-	rc := C.tft_workspace_size(C.size_t(nPoints), C.size_t(nLines), C.uint(work), &b)
+	rc := C.tft_workspace_size(C.size_t(nPoints), C.size_t(nLines), C.int(work), &b)
 	return int(b), statusError(rc, "WorkspaceSize")
 }
 
@@ -188,18 +176,26 @@ func fail(h *C.tft_problem, rc C.int, op string) error {
 // no pointers inside may be passed to C for the duration of a call.
 func cd(p *float64) *C.double { return (*C.double)(unsafe.Pointer(p)) }
 
+// doubles are the element types of the arrays passed to C: float64s, or
+// rows of them.
+type doubles interface {
+	float64 | [2]float64 | [3]float64 | [4]float64 | [6]float64 | [8]float64 | [12]float64
+}
+
+// first is the first float64 of s, or nil for an empty slice: the library
+// takes NULL for an array of length 0, in and out, so no dummy is needed.
+func first[E doubles](s []E) *C.double {
+	if len(s) == 0 {
+		return nil
+	}
+	return (*C.double)(unsafe.Pointer(&s[0]))
+}
+
 func counts(h *C.tft_problem) (n, m int) {
 	var a, b C.size_t
 	C.tft_point_count(h, &a)
 	C.tft_line_count(h, &b)
 	return int(a), int(b)
-}
-
-func atLeast1(n int) int {
-	if n < 1 {
-		return 1
-	}
-	return n
 }
 
 // Clear removes all correspondences and results; options are kept.
@@ -235,14 +231,11 @@ func (p *Problem) AddPoint(xy [6]float64) error {
 }
 
 // AddPoints adds point correspondences, one {x1, y1, x2, y2, x3, y3} per
-// row. An empty slice gives ErrInvalidArgument, NaN/Inf ErrNonFinite.
+// row. NaN/Inf gives ErrNonFinite, a coordinate beyond +-1e100
+// ErrOutOfRange; an empty slice adds nothing (and keeps the results).
 func (p *Problem) AddPoints(xy [][6]float64) error {
 	return p.do("AddPoints", func(h *C.tft_problem) error {
-		var ptr *C.double
-		if len(xy) > 0 {
-			ptr = cd(&xy[0][0])
-		}
-		return fail(h, C.tft_add_points(h, ptr, C.size_t(len(xy))), "AddPoints")
+		return fail(h, C.tft_add_points(h, first(xy), C.size_t(len(xy))), "AddPoints")
 	})
 }
 
@@ -253,11 +246,7 @@ func (p *Problem) AddPointsFlat(xy []float64) error {
 		if len(xy)%6 != 0 {
 			return invalid("AddPointsFlat", "flat point array of length %d is not n x 6", len(xy))
 		}
-		var ptr *C.double
-		if len(xy) > 0 {
-			ptr = cd(&xy[0])
-		}
-		return fail(h, C.tft_add_points(h, ptr, C.size_t(len(xy)/6)), "AddPointsFlat")
+		return fail(h, C.tft_add_points(h, first(xy), C.size_t(len(xy)/6)), "AddPointsFlat")
 	})
 }
 
@@ -286,14 +275,11 @@ func (p *Problem) AddLine(seg [12]float64) error {
 	})
 }
 
-// AddLines adds line correspondences, 12 numbers per row.
+// AddLines adds line correspondences, 12 numbers per row (an empty slice
+// adds nothing).
 func (p *Problem) AddLines(seg [][12]float64) error {
 	return p.do("AddLines", func(h *C.tft_problem) error {
-		var ptr *C.double
-		if len(seg) > 0 {
-			ptr = cd(&seg[0][0])
-		}
-		return fail(h, C.tft_add_lines(h, ptr, C.size_t(len(seg))), "AddLines")
+		return fail(h, C.tft_add_lines(h, first(seg), C.size_t(len(seg))), "AddLines")
 	})
 }
 
@@ -304,11 +290,7 @@ func (p *Problem) AddLinesFlat(seg []float64) error {
 		if len(seg)%12 != 0 {
 			return invalid("AddLinesFlat", "flat segment array of length %d is not m x 12", len(seg))
 		}
-		var ptr *C.double
-		if len(seg) > 0 {
-			ptr = cd(&seg[0])
-		}
-		return fail(h, C.tft_add_lines(h, ptr, C.size_t(len(seg)/12)), "AddLinesFlat")
+		return fail(h, C.tft_add_lines(h, first(seg), C.size_t(len(seg)/12)), "AddLinesFlat")
 	})
 }
 
@@ -329,20 +311,18 @@ func (p *Problem) AddLineRows(rows [][]float64) error {
 
 // AddLinePoints adds one line correspondence given by many points on it in
 // each view (Appendix C): views[v] holds at least 2 points (x, y) of view
-// v+1, not all equal.
+// v+1, not all equal (else ErrInvalidArgument or ErrZeroLength naming the
+// view).
 func (p *Problem) AddLinePoints(views [3][][2]float64) error {
+	// the library takes the three views end to end
+	xy := make([][2]float64, 0, len(views[0])+len(views[1])+len(views[2]))
+	var n [3]C.size_t
+	for v := range views {
+		xy = append(xy, views[v]...)
+		n[v] = C.size_t(len(views[v]))
+	}
 	return p.do("AddLinePoints", func(h *C.tft_problem) error {
-		var ptr [3]*C.double
-		for v := range views {
-			if len(views[v]) > 0 {
-				ptr[v] = cd(&views[v][0][0])
-			}
-		}
-		rc := C.tftgo_add_line_points(h,
-			ptr[0], C.size_t(len(views[0])),
-			ptr[1], C.size_t(len(views[1])),
-			ptr[2], C.size_t(len(views[2])))
-		return fail(h, rc, "AddLinePoints")
+		return fail(h, C.tft_add_line_points(h, first(xy), &n[0]), "AddLinePoints")
 	})
 }
 
@@ -365,7 +345,7 @@ func (p *Problem) AddTextBytes(text []byte) error {
 func (p *Problem) addText(op string, ptr *byte, n int) error {
 	return p.do(op, func(h *C.tft_problem) error {
 		if n == 0 {
-			return nil // nothing to add; the C call would change nothing either
+			return nil // nothing to add (the library refuses a NULL text even of length 0)
 		}
 		var line C.size_t
 		rc := C.tft_add_text(h, (*C.char)(unsafe.Pointer(ptr)), C.size_t(n), &line)
@@ -383,18 +363,13 @@ func (p *Problem) addText(op string, ptr *byte, n int) error {
 
 // ---- options ----------------------------------------------------------------
 
-// SetOption sets an option (see Option). A value out of range or an unknown
-// key gives ErrInvalidArgument, NaN/Inf ErrNonFinite; the option then keeps
-// its value.
+// SetOption sets an option (see Option). A value out of range, a fraction
+// for an integer option or an unknown key gives ErrInvalidArgument, NaN/Inf
+// ErrNonFinite; the option then keeps its value, and the library's message
+// names the option and its range.
 func (p *Problem) SetOption(key Option, value float64) error {
 	return p.do("SetOption", func(h *C.tft_problem) error {
-		rc := C.tft_set_option(h, C.int(key), C.double(value))
-		if rc == C.TFT_OK {
-			return nil
-		}
-		e := fail(h, rc, "SetOption").(*Error)
-		e.Message += fmt.Sprintf(" (%v = %v)", key, value)
-		return e
+		return fail(h, C.tft_set_option(h, C.int(key), C.double(value)), "SetOption")
 	})
 }
 
@@ -410,6 +385,41 @@ func (p *Problem) GetOption(key Option) (float64, error) {
 		return nil
 	})
 	return float64(v), err
+}
+
+// SetOptionByName sets the option called name in the library's table
+// ("max_iterations"; '-' and '_' alike) to value, given as text the way a
+// command line or a configuration file holds it: a number ("50", "1e-9"),
+// or for an enum option the name of one of its values ("closed-form").
+// Errors as SetOption; an unknown name or value name gives
+// ErrInvalidArgument saying what the option takes.
+func (p *Problem) SetOptionByName(name, value string) error {
+	const op = "SetOptionByName"
+	return p.do(op, func(h *C.tft_problem) error {
+		key, err := OptionByName(name)
+		if err != nil {
+			return invalid(op, "unknown option %q", name)
+		}
+		v, err := strconv.ParseFloat(strings.TrimSpace(value), 64)
+		if err != nil {
+			if v, err = key.Value(value); err != nil {
+				err.(*Error).Op = op
+				return err
+			}
+		}
+		return fail(h, C.tft_set_option(h, C.int(key), C.double(v)), op)
+	})
+}
+
+// GetOptionByName reads the current value of the option called name.
+func (p *Problem) GetOptionByName(name string) (float64, error) {
+	key, err := OptionByName(name)
+	if err != nil {
+		return 0, p.do("GetOptionByName", func(*C.tft_problem) error {
+			return invalid("GetOptionByName", "unknown option %q", name)
+		})
+	}
+	return p.GetOption(key)
 }
 
 // ---- solving ------------------------------------------------------------------
@@ -454,22 +464,38 @@ func (p *Problem) RefineInfo() (RefineInfo, error) {
 }
 
 func refineInfo(h *C.tft_problem) (RefineInfo, error) {
-	var v [8]C.double
-	for k := range v {
-		if rc := C.tft_get_refine_info(h, C.int(k+1), &v[k]); rc != C.TFT_OK {
+	var info RefineInfo
+	var term C.int
+	var initial, final C.double
+	counts := []struct {
+		key C.int
+		to  *int
+	}{
+		{C.TFT_INFO_ITERATIONS, &info.Iterations},
+		{C.TFT_INFO_SUCCESSFUL_STEPS, &info.SuccessfulSteps},
+		{C.TFT_INFO_UNSUCCESSFUL_STEPS, &info.UnsuccessfulSteps},
+		{C.TFT_INFO_COST_EVALUATIONS, &info.CostEvaluations},
+		{C.TFT_INFO_JACOBIAN_EVALUATIONS, &info.JacobianEvaluations},
+	}
+	for _, c := range counts {
+		var v C.int
+		if rc := C.tft_get_refine_count(h, c.key, &v); rc != C.TFT_OK {
+			return RefineInfo{}, statusError(rc, "RefineInfo")
+		}
+		*c.to = int(v)
+	}
+	for _, rc := range []C.int{
+		C.tft_get_refine_count(h, C.TFT_INFO_TERMINATION, &term),
+		C.tft_get_refine_info(h, C.TFT_INFO_INITIAL_COST, &initial),
+		C.tft_get_refine_info(h, C.TFT_INFO_FINAL_COST, &final),
+	} {
+		if rc != C.TFT_OK {
 			return RefineInfo{}, statusError(rc, "RefineInfo")
 		}
 	}
-	return RefineInfo{
-		Iterations:          int(v[C.TFT_INFO_ITERATIONS-1]),
-		SuccessfulSteps:     int(v[C.TFT_INFO_SUCCESSFUL_STEPS-1]),
-		UnsuccessfulSteps:   int(v[C.TFT_INFO_UNSUCCESSFUL_STEPS-1]),
-		InitialCost:         float64(v[C.TFT_INFO_INITIAL_COST-1]),
-		FinalCost:           float64(v[C.TFT_INFO_FINAL_COST-1]),
-		Termination:         Termination(v[C.TFT_INFO_TERMINATION-1]),
-		CostEvaluations:     int(v[C.TFT_INFO_COST_EVALUATIONS-1]),
-		JacobianEvaluations: int(v[C.TFT_INFO_JACOBIAN_EVALUATIONS-1]),
-	}, nil
+	info.Termination = Termination(term)
+	info.InitialCost, info.FinalCost = float64(initial), float64(final)
+	return info, nil
 }
 
 // SolveRobust runs the robust estimation (tft_solve_robust): RANSAC over
@@ -483,7 +509,7 @@ func refineInfo(h *C.tft_problem) (RefineInfo, error) {
 func (p *Problem) SolveRobust(threshold, confidence float64, seed uint64) (RobustInfo, error) {
 	var info RobustInfo
 	err := p.do("SolveRobust", func(h *C.tft_problem) error {
-		rc := C.tft_solve_robust(h, C.double(threshold), C.double(confidence), C.ulonglong(seed))
+		rc := C.tft_solve_robust(h, C.double(threshold), C.double(confidence), C.uint64_t(seed))
 		if err := fail(h, rc, "SolveRobust"); err != nil {
 			return err
 		}
@@ -507,27 +533,41 @@ func (p *Problem) RobustInfo() (RobustInfo, error) {
 }
 
 func robustInfo(h *C.tft_problem) (RobustInfo, error) {
-	var v [7]C.double
-	for k := range v {
-		if rc := C.tft_get_robust_info(h, C.int(k+1), &v[k]); rc != C.TFT_OK {
+	var info RobustInfo
+	counts := []struct {
+		key C.int
+		to  *int
+	}{
+		{C.TFT_RINFO_SAMPLES, &info.Samples},
+		{C.TFT_RINFO_DEGENERATE_SAMPLES, &info.DegenerateSamples},
+		{C.TFT_RINFO_MODELS, &info.Models},
+		{C.TFT_RINFO_INLIER_POINTS, &info.InlierPoints},
+		{C.TFT_RINFO_INLIER_LINES, &info.InlierLines},
+		{C.TFT_RINFO_REQUIRED_SAMPLES, &info.RequiredSamples},
+	}
+	for _, c := range counts {
+		var v C.size_t
+		if rc := C.tft_get_robust_count(h, c.key, &v); rc != C.TFT_OK {
 			return RobustInfo{}, statusError(rc, "RobustInfo")
 		}
+		*c.to = int(v)
 	}
-	return RobustInfo{
-		Samples:           int(v[C.TFT_RINFO_SAMPLES-1]),
-		DegenerateSamples: int(v[C.TFT_RINFO_DEGENERATE_SAMPLES-1]),
-		Models:            int(v[C.TFT_RINFO_MODELS-1]),
-		InlierPoints:      int(v[C.TFT_RINFO_INLIER_POINTS-1]),
-		InlierLines:       int(v[C.TFT_RINFO_INLIER_LINES-1]),
-		Score:             float64(v[C.TFT_RINFO_SCORE-1]),
-		RequiredSamples:   int(v[C.TFT_RINFO_REQUIRED_SAMPLES-1]),
-	}, nil
+	var score C.double
+	if rc := C.tft_get_robust_info(h, C.TFT_RINFO_SCORE, &score); rc != C.TFT_OK {
+		return RobustInfo{}, statusError(rc, "RobustInfo")
+	}
+	info.Score = float64(score)
+	return info, nil
 }
 
 func inliers(h *C.tft_problem) ([]bool, []bool, error) {
 	n, m := counts(h)
-	mask := make([]C.uchar, atLeast1(n+m))
-	if err := statusError(C.tft_get_inliers(h, &mask[0]), "Inliers"); err != nil {
+	mask := make([]C.uchar, n+m)
+	var ptr *C.uchar
+	if n+m > 0 {
+		ptr = &mask[0]
+	}
+	if err := statusError(C.tft_get_inliers(h, ptr), "Inliers"); err != nil {
 		return nil, nil, err
 	}
 	pts, lns := make([]bool, n), make([]bool, m)
@@ -617,12 +657,7 @@ func (p *Problem) SetPointsH(X [][4]float64) error {
 		if len(X) != n {
 			return invalid("SetPointsH", "%d homogeneous points given for %d point correspondences", len(X), n)
 		}
-		var dummy [4]float64
-		ptr := cd(&dummy[0])
-		if n > 0 {
-			ptr = cd(&X[0][0])
-		}
-		return fail(h, C.tft_set_points_h(h, ptr), "SetPointsH")
+		return fail(h, C.tft_set_points_h(h, first(X)), "SetPointsH")
 	})
 }
 
@@ -635,12 +670,7 @@ func (p *Problem) SetLinesH(L [][8]float64) error {
 		if len(L) != m {
 			return invalid("SetLinesH", "%d homogeneous lines given for %d line correspondences", len(L), m)
 		}
-		var dummy [8]float64
-		ptr := cd(&dummy[0])
-		if m > 0 {
-			ptr = cd(&L[0][0])
-		}
-		return fail(h, C.tft_set_lines_h(h, ptr), "SetLinesH")
+		return fail(h, C.tft_set_lines_h(h, first(L)), "SetLinesH")
 	})
 }
 
@@ -703,16 +733,20 @@ func (p *Problem) Fundamental() (f21, f31 [9]float64, err error) {
 
 func points(h *C.tft_problem) ([][3]float64, []bool, error) {
 	n, _ := counts(h)
-	xyz := make([][3]float64, atLeast1(n))
-	fin := make([]C.int, atLeast1(n))
-	if err := statusError(C.tft_get_points(h, cd(&xyz[0][0]), &fin[0]), "Points"); err != nil {
+	xyz := make([][3]float64, n)
+	fin := make([]C.uchar, n)
+	var finPtr *C.uchar
+	if n > 0 {
+		finPtr = &fin[0]
+	}
+	if err := statusError(C.tft_get_points(h, first(xyz), finPtr), "Points"); err != nil {
 		return nil, nil, err
 	}
 	finite := make([]bool, n)
 	for i := range finite {
 		finite[i] = fin[i] != 0
 	}
-	return xyz[:n], finite, nil
+	return xyz, finite, nil
 }
 
 // Points are the 3D points, Euclidean (X, Y, Z); a point at infinity holds
@@ -741,12 +775,11 @@ func (p *Problem) PointsH() ([][4]float64, error) {
 	var x [][4]float64
 	err := p.do("PointsH", func(h *C.tft_problem) error {
 		n, _ := counts(h)
-		x = make([][4]float64, atLeast1(n))
-		if err := statusError(C.tft_get_points_h(h, cd(&x[0][0])), "PointsH"); err != nil {
+		x = make([][4]float64, n)
+		if err := statusError(C.tft_get_points_h(h, first(x)), "PointsH"); err != nil {
 			x = nil
 			return err
 		}
-		x = x[:n]
 		return nil
 	})
 	return x, err
@@ -754,11 +787,11 @@ func (p *Problem) PointsH() ([][4]float64, error) {
 
 func lines(h *C.tft_problem) ([][6]float64, error) {
 	_, m := counts(h)
-	l := make([][6]float64, atLeast1(m))
-	if err := statusError(C.tft_get_lines(h, cd(&l[0][0])), "Lines"); err != nil {
+	l := make([][6]float64, m)
+	if err := statusError(C.tft_get_lines(h, first(l)), "Lines"); err != nil {
 		return nil, err
 	}
-	return l[:m], nil
+	return l, nil
 }
 
 // Lines are the 3D lines, two points (X1 Y1 Z1 X2 Y2 Z2) each: the points
@@ -777,12 +810,11 @@ func (p *Problem) LinesH() ([][8]float64, error) {
 	var l [][8]float64
 	err := p.do("LinesH", func(h *C.tft_problem) error {
 		_, m := counts(h)
-		l = make([][8]float64, atLeast1(m))
-		if err := statusError(C.tft_get_lines_h(h, cd(&l[0][0])), "LinesH"); err != nil {
+		l = make([][8]float64, m)
+		if err := statusError(C.tft_get_lines_h(h, first(l)), "LinesH"); err != nil {
 			l = nil
 			return err
 		}
-		l = l[:m]
 		return nil
 	})
 	return l, err
@@ -810,12 +842,11 @@ func (p *Problem) Residuals(kind ResidualKind) (Residuals, error) {
 
 func featureResiduals(h *C.tft_problem) ([]float64, []float64, error) {
 	n, m := counts(h)
-	a := make([]float64, atLeast1(n))
-	b := make([]float64, atLeast1(m))
-	if err := statusError(C.tft_get_feature_residuals(h, cd(&a[0]), cd(&b[0])), "FeatureResiduals"); err != nil {
+	a, b := make([]float64, n), make([]float64, m)
+	if err := statusError(C.tft_get_feature_residuals(h, first(a), first(b)), "FeatureResiduals"); err != nil {
 		return nil, nil, err
 	}
-	return a[:n], b[:m], nil
+	return a, b, nil
 }
 
 // FeatureResiduals are the per-point and per-line RMS residuals (pixels) of

@@ -10,7 +10,7 @@ import (
 	"strconv"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // corrupted is the demo scene with the view-3 measurements of some points
@@ -139,11 +139,21 @@ func TestRobustRejectsWrongMatches(t *testing.T) {
 
 // cliRobust is the part of `tft solve --ransac ...` that is compared.
 type cliRobust struct {
-	Tensor    []float64   `json:"tensor"`
-	Cameras   [][]float64 `json:"cameras"`
-	Points    [][]float64 `json:"points"`
-	Inliers   []int       `json:"inliers"`
-	Robust    map[string]float64
+	Tensor  []float64   `json:"tensor"`
+	Cameras [][]float64 `json:"cameras"`
+	Points  [][]float64 `json:"points"`
+	Inliers []int       `json:"inliers"`
+	// the counts are ints: a count printed as 5.0 or 5e0 does not decode
+	Robust struct {
+		Seed              uint64  `json:"seed"`
+		Samples           int     `json:"samples"`
+		DegenerateSamples int     `json:"degenerate_samples"`
+		Models            int     `json:"models"`
+		InlierPoints      int     `json:"inlier_points"`
+		InlierLines       int     `json:"inlier_lines"`
+		RequiredSamples   int     `json:"required_samples"`
+		Score             float64 `json:"score"`
+	} `json:"robust"`
 	Residuals map[string]map[string]float64 `json:"residuals"`
 }
 
@@ -213,11 +223,16 @@ func TestRobustBitIdenticalToCLI(t *testing.T) {
 				t.Errorf("%s: inlier flag %d: Go %d, CLI %d", name, i, mask[i], o.Inliers[i])
 			}
 		}
-		want := RobustFromCLI(o.Robust)
-		if info != want {
-			t.Errorf("%s: robust info %+v, CLI %+v", name, info, want)
+		r := o.Robust
+		want := trifocal.RobustInfo{
+			Samples: r.Samples, DegenerateSamples: r.DegenerateSamples, Models: r.Models,
+			InlierPoints: r.InlierPoints, InlierLines: r.InlierLines, Score: r.Score,
+			RequiredSamples: r.RequiredSamples,
 		}
-		if math.Float64bits(info.Score) != math.Float64bits(o.Robust["score"]) {
+		if info != want || r.Seed != run.seed {
+			t.Errorf("%s: robust info %+v, CLI %+v", name, info, r)
+		}
+		if math.Float64bits(info.Score) != math.Float64bits(r.Score) {
 			t.Errorf("%s: score bits", name)
 		}
 		assertBits(t, name+": linear residuals", []float64{s.Linear.PointsRMS, s.Linear.LinesRMS},
@@ -230,16 +245,6 @@ func TestRobustBitIdenticalToCLI(t *testing.T) {
 			assertBits(t, name+": refined residuals", []float64{s.Refined.PointsRMS, s.Refined.LinesRMS},
 				[]float64{ref["points_rms"], ref["lines_rms"]})
 		}
-	}
-}
-
-// RobustFromCLI reads the CLI's "robust" member.
-func RobustFromCLI(m map[string]float64) trifocal.RobustInfo {
-	return trifocal.RobustInfo{
-		Samples: int(m["samples"]), DegenerateSamples: int(m["degenerate_samples"]),
-		Models: int(m["models"]), InlierPoints: int(m["inlier_points"]),
-		InlierLines: int(m["inlier_lines"]), Score: m["score"],
-		RequiredSamples: int(m["required_samples"]),
 	}
 }
 

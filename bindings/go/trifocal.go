@@ -18,13 +18,18 @@
 // positive.
 //
 // Every failure is an *Error (errors.Is with ErrTooFew, ErrNonFinite, ...,
-// one sentinel per status code). A flat slice of the wrong length gives
-// ErrInvalidArgument, NaN or Inf ErrNonFinite, and any call after Close
-// ErrClosed; none of them reaches C with a bad pointer.
+// one sentinel per status code; the sentinel of a family, ErrDegenerate or
+// ErrInvalidArgument, also matches the codes that refine it). A flat slice
+// of the wrong length gives ErrInvalidArgument, NaN or Inf ErrNonFinite, and
+// any call after Close ErrClosed; none of them reaches C with a bad pointer.
 //
-// Linking: cgo takes the flags from pkg-config (set PKG_CONFIG_PATH to
-// PREFIX/lib/pkgconfig of an installed libtrifocal); CGO_CFLAGS and
-// CGO_LDFLAGS are added (e.g. CGO_LDFLAGS=-Wl,-rpath,PREFIX/lib, or set
-// LD_LIBRARY_PATH when running). The build tag trifocal_nopkgconfig skips
-// pkg-config so that CGO_CFLAGS/CGO_LDFLAGS give everything.
+// Every constant (Option keys, Status codes, enum values) is the C header's,
+// read by cgo; the option names and ranges come from the library's own
+// table (Options, OptionByName, Problem.SetOptionByName).
+//
+// Linking: cgo takes the flags from pkg-config: set PKG_CONFIG_PATH to the
+// absolute path of PREFIX/lib/pkgconfig of an installed libtrifocal. Its
+// trifocal.pc gives -Wl,-rpath,PREFIX/lib too, so nothing else is needed at
+// build or run time. The build tag trifocal_nopkgconfig skips pkg-config so
+// that CGO_CFLAGS/CGO_LDFLAGS give everything.
 package trifocal

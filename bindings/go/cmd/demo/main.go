@@ -25,7 +25,7 @@ import (
 	"runtime"
 	"syscall"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 // defaultScene finds bindings/demo_scene.txt.

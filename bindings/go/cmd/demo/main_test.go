@@ -11,7 +11,7 @@ import (
 	"strings"
 	"testing"
 
-	"github.com/libtrifocal/trifocal-go"
+	trifocal "github.com/libtrifocal/libtrifocal/bindings/go"
 )
 
 func demoOutput(t *testing.T, args ...string) string {
