@@ -197,7 +197,8 @@ TFT_API int tft_add_line_points(tft_problem *p, const double *xy,
  * locale (LC_NUMERIC); hex floats, inf, nan and values that overflow or
  * underflow a double are refused. On TFT_ERR_PARSE (and on value errors:
  * OUT_OF_RANGE, ZERO_LENGTH) *err_line (if not NULL) receives the 1-based
- * line number and tft_errmsg says what is wrong with it. */
+ * line number and tft_errmsg says what is wrong with it. text may be NULL
+ * when len is 0 (nothing is added). */
 TFT_API int tft_add_text(tft_problem *p, const char *text, size_t len,
                          size_t *err_line);
 
@@ -302,7 +303,8 @@ typedef enum tft_option_type {
 } tft_option_type;
 
 typedef enum tft_option_flags {
-    TFT_OPTION_MIN_EXCLUDED = 1 /* the range is (min, max] */
+    TFT_OPTION_MIN_EXCLUDED = 1, /* the range is (min, max] */
+    TFT_OPTION_MIN_OR_MAX = 2    /* min and max are the only values */
 } tft_option_flags;
 
 /* Number of option keys. */
@@ -524,7 +526,8 @@ TFT_API int tft_solve_robust(tft_problem *p, double threshold_px,
                              double confidence, uint64_t seed);
 
 /* Inlier mask of the last tft_solve_robust(): n + m bytes, points first,
- * then lines, 1 = inlier. TFT_ERR_NOT_SOLVED if there was none. */
+ * then lines, 1 = inlier (mask may be NULL when n + m is 0).
+ * TFT_ERR_NOT_SOLVED if there was none. */
 TFT_API int tft_get_inliers(const tft_problem *p, unsigned char *mask);
 
 typedef enum tft_robust_info {

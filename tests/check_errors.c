@@ -118,6 +118,8 @@ START_TEST(test_null_arrays)
     ck_assert_int_eq(tft_add_lines(p, xy, 0), TFT_OK);
     ck_assert_int_eq(tft_add_lines(p, NULL, 0), TFT_OK);
     ck_assert_int_eq(tft_add_text(p, NULL, 4, &line), EINV);
+    ck_assert_int_eq(tft_add_text(p, NULL, 0, &line), TFT_OK);
+    ck_assert_int_eq(tft_get_inliers(p, NULL), TFT_ERR_NOT_SOLVED);
     ck_assert_int_eq(tft_point_count(p, NULL), EINV);
     ck_assert_int_eq(tft_line_count(p, NULL), EINV);
     ck_assert_int_eq(tft_get_option(p, TFT_OPT_CAMERA_METHOD, NULL), EINV);

@@ -56,6 +56,20 @@ START_TEST(test_table_matches_header)
     ck_assert_int_eq(tft_option_info(N_KEYS + 1, NULL, NULL, NULL, NULL, NULL,
                                      NULL), TFT_ERR_INVALID_ARGUMENT);
     ck_assert_ptr_null(tft_option_help(0));
+    /* a set of two values says so: only min and max are taken */
+    for (int k = 0; k < N_KEYS; k++) {
+        int flags = 0;
+        tft_option_info(keys[k].key, NULL, NULL, &flags, NULL, NULL, NULL);
+        ck_assert_int_eq(!!(flags & TFT_OPTION_MIN_OR_MAX),
+                         keys[k].key == TFT_OPT_EQUATIONS_PER_POINT);
+    }
+    tft_problem *p;
+    ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 6),
+                     TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9),
+                     TFT_OK);
+    tft_problem_destroy(p);
     int key = 0;
     ck_assert_int_eq(tft_option_key("equations-per-point", &key), TFT_OK);
     ck_assert_int_eq(key, TFT_OPT_EQUATIONS_PER_POINT);

@@ -12,11 +12,10 @@ typedef struct tfti_option_def {
     int key;
     const char *name;
     int type;                  /* TFT_OPTION_* */
-    int flags;                 /* TFT_OPTION_MIN_EXCLUDED */
+    int flags;                 /* TFT_OPTION_MIN_EXCLUDED, _MIN_OR_MAX */
     double min, max, def;
     size_t offset;             /* of the int or double in tft_problem */
     const char *const *values; /* enum: names of min .. max, else NULL */
-    const double *only;        /* int: the allowed values (2), or NULL */
     const char *help;
 } tfti_option_def;
 

@@ -23,11 +23,11 @@ static void num(text *t, double v)
 /* "[min, max]", "(min, max]" or "one of 4, 9" / "0 (none), 1 (huber)". */
 static void allowed(text *t, const tfti_option_def *d)
 {
-    if (d->only) {
+    if (d->flags & TFT_OPTION_MIN_OR_MAX) {
         put(t, "one of ");
-        num(t, d->only[0]);
+        num(t, d->min);
         put(t, ", ");
-        num(t, d->only[1]);
+        num(t, d->max);
         return;
     }
     if (d->values) {
@@ -66,8 +66,8 @@ static int refuse(tft_problem *p, const tfti_option_def *d, double value,
 
 static int in_range(const tfti_option_def *d, double v)
 {
-    if (d->only)
-        return v == d->only[0] || v == d->only[1];
+    if (d->flags & TFT_OPTION_MIN_OR_MAX)
+        return v == d->min || v == d->max;
     if (d->flags & TFT_OPTION_MIN_EXCLUDED ? !(v > d->min) : !(v >= d->min))
         return 0;
     return v <= d->max;
@@ -132,9 +132,9 @@ int tft_option_info(int key, const char **name, int *type, int *flags,
     if (flags)
         *flags = d->flags;
     if (min)
-        *min = d->only ? d->only[0] : d->min;
+        *min = d->min;
     if (max)
-        *max = d->only ? d->only[1] : d->max;
+        *max = d->max;
     if (default_value)
         *default_value = d->def;
     return TFT_OK;

@@ -214,6 +214,8 @@ int tft_add_text(tft_problem *p, const char *text, size_t len,
         return rc;
     if (err_line)
         *err_line = 0;
+    if (!text && len == 0)
+        return TFT_OK; /* nothing to add, as tft_add_points(p, NULL, 0) */
     if (!text)
         return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "text");
     c.s = text;

@@ -41,9 +41,14 @@ static int robust_ready(const tft_problem *p, const void *out, int key_ok)
 
 int tft_get_inliers(const tft_problem *p, unsigned char *mask)
 {
-    int rc = robust_ready(p, mask, 1);
+    int rc = tfti_check(p);
+    if (rc)
+        return rc;
+    size_t n = p->job.in.n + p->job.in.m; /* NULL for no features, as the
+                                            * result getters take it */
+    rc = robust_ready(p, mask || n == 0 ? (const void *)p : NULL, 1);
     if (rc == TFT_OK)
-        memcpy(mask, p->inliers, p->job.in.n + p->job.in.m);
+        memcpy(mask, p->inliers, n);
     return rc;
 }
 

@@ -60,6 +60,7 @@ pub const TFT_OPTION_INT: c_int = 0;
 pub const TFT_OPTION_REAL: c_int = 1;
 pub const TFT_OPTION_ENUM: c_int = 2;
 pub const TFT_OPTION_MIN_EXCLUDED: c_int = 1;
+pub const TFT_OPTION_MIN_OR_MAX: c_int = 2;
 pub const TFT_TERM_CONVERGENCE: c_int = 0;
 pub const TFT_TERM_NO_CONVERGENCE: c_int = 1;
 pub const TFT_TERM_FAILURE: c_int = 2;
