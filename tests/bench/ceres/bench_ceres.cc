@@ -2,8 +2,11 @@
 // comparison (tests/bench/bench_refine.c --export writes the input).
 //
 //   bench_ceres [--runs R] [--autodiff | --analytic] [--max-iter K]
-//               [--progress] FILE...
-// (--progress prints Ceres's iteration log and full report of every run.)
+//               [--progress] [--converge-only] FILE...
+// (--progress prints Ceres's iteration log and full report of every run;
+// --converge-only skips the "target" rule, for callers that only want
+// Ceres's own minimum, e.g. examples/experiments/minima, whose files may
+// come from any start, not only bench_refine's.)
 //
 // FILE (refine_<N>_<M>.txt) holds the start of our LM in its normalised
 // frames: P1 = [I | 0] (constant), P2, P3, unit 4-vector points, lines as
@@ -39,6 +42,11 @@
 // problem construction is timed apart and excluded. Ratios are Ceres's
 // best solve time over our best refine time (from the file, measured by
 // bench_refine in the same session).
+//
+// The last lines ("RESULT ceres ...") repeat the figures for scripts; after
+// the target rule's fields they give the converge rule's start cost,
+// iterations and termination type (without the target rule its fields are
+// -1).
 #include <ceres/ceres.h>
 #include <ceres/manifold.h>
 #include <ceres/sphere_manifold.h>
@@ -603,23 +611,36 @@ Stats repeat(const Start &s, bool autodiff, bool target, int max_iter,
   return st;
 }
 
+// The figures of a rule that was not run (--converge-only): all -1.
+Stats skipped() {
+  Stats st;
+  st.best = st.med = st.best_cpu = st.best_total = st.best_min =
+      st.best_build = -1.0;
+  st.first.solves = st.first.iterations = -1;
+  st.first.final_cost = -1.0;
+  st.first.termination = "SKIPPED";
+  return st;
+}
+
 void usage() {
   std::fprintf(stderr,
                "usage: bench_ceres [--runs R] [--autodiff|--analytic] "
-               "[--max-iter K] [--progress] FILE...\n");
+               "[--max-iter K] [--progress] [--converge-only] FILE...\n");
 }
 
 }  // namespace
 
 int main(int argc, char **argv) {
   int runs = 5, max_iter = 200;
-  bool autodiff = false;
+  bool autodiff = false, converge_only = false;
   std::vector<const char *> files;
   for (int i = 1; i < argc; i++) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
       runs = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--max-iter") && i + 1 < argc) {
       max_iter = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--converge-only")) {
+      converge_only = true;
     } else if (!std::strcmp(argv[i], "--progress")) {
       g_progress = true;
     } else if (!std::strcmp(argv[i], "--autodiff")) {
@@ -655,7 +676,8 @@ int main(int argc, char **argv) {
     Line ln{s.n, s.m, s.our_best, s.our_best01, s.our_final, s.our_iters,
             s.our_it01, s.our_cpu, s.our_cpu01, {}, {}};
     ln.conv = repeat(s, autodiff, false, max_iter, runs);
-    ln.tgt = repeat(s, autodiff, true, max_iter, runs);
+    ln.tgt = converge_only ? skipped()
+                           : repeat(s, autodiff, true, max_iter, runs);
     const RunResult &c = ln.conv.first, &g = ln.tgt.first;
     std::printf("  %zu + %zu: start cost %.10g (ours %.10g), schur %s\n",
                 s.n, s.m, c.initial, s.our_initial, c.schur.c_str());
@@ -667,9 +689,13 @@ int main(int argc, char **argv) {
                 c.res_evals, c.final_cost, s.our_final,
                 c.final_cost / s.our_final - 1.0, c.termination.c_str(),
                 c.linear, c.jacobian, c.residual);
-    std::printf("    target:   %d iterations, %d linear solves, final %.10g "
-                "(%+.2e), %s\n", g.iterations, g.solves, g.final_cost,
-                g.final_cost / s.our_final - 1.0, g.termination.c_str());
+    if (converge_only)
+      std::printf("    target:   skipped (--converge-only)\n");
+    else
+      std::printf("    target:   %d iterations, %d linear solves, final "
+                  "%.10g (%+.2e), %s\n", g.iterations, g.solves,
+                  g.final_cost, g.final_cost / s.our_final - 1.0,
+                  g.termination.c_str());
     std::fflush(stdout);
     table.push_back(ln);
   }
@@ -698,11 +724,12 @@ int main(int argc, char **argv) {
                 l.tgt.best / l.ours01, l.tgt.best_cpu / l.our_cpu01);
   for (const Line &l : table)
     std::printf("RESULT ceres %zu %zu %.9g %.9g %.9g %d %.17g %.9g %.9g %.9g "
-                "%d %.17g\n",
+                "%d %.17g %.17g %d %s\n",
                 l.n, l.m, l.conv.best, l.conv.med, l.conv.best_cpu,
                 l.conv.first.solves, l.conv.first.final_cost, l.tgt.best,
                 l.tgt.med, l.tgt.best_cpu, l.tgt.first.solves,
-                l.tgt.first.final_cost);
+                l.tgt.first.final_cost, l.conv.first.initial,
+                l.conv.first.iterations, l.conv.first.termination.c_str());
   std::printf("  it = our iterations (one linear solve each); ls = Ceres's "
               "linear solves.\n");
   std::printf("  converge = Ceres to its own convergence (tolerances as ours) "
