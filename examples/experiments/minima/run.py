@@ -12,7 +12,8 @@ src/lm/: the goal is library cost <= 1.001 x min(TRF, Ceres) in >= 99 % of
 the cases and never above 1.01 x.
 
     python run.py [--quick] [--check] [--data DIR] [--build DIR]
-                  [--out FILE] [--csv FILE] [--only TEXT] [--no-ceres]
+                  [--out FILE] [--csv FILE] [--only TEXT[,TEXT...]]
+                  [--no-ceres] [--merge CSV...]
 
 Needs numpy, scipy and the Python binding (pip install bindings/python);
 the library is build/src/libtrifocal.so unless TRIFOCAL_LIBRARY says
@@ -22,7 +23,8 @@ The full run writes results.md and cases.csv (one row per case and start)
 beside this file; --quick (a few cases of every family, well under a
 minute) prints the report only.  --check exits 1 if the cost checks fail
 (numpy vs library, Ceres's start, the cross-check's start) - harness
-integrity, not the LM goal.
+integrity, not the LM goal.  --merge builds the report (and one CSV) from
+the CSVs of several runs, e.g. of families run in parallel with --only.
 """
 
 from __future__ import annotations
@@ -52,8 +54,11 @@ def parse_args(argv):
                     help="build folder (tft, bench_ceres, libtrifocal.so)")
     ap.add_argument("--out", help="Markdown report (full run: results.md)")
     ap.add_argument("--csv", help="per-case CSV (full run: cases.csv)")
-    ap.add_argument("--only", help="only families whose name contains TEXT")
+    ap.add_argument("--only", help="only families whose name contains one "
+                    "of the comma-separated TEXTs")
     ap.add_argument("--no-ceres", action="store_true", help="TRF only")
+    ap.add_argument("--merge", nargs="+", metavar="CSV",
+                    help="report the cases of these CSVs instead of running")
     a = ap.parse_args(argv)
     if not a.quick:
         a.out = a.out or os.path.join(HERE, "results.md")
@@ -81,7 +86,8 @@ def build_cases(a, tft):
                                         [1.0, 2.0, 3.0, 5.0], [1, 2, 3])
         cases += scenes.minimal_cases(tft, [0.5, 1.0, 2.0], range(1, 11))
     if a.only:
-        cases = [c for c in cases if a.only.lower() in c.family.lower()]
+        keys = [k.strip().lower() for k in a.only.split(",")]
+        cases = [c for c in cases if any(k in c.family.lower() for k in keys)]
     return cases, have_data
 
 
@@ -137,6 +143,30 @@ def failed_checks(recs):
     return bad
 
 
+def merge(a, ceres, t0):
+    """The report of the cases in a.merge's CSVs (seconds: their sum)."""
+    from minima import report
+    recs = []
+    for path in a.merge:
+        recs += report.read_csv(path)
+    n_cases = len({(r["family"], r["case"]) for r in recs})
+    seconds = sum(r.get(k, 0.0) for r in recs
+                  for k in ("lib_seconds", "trf_seconds", "ceres_seconds")
+                  if isinstance(r.get(k), float) and r[k] == r[k])
+    text = report.markdown(recs, header(a, n_cases, True, ceres, seconds))
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    if a.csv:
+        report.write_csv(a.csv, recs)
+    bad = failed_checks(recs)
+    for b in bad:
+        print("minima: check failed: " + b, file=sys.stderr)
+    return 1 if a.check and bad else 0
+
+
 def main(argv=None):
     a = parse_args(argv if argv is not None else sys.argv[1:])
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -148,6 +178,8 @@ def main(argv=None):
     ceres = os.path.join(a.build, "tests", "bench", "bench_ceres")
     ceres = None if a.no_ceres or not os.access(ceres, os.X_OK) else ceres
     t0 = time.perf_counter()
+    if a.merge:
+        return merge(a, ceres, t0)
     cases, have_data = build_cases(a, tft)
     recs = []
     for k, case in enumerate(cases):

@@ -238,6 +238,32 @@ def markdown(recs: Sequence[Record], header: Sequence[str]) -> str:
     return "\n".join(out) + "\n"
 
 
+def read_csv(path: str) -> List[Record]:
+    """Records back from write_csv: numbers as numbers, 'solved' as bool."""
+    out = []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            rec: Record = {}
+            for k, v in row.items():
+                if k in ("family", "case", "start", "error"):
+                    rec[k] = v
+                elif k in ("trf_solver", "lib_termination",
+                           "ceres_termination"):
+                    if v:
+                        rec[k] = v
+                elif k == "solved":
+                    rec[k] = v == "True"
+                elif v != "":
+                    num = float(v)
+                    rec[k] = int(num) if k in _INT_FIELDS else num
+            out.append(rec)
+    return out
+
+
+_INT_FIELDS = {"n", "m", "lib_iterations", "trf_nfev", "trf_status",
+               "trf_rounds", "ceres_iterations", "cross_iterations"}
+
+
 def write_csv(path: str, recs: Sequence[Record]) -> None:
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=CSV_FIELDS, extrasaction="ignore")
