@@ -145,7 +145,8 @@ def failed_checks(recs):
 
 def merge(a, ceres, t0):
     """The report of the cases in a.merge's CSVs (seconds: their sum)."""
-    from minima import report
+    from minima import ceres_runner, report
+    ceres_runner.banner = "Ceres as in the merged runs"
     recs = []
     for path in a.merge:
         recs += report.read_csv(path)
