@@ -46,13 +46,15 @@ import subprocess
 import sys
 import tempfile
 import time
-from ctypes import byref, c_double, c_int, c_size_t, c_void_p
+from ctypes import byref, c_double, c_size_t, c_void_p
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
 import trifocal  # noqa: E402
+from trifocal._capi import ctype  # noqa: E402
+from trifocal._generated import PROTOTYPES  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 _wall = time.perf_counter
@@ -96,49 +98,42 @@ class RawSequence:
 
     def __init__(self, path, pts, segs):
         lib = ctypes.CDLL(path)
-        P = c_void_p
-        sig = {
-            "tft_problem_create": [P], "tft_problem_destroy": [P],
-            "tft_add_points": [P, P, c_size_t],
-            "tft_add_lines": [P, P, c_size_t],
-            "tft_solve": [P], "tft_get_tensor": [P, P],
-            "tft_get_tensor_linear": [P, P],
-            "tft_get_singular_values": [P, P],
-            "tft_get_cameras": [P, P], "tft_get_epipoles": [P, P, P],
-            "tft_get_fundamental": [P, P, P],
-            "tft_get_residuals": [P, c_int, P, P],
-            "tft_get_points": [P, P, P], "tft_get_lines": [P, P],
-            "tft_get_feature_residuals": [P, P, P],
-        }
-        for name, args in sig.items():
+        for name in ("tft_problem_create", "tft_problem_destroy",
+                     "tft_add_points", "tft_add_lines", "tft_solve",
+                     "tft_get_tensor", "tft_get_tensor_linear",
+                     "tft_get_singular_values", "tft_get_cameras",
+                     "tft_get_epipoles", "tft_get_fundamental",
+                     "tft_get_residuals", "tft_get_points", "tft_get_lines",
+                     "tft_get_feature_residuals"):
+            ret, params = PROTOTYPES[name]      # the generated prototypes
             f = getattr(lib, name)
-            f.argtypes = args
-            f.restype = None if name == "tft_problem_destroy" else c_int
+            f.argtypes = [ctype(t) for t in params]
+            f.restype = ctype(ret)
         self.lib = lib
         self.n, self.m = len(pts), len(segs)
         self.pts = np.ascontiguousarray(pts, dtype=np.float64)
         self.segs = np.ascontiguousarray(segs, dtype=np.float64)
         self.out = np.empty(145 + 5 * self.n + 7 * self.m + 1)
-        self.fin = np.empty(self.n + 1, dtype=np.intc)
+        self.fin = np.empty(self.n + 1, dtype=np.uint8)
 
     def run(self, iterations):
         L = self.lib
         n, m = self.n, self.m
-        xp, sp = self.pts.ctypes.data, self.segs.ctypes.data
+        xp = self.pts.ctypes.data if n else None
+        sp = self.segs.ctypes.data if m else None
         a = self.out.ctypes.data
-        fin = self.fin.ctypes.data
-        o_pts, o_lin = a + 8 * 145, a + 8 * (145 + 3 * n)
-        o_pres = o_lin + 8 * 6 * m
-        o_lres = o_pres + 8 * n
+        fin = self.fin.ctypes.data if n else None
+        o_pts = a + 8 * 145 if n else None
+        o_lin = a + 8 * (145 + 3 * n) if m else None
+        o_pres = a + 8 * (145 + 3 * n + 6 * m) if n else None
+        o_lres = a + 8 * (145 + 4 * n + 6 * m) if m else None
         h = c_void_p()
         c0, t0 = _cpu(), _wall()
         for _ in range(iterations):
             rc = L.tft_problem_create(byref(h))
             p = h.value
-            if n:
-                rc |= L.tft_add_points(p, xp, n)
-            if m:
-                rc |= L.tft_add_lines(p, sp, m)
+            rc |= L.tft_add_points(p, xp, n)
+            rc |= L.tft_add_lines(p, sp, m)
             rc |= L.tft_solve(p)
             rc |= L.tft_get_tensor(p, a)
             rc |= L.tft_get_tensor_linear(p, a + 216)
@@ -147,10 +142,8 @@ class RawSequence:
             rc |= L.tft_get_epipoles(p, a + 936, a + 960)
             rc |= L.tft_get_fundamental(p, a + 984, a + 1056)
             rc |= L.tft_get_residuals(p, 0, a + 1128, a + 1136)
-            if n:
-                rc |= L.tft_get_points(p, o_pts, fin)
-            if m:
-                rc |= L.tft_get_lines(p, o_lin)
+            rc |= L.tft_get_points(p, o_pts, fin)
+            rc |= L.tft_get_lines(p, o_lin)
             rc |= L.tft_get_feature_residuals(p, o_pres, o_lres)
             L.tft_problem_destroy(p)
             if rc:

@@ -31,17 +31,18 @@ typedef struct outputs {
     double T[27], Tl[27], sv[27], P[36], e21[3], e31[3], F21[9], F31[9];
     double prms, lrms;
     double *xyz, *seg3d, *pres, *lres;
-    int *finite;
+    unsigned char *finite;
 } outputs;
 
-/* The sequence of trifocal.solve(..., refine=False). */
+/* The sequence of trifocal.solve(..., refine=False): arrays of zero length
+ * are passed as NULL, as the binding does. */
 static int run_once(const double *xy, size_t n, const double *seg, size_t m,
                     outputs *o)
 {
     tft_problem *p = NULL;
     int rc = tft_problem_create(&p);
-    if (!rc && n) rc = tft_add_points(p, xy, n);
-    if (!rc && m) rc = tft_add_lines(p, seg, m);
+    if (!rc) rc = tft_add_points(p, n ? xy : NULL, n);
+    if (!rc) rc = tft_add_lines(p, m ? seg : NULL, m);
     if (!rc) rc = tft_solve(p);
     if (!rc) rc = tft_get_tensor(p, o->T);
     if (!rc) rc = tft_get_tensor_linear(p, o->Tl);
@@ -50,9 +51,10 @@ static int run_once(const double *xy, size_t n, const double *seg, size_t m,
     if (!rc) rc = tft_get_epipoles(p, o->e21, o->e31);
     if (!rc) rc = tft_get_fundamental(p, o->F21, o->F31);
     if (!rc) rc = tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &o->prms, &o->lrms);
-    if (!rc && n) rc = tft_get_points(p, o->xyz, o->finite);
-    if (!rc && m) rc = tft_get_lines(p, o->seg3d);
-    if (!rc) rc = tft_get_feature_residuals(p, o->pres, o->lres);
+    if (!rc) rc = tft_get_points(p, n ? o->xyz : NULL, n ? o->finite : NULL);
+    if (!rc) rc = tft_get_lines(p, m ? o->seg3d : NULL);
+    if (!rc) rc = tft_get_feature_residuals(p, n ? o->pres : NULL,
+                                            m ? o->lres : NULL);
     if (rc)
         fprintf(stderr, "bench_solve: %s\n", p ? tft_errmsg(p) : tft_strerror(rc));
     tft_problem_destroy(p);
@@ -71,7 +73,7 @@ double bench_solve_batch(const double *xy, size_t n, const double *seg,
     outputs o;
     double t0, c0, dt = -1.0;
     o.xyz = malloc((3 * n + 1) * sizeof(double));
-    o.finite = malloc((n + 1) * sizeof(int));
+    o.finite = malloc(n + 1);
     o.seg3d = malloc((6 * m + 1) * sizeof(double));
     o.pres = malloc((n + 1) * sizeof(double));
     o.lres = malloc((m + 1) * sizeof(double));

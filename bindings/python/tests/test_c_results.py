@@ -29,9 +29,8 @@ def assert_same(r, j):
     eq(r.lines3d, np.array(j["lines"], dtype=float).reshape(m, 6))
     eq(np.flatnonzero(~r.points_finite), np.array(j["points_at_infinity"],
                                                   dtype=int))
-    lin = j["residuals"]["linear"]
-    assert r.residuals["linear"]["points_rms"] == (lin["points_rms"] or 0.0)
-    assert r.residuals["linear"]["lines_rms"] == (lin["lines_rms"] or 0.0)
+    # the RMS pair equals the JSON's, null (None) for an absent kind
+    assert r.residuals["linear"] == j["residuals"]["linear"]
     assert r.residuals["refined"] is None and r.refinement is None
 
 

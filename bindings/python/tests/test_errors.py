@@ -20,7 +20,7 @@ CLASSES = {
     12: trifocal.NotSolved, 13: trifocal.ParseError, 14: trifocal.Planar,
     15: trifocal.Concurrent, 16: trifocal.CoincidentCentres,
     17: trifocal.BadThreshold, 18: trifocal.BadConfidence,
-    19: trifocal.NoGoodSample,
+    19: trifocal.NoGoodSample, 20: trifocal.OutOfRange,
 }
 
 
@@ -64,11 +64,18 @@ def test_unknown_code_and_ok():
 def test_python_base_classes():
     for cls in (trifocal.InvalidArgument, trifocal.NonFinite,
                 trifocal.ZeroLength, trifocal.ParseError, trifocal.Misuse,
-                trifocal.BadThreshold, trifocal.BadConfidence):
+                trifocal.BadThreshold, trifocal.BadConfidence,
+                trifocal.OutOfRange):
         assert issubclass(cls, ValueError)
+    # the library's families (tft_status_base)
     for cls in (trifocal.Planar, trifocal.Concurrent,
                 trifocal.CoincidentCentres, trifocal.NoGoodSample):
         assert issubclass(cls, trifocal.Degenerate)
+        assert not issubclass(cls, trifocal.InvalidArgument)
+    for cls in (trifocal.BadThreshold, trifocal.BadConfidence,
+                trifocal.OutOfRange):
+        assert issubclass(cls, trifocal.InvalidArgument)
+        assert not issubclass(cls, trifocal.Degenerate)
     assert issubclass(trifocal.OutOfMemory, MemoryError)
     assert issubclass(trifocal.NotSolved, RuntimeError)
     assert issubclass(trifocal.LibraryNotFound, ImportError)
@@ -263,15 +270,67 @@ def test_degenerate():
                                   np.eye(3))
 
 
-def test_invalid_argument_from_the_library():
+OPTION_ERRORS = [
+    ({"equations_per_point": 5}, "option equations_per_point: 5 is out of "
+     "range: it takes one of 4, 9"),
+    ({"camera_method": 3}, "option camera_method: 3 is out of range: it "
+     "takes one of 0 (recompute), 1 (closed-form), 2 (direct)"),
+    ({"line_reweight": -1}, "option line_reweight: -1 is out of range: it "
+     "takes [0, 100]"),
+    ({"max_iterations": 2.5}, "option max_iterations: 2.5 is not an "
+     "integer"),
+    ({"max_iterations": 10 ** 400}, "option max_iterations: 1" + "0" * 400 +
+     " is out of range"),
+    ({"function_tolerance": -1.0}, "option function_tolerance: -1 is out "
+     "of range: it takes [0, inf)"),
+    ({"loss_scale": 0.0}, "option loss_scale: 0 is out of range: it takes "
+     "(0, inf)"),
+    ({"camera_method": "fastest"}, "option camera_method: 'fastest' is not "
+     "one of the names recompute, closed-form, direct"),
+    ({"loss": "l1"}, "option loss: 'l1' is not one of the names none, "
+     "huber, cauchy"),
+]
+
+
+@pytest.mark.parametrize("kw,text", OPTION_ERRORS,
+                         ids=[str(k) for k, _ in OPTION_ERRORS])
+def test_option_errors_name_the_option_and_what_is_wrong(kw, text):
     pts = make_scene(10, 0)[0]
-    for kw in ({"equations_per_point": 5}, {"camera_method": 3},
-               {"line_reweight": -1}, {"max_iterations": 2.5},
-               {"function_tolerance": -1.0}, {"loss_scale": 0.0}):
+    with pytest.raises(trifocal.InvalidArgument) as ei:
+        trifocal.solve(pts, **kw)
+    check(ei, trifocal.InvalidArgument)
+    assert text in ei.value.message
+    with pytest.raises(trifocal.InvalidArgument) as ei:
+        trifocal.Problem(**kw)
+    assert text in ei.value.message
+    with trifocal.Problem() as p:
+        (name, value), = kw.items()
+        before = p.get_option(name)
         with pytest.raises(trifocal.InvalidArgument) as ei:
-            trifocal.solve(pts, **kw)
-        check(ei, trifocal.InvalidArgument)
-        assert "out of range" in ei.value.message
+            p.set_option(name, value)
+        assert text in ei.value.message
+        assert p.get_option(name) == before       # kept its value
+
+
+@pytest.mark.parametrize("value", ["10", None, b"3", [3], 1j])
+def test_non_number_option_is_a_type_error_naming_it(value):
+    pts = make_scene(10, 0)[0]
+    with pytest.raises(TypeError) as ei:
+        trifocal.solve(pts, max_iterations=value)
+    assert str(ei.value).startswith("option max_iterations: %r is not a "
+                                    "number" % (value,))
+    with trifocal.Problem() as p:
+        with pytest.raises(TypeError, match="option loss_scale: .* is not a "
+                                            "number"):
+            p.set_option("loss_scale", value)
+    if not isinstance(value, str):          # a str names an enum value
+        with pytest.raises(TypeError, match="option loss: .* is not a "
+                                            "number nor one of the names "
+                                            "none, huber"):
+            trifocal.Problem(loss=value)
+
+
+def test_invalid_argument_from_the_library():
     with trifocal.Problem() as p:
         with pytest.raises(trifocal.InvalidArgument) as ei:
             p.set_option(999, 1.0)           # a raw key the library rejects
@@ -285,25 +344,46 @@ def test_invalid_argument_from_the_library():
         assert p.get_option("max_iterations") == 3    # kept its value
         with pytest.raises(trifocal.InvalidArgument) as ei:
             p.add_line_points(np.zeros((1, 2)), np.eye(2), np.eye(2))
-        assert "need >= 2 points" in ei.value.message
+        assert "view 1" in ei.value.message
         with pytest.raises(trifocal.InvalidArgument):
             p.residuals("final")
 
 
-def test_invalid_option_values_in_python():
+def test_unknown_options_and_keywords():
     pts = make_scene(10, 0)[0]
-    with pytest.raises(trifocal.InvalidArgument, match="camera_method"):
-        trifocal.solve(pts, camera_method="fastest")
-    with pytest.raises(trifocal.InvalidArgument, match="loss"):
-        trifocal.Problem(loss="l1")
-    with pytest.raises(TypeError, match="unknown option 'equations'"):
+    with pytest.raises(TypeError, match="unknown option 'equations'; "
+                                        "options are: equations_per_point"):
         trifocal.solve(pts, equations=4)
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match="unknown option 'colour'"):
         trifocal.Problem(colour="blue")
     with pytest.raises(TypeError):
-        trifocal.solve(pts, max_iterations="10")
-    with pytest.raises(TypeError):
         trifocal.solve(pts, 12, True)   # refine is keyword-only
+    with trifocal.Problem() as p:
+        with pytest.raises(TypeError, match="named by a str"):
+            p.set_option(2.0, 1)
+        p.set_option("max-iterations", 7)          # '-' and '_' alike
+        assert p.get_option("max_iterations") == 7
+
+
+def test_out_of_range_coordinates():
+    pts, segs, _ = make_scene(10, 3)
+    pts[4, 1] = 1e101
+    with pytest.raises(trifocal.InvalidArgument) as ei:
+        trifocal.solve(pts)
+    check(ei, trifocal.OutOfRange)
+    assert "point 4" in ei.value.message
+    segs[1, 5] = -2e100
+    with pytest.raises(trifocal.OutOfRange) as ei:
+        trifocal.solve(None, segs)
+    assert "line 1" in ei.value.message
+    with trifocal.Problem() as p:
+        with pytest.raises(trifocal.OutOfRange) as ei:
+            p.add_text("p 1 2 3 4 5 6\np 1 2 1e101 4 5 6\n")
+        assert ei.value.line == 2
+        with pytest.raises(trifocal.OutOfRange):
+            p.add_point([1, 2, 3, 4, 5, -1e300])
+        assert p.counts() == (0, 0)
+        p.add_point([1, 2, 3, 4, 5, 1e100])        # the bound itself is fine
 
 
 def test_not_solved():
@@ -345,9 +425,10 @@ def test_parse_errors_carry_the_line():
         with pytest.raises(trifocal.ParseError) as ei:
             p.add_text(good + "p 1 2 3 4 5 6 7\n")
         assert ei.value.line == 2
-        with pytest.raises(trifocal.NonFinite) as ei:
-            p.add_text(good * 3 + "p 1 2 nan 4 5 6\n")
+        with pytest.raises(trifocal.ParseError) as ei:
+            p.add_text(good * 3 + "p 1 2 nan 4 5 6\n")   # not a number
         assert ei.value.line == 4
+        assert "not a decimal number" in ei.value.message
         with pytest.raises(trifocal.ZeroLength) as ei:
             p.add_text("l 0 0 0 0 1 1 2 2 3 3 4 4\n")
         assert ei.value.line == 1

@@ -1,4 +1,4 @@
-"""Finding the shared library: TRIFOCAL_LIBRARY, a copy next to the package,
+"""Finding the shared library: TRIFOCAL_LIBRARY, the copy inside the package,
 the system; a clear error listing every candidate tried. Each case runs in
 a fresh interpreter with a controlled environment."""
 
@@ -100,7 +100,7 @@ def test_nothing_found_lists_every_candidate(bare_package):
                     % r.stdout.split("\n")[0])
     err = r.stderr
     assert "cannot load libtrifocal; tried:" in err
-    assert "next to the package: %s" % os.path.join(
+    assert "inside the package: %s" % os.path.join(
         str(bare_package), "trifocal", "libtrifocal.so*") in err
     assert "ctypes.util.find_library('trifocal')" in err
     assert "the system loader: libtrifocal.so.1" in err

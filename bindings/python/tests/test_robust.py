@@ -101,7 +101,7 @@ def test_robust_options(outlier_scene):
     pts, segs, good_p, _ = outlier_scene
     with trifocal.Problem(ransac_sampler="six_point", ransac_local_rounds=0,
                           ransac_max_samples=5000) as p:
-        assert p.get_option("ransac_sampler") == "six_point"
+        assert p.get_option("ransac_sampler") == "six-point"
         assert p.get_option("ransac_local_rounds") == 0
         assert p.get_option("ransac_max_samples") == 5000
         p.add_points(pts)
@@ -120,7 +120,10 @@ def test_robust_options(outlier_scene):
                     {"ransac_local_rounds": -1}, {"ransac_local_rounds": 1.5}):
             with pytest.raises(trifocal.InvalidArgument):
                 p.set_options(**bad)
-        with pytest.raises(trifocal.InvalidArgument, match="ransac_sampler"):
+        with pytest.raises(trifocal.InvalidArgument,
+                           match="option ransac_sampler: 'seven_point' is "
+                                 "not one of the names linear, six-point, "
+                                 "auto"):
             p.set_option("ransac_sampler", "seven_point")
         assert p.get_option("ransac_sampler") == "linear"
 
@@ -165,10 +168,11 @@ def test_too_few_and_no_good_sample():
 
 def test_robust_arguments_checked_in_python():
     pts, _, _ = make_scene(20, 0)
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match="threshold: '2' is not a number"):
         trifocal.solve(pts, ransac=True, threshold="2")
-    with pytest.raises(TypeError):
-        trifocal.solve(pts, ransac=True, confidence=None)
+    with trifocal.Problem() as p:
+        with pytest.raises(TypeError, match="confidence: None is not a"):
+            p.solve_robust(confidence=None)
     for seed in (-1, 1 << 64):
         with pytest.raises(ValueError, match="seed"):
             trifocal.solve(pts, ransac=True, seed=seed)
@@ -176,6 +180,25 @@ def test_robust_arguments_checked_in_python():
         trifocal.solve(pts, ransac=True, seed=1.5)
     r = trifocal.solve(pts, ransac=True, seed=(1 << 64) - 1)   # the largest
     assert r.robust["inlier_points"] == 20
+
+
+@pytest.mark.parametrize("kwargs", [
+    {"threshold": 3.0}, {"confidence": 0.99}, {"seed": 5},
+    {"ransac_sampler": "linear"}, {"ransac_max_samples": 10},
+    {"ransac-local-rounds": 0}, {"threshold": 1.0, "seed": 2}])
+def test_robust_settings_need_ransac(kwargs):
+    """Settings that only a robust solve reads are an error without
+    ransac=True, not silently ignored."""
+    pts, _, _ = make_scene(20, 0)
+    with pytest.raises(TypeError) as ei:
+        trifocal.solve(pts, **kwargs)
+    msg = str(ei.value)
+    assert msg.startswith("solve(): " + ", ".join(kwargs))
+    assert "need ransac=True" in msg or "needs ransac=True" in msg
+    trifocal.solve(pts, ransac=True, **kwargs)     # fine with it
+    with trifocal.Problem(**{k: v for k, v in kwargs.items()
+                             if k.startswith("ransac")}):
+        pass                                       # a Problem may hold them
 
 
 # ---- the C CLI ------------------------------------------------------------------
@@ -197,15 +220,12 @@ def assert_robust_same(r, j):
     eq(mask.astype(int), np.array(j["inliers"]))
     for k in RINFO_KEYS:
         assert r.robust[k] == j["robust"][k], k
-    lin = j["residuals"]["linear"]
-    assert r.residuals["linear"]["points_rms"] == (lin["points_rms"] or 0.0)
-    assert r.residuals["linear"]["lines_rms"] == (lin["lines_rms"] or 0.0)
+    assert r.residuals["linear"] == j["residuals"]["linear"]
     ref = j["residuals"].get("refined")
     if ref is None:
         assert r.residuals["refined"] is None and r.refinement is None
     else:
-        assert r.residuals["refined"]["points_rms"] == ref["points_rms"]
-        assert r.residuals["refined"]["lines_rms"] == ref["lines_rms"]
+        assert r.residuals["refined"] == ref
         assert r.refinement["iterations"] == j["refinement"]["iterations"]
         assert r.refinement["final_cost"] == j["refinement"]["final_cost"]
 

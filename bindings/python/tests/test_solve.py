@@ -138,13 +138,16 @@ def test_options_roundtrip():
         assert p.get_option("equations_per_point") == 4
         assert p.get_option("loss") == "huber"
         p.set_option("camera_method", "closed-form")
-        assert p.get_option("camera_method") == "closed_form"
+        assert p.get_option("camera_method") == "closed-form"
+        p.set_option("camera_method", "CLOSED_FORM")   # any case, '_' too
+        assert p.get_option("camera_method") == "closed-form"
         p.set_options(max_iterations=7, loss_scale=2.5, camera_method=2)
         opts = p.options
         assert opts["max_iterations"] == 7 and opts["loss_scale"] == 2.5
         assert opts["camera_method"] == "direct"
         assert p.get_option(trifocal._capi.TFT_OPT_MAX_ITERATIONS) == 7
         assert opts["function_tolerance"] == 1e-12
+        assert list(opts) == list(trifocal.option_table())
 
 
 def test_refinement_options_take_effect(demo_scene):
@@ -162,13 +165,30 @@ def test_lines_only_and_points_only():
     assert r.points3d.shape == (0, 3) and r.lines3d.shape == (20, 6)
     assert r.points_finite.shape == (0,) and r.point_residuals.shape == (0,)
     assert r.line_residuals.shape == (20,)
-    assert r.residuals["linear"]["points_rms"] == 0.0
+    # no points: no points_rms (None, as the CLI's JSON gives null)
+    for kind in ("linear", "refined"):
+        assert r.residuals[kind]["points_rms"] is None
+        assert r.residuals[kind]["lines_rms"] > 0
     r2 = trifocal.solve(np.empty((0, 6)), segs)
     np.testing.assert_array_equal(r.tensor, r2.tensor)
     pts, _, _ = make_scene(12, 0, seed=6)
     r = trifocal.solve(pts)
-    assert r.lines3d.shape == (0, 6) and r.residuals["linear"]["lines_rms"] == 0
+    assert r.lines3d.shape == (0, 6)
+    for kind in ("linear", "refined"):
+        assert r.residuals[kind]["lines_rms"] is None
+        assert r.residuals[kind]["points_rms"] > 0
     assert r.line_residuals.shape == (0,) and r.points_finite.all()
+    assert "lines" not in repr(r).split("linear rms")[1]
+    with trifocal.Problem() as p:
+        p.add_points(pts)
+        p.add_lines(np.empty((0, 12)))          # empty: nothing added
+        p.add_lines(None)
+        p.solve()
+        assert p.residuals()["lines_rms"] is None
+        assert p.lines().shape == (0, 6) and p.lines_h().shape == (0, 8)
+        pr, lr = p.feature_residuals()
+        assert pr.shape == (12,) and lr.shape == (0,)
+        p.set_lines_h(np.empty((0, 8)))
 
 
 def test_set_cameras_and_structure(scene30):

@@ -74,7 +74,7 @@ def test_in_buffer_memory_is_fixed(demo_scene):
         with pytest.raises(trifocal.OutOfMemory):
             p.add_points(make_scene(5000, 0)[0])
         assert p.counts() == (0, 0)
-        p.add_points(make_scene(2000, 0)[0])     # fits, its solve does not
+        p.add_points(make_scene(200, 0)[0])      # fits, its solve does not
         with pytest.raises(trifocal.OutOfMemory):
             p.solve()
         p.clear()

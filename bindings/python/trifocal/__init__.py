@@ -11,27 +11,32 @@ IJCV 1997), through ctypes.
 
 ``solve`` is the one-call entry point; :class:`Problem` exposes the library
 handle step by step.  Errors are :class:`TrifocalError` subclasses, one per
-library status code, carrying ``.code`` and ``.message``.  The shared library
-is found through ``TRIFOCAL_LIBRARY``, a copy next to this package, or the
-system (see :mod:`trifocal._loader`).
+library status code, carrying ``.code`` and ``.message``.  Options are the
+library's own table (:func:`option_table`).  The shared library is the copy
+installed inside this package, unless ``TRIFOCAL_LIBRARY`` names another
+(see :mod:`trifocal._loader`); the wheel also installs the C program
+``tft`` (``python -m trifocal`` runs it too).
 """
+
+from typing import Mapping
 
 from . import _capi
 from ._errors import (BadConfidence, BadThreshold, Coincident,
                       CoincidentCentres, Collinear, Concurrent, Degenerate,
                       InvalidArgument, LapackError, LibraryNotFound, Misuse,
                       NoConvergence, NoGoodSample, NonFinite, NotSolved,
-                      OutOfMemory, ParseError, Planar, TooFew, TrifocalError,
-                      ZeroLength)
+                      OutOfMemory, OutOfRange, ParseError, Planar, TooFew,
+                      TrifocalError, ZeroLength)
+from ._figures import Diagnostics, Inliers, Refinement, RobustInfo
 from ._free import (epipoles_from_tensor, fundamental_from_tensor,
                     tensor_from_cameras, tensor_transform, transfer_line,
                     transfer_point)
+from ._generated import VERSION as __version__
+from ._options import OptionInfo, OptionValue
+from ._options import OPTIONS as _OPTIONS
 from ._problem import Allocator, Problem, workspace_size
-from ._result import (RMS, Diagnostics, Epipoles, Fundamental, Inliers,
-                      Refinement, Residuals, Result, RobustInfo)
+from ._result import RMS, Epipoles, Fundamental, Residuals, Result
 from ._solve import solve
-
-__version__ = "0.1.0"
 
 #: path (or name) the shared library was loaded from
 library_path: str = _capi.library_path
@@ -49,16 +54,23 @@ def strerror(code: int) -> str:
     return s
 
 
+def option_table() -> Mapping[str, OptionInfo]:
+    """The library's options by keyword name, in key order: type, range,
+    default, enum value names and help of each (tft_option_info)."""
+    return _OPTIONS
+
+
 __all__ = [
     "solve", "Problem", "Result", "Residuals", "RMS", "Refinement",
     "Epipoles", "Fundamental", "Allocator", "Inliers", "RobustInfo",
-    "Diagnostics", "workspace_size",
+    "Diagnostics", "OptionInfo", "OptionValue", "option_table",
+    "workspace_size",
     "tensor_from_cameras", "transfer_point", "transfer_line",
     "tensor_transform", "epipoles_from_tensor", "fundamental_from_tensor",
     "TrifocalError", "InvalidArgument", "NonFinite", "ZeroLength", "TooFew",
     "Coincident", "Collinear", "Degenerate", "NoConvergence", "OutOfMemory",
     "LapackError", "Misuse", "NotSolved", "ParseError", "Planar",
     "Concurrent", "CoincidentCentres", "BadThreshold", "BadConfidence",
-    "NoGoodSample", "LibraryNotFound",
+    "NoGoodSample", "OutOfRange", "LibraryNotFound",
     "library_path", "library_version", "strerror", "__version__",
 ]

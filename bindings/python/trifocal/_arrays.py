@@ -1,21 +1,31 @@
 """Input checking and conversion: shapes are checked in Python (ValueError),
-values (NaN, Inf, zero-length segments) by the library."""
+values (NaN, Inf, zero-length segments, out-of-range coordinates) by the
+library. Empty inputs become (0, cols) arrays, which are passed to the
+library as NULL with a count of 0 (a no-op there): no dummy buffers."""
 
 from __future__ import annotations
 
 from ctypes import addressof, c_char
-from typing import Any, Optional, Tuple
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
+import numpy.typing as npt
+
+#: the arrays the binding returns: float64, C order
+FloatArray = npt.NDArray[np.float64]
+#: the boolean masks it returns
+BoolArray = npt.NDArray[np.bool_]
+#: what array parameters take: a float64 array, or anything numpy converts
+#: to one (lists, other real dtypes, any memory layout)
+ArrayInput = Union[npt.NDArray[np.float64], npt.ArrayLike]
 
 F64 = np.dtype(np.float64)
 _NUMERIC = frozenset("iuf")
 
-
 _from_buffer = c_char.from_buffer
 
 
-def address(a: np.ndarray) -> int:
+def address(a: np.ndarray[Any, Any]) -> int:
     """The data address of a non-empty C-contiguous array (through the
     buffer protocol: cheaper than ``a.ctypes.data``, which builds a Python
     object per call; read-only arrays take that slower path)."""
@@ -25,7 +35,13 @@ def address(a: np.ndarray) -> int:
         return int(a.ctypes.data)
 
 
-def _numeric(x: Any, name: str) -> np.ndarray:
+def address_or_null(a: np.ndarray[Any, Any]) -> Optional[int]:
+    """address(a), or None (NULL) for an empty array: the library accepts
+    NULL for every array of zero length."""
+    return address(a) if a.size else None
+
+
+def _numeric(x: Any, name: str) -> np.ndarray[Any, Any]:
     a = np.asarray(x)
     if a.dtype.kind not in _NUMERIC:
         raise TypeError("%s must be a real numeric array, got dtype %s"
@@ -33,24 +49,22 @@ def _numeric(x: Any, name: str) -> np.ndarray:
     return a
 
 
-def rows(x: Any, cols: int, name: str, count: str = "n") -> Optional[np.ndarray]:
-    """An (n, cols) C-contiguous float64 array, or None when x is None or
-    empty (no rows). Raises ValueError for any other shape, TypeError for a
+def rows(x: Any, cols: int, name: str, count: str = "n") -> FloatArray:
+    """An (n, cols) C-contiguous float64 array; None and empty arrays give
+    n = 0. Raises ValueError for any other shape, TypeError for a
     non-numeric dtype."""
     if x is None:
-        return None
+        return np.empty((0, cols))
     a = _numeric(x, name)
+    if a.size == 0 and a.ndim <= 2:
+        return np.empty((0, cols))
     if a.ndim != 2 or a.shape[1] != cols:
-        if a.size == 0 and a.ndim <= 2:
-            return None
         raise ValueError("%s must be an %s x %d array, got shape %s"
                          % (name, count, cols, a.shape))
-    if a.shape[0] == 0:
-        return None
     return np.ascontiguousarray(a, dtype=F64)
 
 
-def rows_exact(x: Any, n: int, cols: int, name: str) -> np.ndarray:
+def rows_exact(x: Any, n: int, cols: int, name: str) -> FloatArray:
     """An (n, cols) C-contiguous float64 array (n fixed, possibly 0)."""
     a = _numeric(x, name)
     if a.shape != (n, cols) and not (n == 0 and a.size == 0):
@@ -59,7 +73,8 @@ def rows_exact(x: Any, n: int, cols: int, name: str) -> np.ndarray:
     return np.ascontiguousarray(a.reshape(n, cols), dtype=F64)
 
 
-def fixed(x: Any, shapes: Tuple[Tuple[int, ...], ...], name: str) -> np.ndarray:
+def fixed(x: Any, shapes: Tuple[Tuple[int, ...], ...],
+          name: str) -> FloatArray:
     """A C-contiguous float64 array of one of the allowed shapes."""
     a = _numeric(x, name)
     if a.shape not in shapes:

@@ -5,15 +5,25 @@ class registered for that code, carrying the code and the library's message
 (``tft_errmsg`` of the handle, or ``tft_strerror`` of the code for the free
 functions).  Classes for input problems also derive from :class:`ValueError`,
 :class:`OutOfMemory` from :class:`MemoryError`, so ordinary ``except``
-clauses work.  The named degeneracies (:class:`Planar`, :class:`Concurrent`,
-:class:`CoincidentCentres`) and :class:`NoGoodSample` derive from
-:class:`Degenerate`, which a planar scene raised before the library named
-its causes, so ``except Degenerate`` still catches them all.
+clauses work.
+
+The class tree follows the library's families (``tft_status_base``): a
+code that refines an older one derives from the older one's class, so code
+written before the refinement still catches it. :class:`Planar`,
+:class:`Concurrent`, :class:`CoincidentCentres` and :class:`NoGoodSample`
+are :class:`Degenerate`; :class:`BadThreshold`, :class:`BadConfidence` and
+:class:`OutOfRange` are :class:`InvalidArgument`.
+
+The codes come from :mod:`trifocal._generated` (written from the header);
+this module does not load the library, so the loader can raise
+:class:`LibraryNotFound` before anything is bound.
 """
 
 from __future__ import annotations
 
-from typing import Dict, Optional, Type
+from typing import Dict, List, Optional, Type
+
+from . import _generated as g
 
 __all__ = [
     "TrifocalError",
@@ -36,6 +46,7 @@ __all__ = [
     "BadThreshold",
     "BadConfidence",
     "NoGoodSample",
+    "OutOfRange",
     "LibraryNotFound",
     "error_class",
     "make_error",
@@ -75,61 +86,61 @@ class TrifocalError(Exception):
 class InvalidArgument(TrifocalError, ValueError):
     """TFT_ERR_INVALID_ARGUMENT: NULL pointer, count 0, bad option value."""
 
-    code = 1
+    code = g.TFT_ERR_INVALID_ARGUMENT
 
 
 class NonFinite(TrifocalError, ValueError):
     """TFT_ERR_NONFINITE: a NaN or Inf coordinate or value."""
 
-    code = 2
+    code = g.TFT_ERR_NONFINITE
 
 
 class ZeroLength(TrifocalError, ValueError):
     """TFT_ERR_ZERO_LENGTH: a segment whose endpoints coincide."""
 
-    code = 3
+    code = g.TFT_ERR_ZERO_LENGTH
 
 
 class TooFew(TrifocalError):
     """TFT_ERR_TOO_FEW: 2 * lines + 4 * points < 26."""
 
-    code = 4
+    code = g.TFT_ERR_TOO_FEW
 
 
 class Coincident(TrifocalError):
     """TFT_ERR_COINCIDENT: all points of one image are identical."""
 
-    code = 5
+    code = g.TFT_ERR_COINCIDENT
 
 
 class Collinear(TrifocalError):
     """TFT_ERR_COLLINEAR: all points of one image lie on a line."""
 
-    code = 6
+    code = g.TFT_ERR_COLLINEAR
 
 
 class Degenerate(TrifocalError):
     """TFT_ERR_DEGENERATE: tensor or cameras not determined."""
 
-    code = 7
+    code = g.TFT_ERR_DEGENERATE
 
 
 class NoConvergence(TrifocalError):
     """TFT_ERR_NO_CONVERGENCE: an iteration did not converge."""
 
-    code = 8
+    code = g.TFT_ERR_NO_CONVERGENCE
 
 
 class OutOfMemory(TrifocalError, MemoryError):
     """TFT_ERR_NOMEM: the allocator returned NULL."""
 
-    code = 9
+    code = g.TFT_ERR_NOMEM
 
 
 class LapackError(TrifocalError):
     """TFT_ERR_LAPACK: LAPACK reported a failure."""
 
-    code = 10
+    code = g.TFT_ERR_LAPACK
 
 
 class Misuse(TrifocalError, ValueError):
@@ -140,56 +151,63 @@ class Misuse(TrifocalError, ValueError):
     ``ValueError`` for I/O on a closed file).
     """
 
-    code = 11
+    code = g.TFT_ERR_MISUSE
 
 
 class NotSolved(TrifocalError, RuntimeError):
     """TFT_ERR_NOT_SOLVED: a result was asked before solve()/refine()."""
 
-    code = 12
+    code = g.TFT_ERR_NOT_SOLVED
 
 
 class ParseError(TrifocalError, ValueError):
     """TFT_ERR_PARSE: malformed correspondence text (``.line`` tells where).
     """
 
-    code = 13
+    code = g.TFT_ERR_PARSE
 
 
 class Planar(Degenerate):
     """TFT_ERR_PLANAR: all points on one plane, no line off it."""
 
-    code = 14
+    code = g.TFT_ERR_PLANAR
 
 
 class Concurrent(Degenerate):
     """TFT_ERR_CONCURRENT: all lines through one 3D point."""
 
-    code = 15
+    code = g.TFT_ERR_CONCURRENT
 
 
 class CoincidentCentres(Degenerate):
     """TFT_ERR_COINCIDENT_CENTRES: two camera centres coincide."""
 
-    code = 16
+    code = g.TFT_ERR_COINCIDENT_CENTRES
 
 
-class BadThreshold(TrifocalError, ValueError):
+class BadThreshold(InvalidArgument):
     """TFT_ERR_BAD_THRESHOLD: robust threshold <= 0, NaN or Inf."""
 
-    code = 17
+    code = g.TFT_ERR_BAD_THRESHOLD
 
 
-class BadConfidence(TrifocalError, ValueError):
+class BadConfidence(InvalidArgument):
     """TFT_ERR_BAD_CONFIDENCE: robust confidence outside (0, 1)."""
 
-    code = 18
+    code = g.TFT_ERR_BAD_CONFIDENCE
 
 
 class NoGoodSample(Degenerate):
-    """TFT_ERR_NO_GOOD_SAMPLE: every robust sample was degenerate."""
+    """TFT_ERR_NO_GOOD_SAMPLE: every robust sample was degenerate, or no
+    model reached enough inliers for the final solve."""
 
-    code = 19
+    code = g.TFT_ERR_NO_GOOD_SAMPLE
+
+
+class OutOfRange(InvalidArgument):
+    """TFT_ERR_OUT_OF_RANGE: a coordinate beyond +-1e100 pixels."""
+
+    code = g.TFT_ERR_OUT_OF_RANGE
 
 
 class LibraryNotFound(ImportError):
@@ -199,7 +217,7 @@ class LibraryNotFound(ImportError):
         tried: the candidates tried, in order, each with the loader's reason.
     """
 
-    def __init__(self, message: str, tried: "list[str]") -> None:
+    def __init__(self, message: str, tried: List[str]) -> None:
         super().__init__(message)
         self.tried = tried
 
@@ -210,7 +228,7 @@ _BY_CODE: Dict[int, Type[TrifocalError]] = {
                 Collinear, Degenerate, NoConvergence, OutOfMemory,
                 LapackError, Misuse, NotSolved, ParseError, Planar,
                 Concurrent, CoincidentCentres, BadThreshold, BadConfidence,
-                NoGoodSample)
+                NoGoodSample, OutOfRange)
 }
 
 

@@ -2,18 +2,20 @@
 
 from __future__ import annotations
 
-from typing import Any, Tuple
+from typing import Tuple
 
 import numpy as np
 
 from . import _capi as cap
-from ._arrays import CAMERA_SHAPES, MATRIX3_SHAPES, TENSOR_SHAPES, fixed
+from ._arrays import (CAMERA_SHAPES, MATRIX3_SHAPES, TENSOR_SHAPES,
+                      ArrayInput, FloatArray, fixed)
 
 _V2 = ((2,),)
 _V3 = ((3,),)
 
 
-def tensor_from_cameras(P1: Any, P2: Any, P3: Any) -> np.ndarray:
+def tensor_from_cameras(P1: ArrayInput, P2: ArrayInput,
+                        P3: ArrayInput) -> FloatArray:
     """The (3, 3, 3) tensor of three 3 x 4 cameras (eq. 3, any P1 of rank
     3), unit norm, largest entry positive. Degenerate if it vanishes."""
     a = [fixed(P, CAMERA_SHAPES, "P%d" % (i + 1))
@@ -24,7 +26,8 @@ def tensor_from_cameras(P1: Any, P2: Any, P3: Any) -> np.ndarray:
     return out
 
 
-def transfer_point(T: Any, x1: Any, x2: Any) -> np.ndarray:
+def transfer_point(T: ArrayInput, x1: ArrayInput,
+                   x2: ArrayInput) -> FloatArray:
     """Point transfer to view 3 (eq. 7) from x1, x2 (pixels): (2,)."""
     t = fixed(T, TENSOR_SHAPES, "T")
     a = fixed(x1, _V2, "x1")
@@ -35,7 +38,8 @@ def transfer_point(T: Any, x1: Any, x2: Any) -> np.ndarray:
     return out
 
 
-def transfer_line(T: Any, l2: Any, l3: Any) -> np.ndarray:
+def transfer_line(T: ArrayInput, l2: ArrayInput,
+                  l3: ArrayInput) -> FloatArray:
     """Line transfer to view 1 (eq. 4), l1_i ~ l2_j l3_k T_i^{jk}: (3,),
     unit norm."""
     t = fixed(T, TENSOR_SHAPES, "T")
@@ -47,7 +51,8 @@ def transfer_line(T: Any, l2: Any, l3: Any) -> np.ndarray:
     return out
 
 
-def tensor_transform(T: Any, H1: Any, H2: Any, H3: Any) -> np.ndarray:
+def tensor_transform(T: ArrayInput, H1: ArrayInput, H2: ArrayInput,
+                     H3: ArrayInput) -> FloatArray:
     """The tensor in new image coordinates x'_v = H_v x_v (eq. 12):
     (3, 3, 3), unit norm, largest entry positive."""
     t = fixed(T, TENSOR_SHAPES, "T")
@@ -60,7 +65,7 @@ def tensor_transform(T: Any, H1: Any, H2: Any, H3: Any) -> np.ndarray:
     return out
 
 
-def epipoles_from_tensor(T: Any) -> Tuple[np.ndarray, np.ndarray]:
+def epipoles_from_tensor(T: ArrayInput) -> Tuple[FloatArray, FloatArray]:
     """(e21, e31) of a tensor (Proposition 2), third coordinate 1."""
     t = fixed(T, TENSOR_SHAPES, "T")
     out = np.empty((2, 3))
@@ -69,7 +74,7 @@ def epipoles_from_tensor(T: Any) -> Tuple[np.ndarray, np.ndarray]:
     return out[0], out[1]
 
 
-def fundamental_from_tensor(T: Any) -> Tuple[np.ndarray, np.ndarray]:
+def fundamental_from_tensor(T: ArrayInput) -> Tuple[FloatArray, FloatArray]:
     """(F21, F31) of a tensor (eq. 15), each (3, 3), unit norm."""
     t = fixed(T, TENSOR_SHAPES, "T")
     out = np.empty((2, 3, 3))

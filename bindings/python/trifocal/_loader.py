@@ -1,12 +1,14 @@
 """Finding and loading the shared library libtrifocal.
 
-Lookup order (the first that loads and reports ABI version 1 wins):
+Lookup order (the first that loads and reports the header's ABI version,
+``TFT_ABI_VERSION``, wins):
 
 1. the environment variable ``TRIFOCAL_LIBRARY``: the library file's path.
    When it is set it is the only candidate: a wrong path is an error, never
    a silent fall-back to some other copy;
-2. a copy next to this package (``trifocal/libtrifocal.so*``, ``.dylib``,
-   ``trifocal.dll``), as placed there by a packager;
+2. the copy inside this package (``trifocal/libtrifocal.so*``, ``.dylib``,
+   ``trifocal.dll``), as the wheel installs it: an installed package uses
+   the library it was built with, whatever else is on the system;
 3. ``ctypes.util.find_library("trifocal")`` (ldconfig cache, LD_LIBRARY_PATH
    through the compiler, ...);
 4. the plain SONAME ``libtrifocal.so.1`` (the dynamic loader's own search:
@@ -26,9 +28,9 @@ import sys
 from typing import List, Tuple
 
 from ._errors import LibraryNotFound
+from ._generated import TFT_ABI_VERSION as ABI_VERSION
 
 ENV_VAR = "TRIFOCAL_LIBRARY"
-ABI_VERSION = 1
 
 
 def _packaged() -> List[str]:
@@ -59,10 +61,10 @@ def candidates() -> Tuple[List[Tuple[str, str]], bool]:
     env = os.environ.get(ENV_VAR)
     if env:
         return [("%s=%s" % (ENV_VAR, env), env)], True
-    out = [("next to the package: %s" % p, p) for p in _packaged()]
+    out = [("inside the package: %s" % p, p) for p in _packaged()]
     if not out:
         here = os.path.dirname(os.path.abspath(__file__))
-        out.append(("next to the package: %s" % os.path.join(
+        out.append(("inside the package: %s" % os.path.join(
             here, "libtrifocal.so*"), ""))
     found = ctypes.util.find_library("trifocal")
     out.append(("ctypes.util.find_library('trifocal') -> %s" % found,
@@ -101,8 +103,9 @@ def load() -> Tuple[ctypes.CDLL, str]:
         return lib, path
     hint = ("check the path in %s, or unset it to search the default places"
             % ENV_VAR) if from_env else (
-        "build the library (cmake --build BUILD) and set %s to the "
-        "library file's path, e.g. BUILD/src/libtrifocal.so" % ENV_VAR)
+        "install the package with pip (it builds and ships the library), "
+        "or set %s to a built library file, e.g. "
+        "BUILD/src/libtrifocal.so" % ENV_VAR)
     msg = "cannot load libtrifocal; tried:\n  " + "\n  ".join(tried) + \
         "\n" + hint
     raise LibraryNotFound(msg, tried)

@@ -6,27 +6,26 @@ import operator
 import os
 import threading
 import weakref
-from ctypes import addressof, byref, c_char, c_double, c_size_t, c_void_p
+from ctypes import addressof, byref, c_char, c_double, c_size_t
 from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _capi as cap
 from . import _options
-from ._arrays import CAMERAS_SHAPES, fixed, rows, rows_exact
+from ._arrays import (CAMERAS_SHAPES, ArrayInput, BoolArray, FloatArray,
+                      address_or_null, fixed, rows, rows_exact)
 from ._errors import InvalidArgument, Misuse
-from ._result import (DIAGNOSTICS, RMS, Diagnostics, Epipoles, Fundamental,
-                      Inliers, Refinement, Result, RobustInfo, collect,
-                      diagnostics, inliers, is_refined, is_robust,
-                      refine_info, robust_info)
+from ._figures import (DIAGNOSTICS, Diagnostics, Inliers, Refinement,
+                       RobustInfo, diagnostics, inliers, is_refined,
+                       is_robust, refine_info, robust_info)
+from ._result import (RESIDUAL_KINDS, RMS, Epipoles, Fundamental, Result,
+                      collect, rms)
 
 #: allocator(ptr, old_size, new_size) -> address or None (lua_Alloc contract)
 Allocator = Callable[[Optional[int], int, int], Optional[int]]
 
 _CLOSED = cap.message(cap.TFT_ERR_MISUSE) + ": the trifocal.Problem is closed"
-
-_KINDS = {"linear": cap.TFT_RESIDUALS_LINEAR,
-          "refined": cap.TFT_RESIDUALS_REFINED}
 
 
 #: alignment of the buffer given to tft_problem_create_in (the library
@@ -49,7 +48,7 @@ def _count(x: Any, name: str) -> int:
 
 def _real(x: Any, name: str) -> float:
     if isinstance(x, (str, bytes)) or x is None:
-        raise TypeError("%s needs a number, got %r" % (name, x))
+        raise TypeError("%s: %r is not a number" % (name, x))
     return float(x)
 
 
@@ -212,48 +211,46 @@ class Problem:
 
     # ---- input ------------------------------------------------------------
 
-    def add_point(self, xy: Any) -> None:
+    def add_point(self, xy: ArrayInput) -> None:
         """Add one point correspondence (x1, y1, x2, y2, x3, y3), pixels."""
         a = fixed(xy, ((6,), (1, 6), (3, 2)), "point")
         with self._lock:
             cap.tft_add_point(self._live(), a.ctypes.data)
 
-    def add_points(self, xy: Any) -> None:
+    def add_points(self, xy: ArrayInput) -> None:
         """Add n point correspondences, an n x 6 array (x1 y1 x2 y2 x3 y3).
-        All or nothing: NaN/Inf raise NonFinite and add none. An empty array
+        All or nothing: NaN/Inf raise NonFinite, coordinates beyond
+        +-1e100 OutOfRange, and none is added. An empty array (or None)
         adds nothing."""
         a = rows(xy, 6, "points")
         with self._lock:
-            h = self._live()
-            if a is not None:
-                cap.tft_add_points(h, a.ctypes.data, a.shape[0])
+            cap.tft_add_points(self._live(), address_or_null(a), a.shape[0])
 
-    def add_line(self, seg: Any) -> None:
+    def add_line(self, seg: ArrayInput) -> None:
         """Add one line correspondence: a segment (xa ya xb yb) per view."""
         a = fixed(seg, ((12,), (1, 12), (3, 4), (3, 2, 2)), "segment")
         with self._lock:
             cap.tft_add_line(self._live(), a.ctypes.data)
 
-    def add_lines(self, seg: Any) -> None:
+    def add_lines(self, seg: ArrayInput) -> None:
         """Add m line correspondences, an m x 12 array (two endpoints per
-        view). Zero-length segments raise ZeroLength, NaN NonFinite."""
+        view). All or nothing: zero-length segments raise ZeroLength, NaN
+        NonFinite. An empty array (or None) adds nothing."""
         a = rows(seg, 12, "lines", "m")
         with self._lock:
-            h = self._live()
-            if a is not None:
-                cap.tft_add_lines(h, a.ctypes.data, a.shape[0])
+            cap.tft_add_lines(self._live(), address_or_null(a), a.shape[0])
 
-    def add_line_points(self, view1: Any, view2: Any, view3: Any) -> None:
+    def add_line_points(self, view1: ArrayInput, view2: ArrayInput,
+                        view3: ArrayInput) -> None:
         """Add one line given by k_v >= 2 points (a k_v x 2 array) on it in
-        each view (Appendix C)."""
+        each view (Appendix C): the library fits the line to them."""
         views = [rows(v, 2, "view %d points" % (i + 1))
                  for i, v in enumerate((view1, view2, view3))]
-        arrs = [np.empty((0, 2)) if v is None else v for v in views]
-        ptrs = (c_void_p * 3)(*[v.ctypes.data if v.shape[0] else None
-                                for v in arrs])
-        counts = (c_size_t * 3)(*[v.shape[0] for v in arrs])
+        xy = np.concatenate(views)          # the three views end to end
+        counts = (c_size_t * 3)(*[v.shape[0] for v in views])
         with self._lock:
-            cap.tft_add_line_points(self._live(), ptrs, counts)
+            cap.tft_add_line_points(self._live(), address_or_null(xy),
+                                    counts)
 
     def add_text(self, text: Union[str, bytes]) -> None:
         """Add correspondences in the DESIGN.md text format ("p" + 6
@@ -261,7 +258,7 @@ class Problem:
         a value error) carries the 1-based ``.line``."""
         data = text.encode("utf-8") if isinstance(text, str) else bytes(text)
         with self._lock:
-            cap.tft_add_text(self._live(), data, len(data))
+            cap.add_text(self._live(), data)
 
     def add_file(self, path: "Union[str, os.PathLike[str]]") -> None:
         """Add the correspondences of a text file (see :meth:`add_text`)."""
@@ -287,15 +284,14 @@ class Problem:
     # ---- options --------------------------------------------------------------
 
     def set_option(self, name: Union[str, int], value: Any) -> None:
-        """Set one option by name (or raw TFT_OPT_* key). Names:
-        equations_per_point (9 or 4), camera_method ("recompute",
-        "closed_form", "direct"), line_reweight, triangulation_iterations,
-        max_iterations, function_tolerance, parameter_tolerance,
-        gradient_tolerance, initial_damping, loss ("none", "huber",
-        "cauchy"), loss_scale, ransac_max_samples, ransac_sampler
-        ("linear", "six_point", "auto"), ransac_local_rounds, epipoles
-        ("paper", "algebraic"), point_reweight. Out-of-range values raise
-        InvalidArgument from the library (the option keeps its value)."""
+        """Set one option by name (or raw TFT_OPT_* key): the names, types,
+        ranges and defaults are the library's table
+        (:func:`trifocal.option_table`); an enum option also takes the
+        name of a value (``camera_method="closed-form"``, '-' and '_'
+        alike). A bad value raises InvalidArgument naming the option and
+        what is wrong (not an integer, out of range [a, b], not one of the
+        names; the option keeps its value), TypeError for a value that is
+        no number, and for an unknown name."""
         key, v = _options.encode(name, value)
         with self._lock:
             cap.tft_set_option(self._live(), key, v)
@@ -307,12 +303,13 @@ class Problem:
             _options.apply(self._live(), pairs)
 
     def get_option(self, name: Union[str, int]) -> _options.OptionValue:
-        """An option's value (int, float, or the name of an enum value)."""
-        key, _ = _options.encode(name, 0)
+        """An option's value: int, float, or the name of an enum value in
+        the library's spelling (``"closed-form"``)."""
+        info = _options.lookup(name)
         v = c_double()
         with self._lock:
-            cap.tft_get_option(self._live(), key, byref(v))
-        return _options.decode(name, v.value)
+            cap.tft_get_option(self._live(), info.key, byref(v))
+        return info.decode(v.value)
 
     @property
     def options(self) -> Dict[str, _options.OptionValue]:
@@ -381,8 +378,9 @@ class Problem:
             k = DIAGNOSTICS.get(key)
             if k is None:
                 raise InvalidArgument(
-                    "invalid argument: unknown diagnostic %r; diagnostics "
-                    "are: %s" % (key, ", ".join(DIAGNOSTICS)),
+                    "%s: unknown diagnostic %r; diagnostics are: %s" % (
+                        cap.message(cap.TFT_ERR_INVALID_ARGUMENT), key,
+                        ", ".join(DIAGNOSTICS)),
                     cap.TFT_ERR_INVALID_ARGUMENT)
         else:
             k = operator.index(key)
@@ -400,7 +398,7 @@ class Problem:
         with self._lock:
             return diagnostics(self._live())
 
-    def set_cameras(self, cameras: Any) -> None:
+    def set_cameras(self, cameras: ArrayInput) -> None:
         """Start from given cameras (3 x 3 x 4, or 3 x 12) instead of
         solve(); they are re-expressed with P1 = [I | 0] and the structure
         is triangulated from them."""
@@ -408,46 +406,44 @@ class Problem:
         with self._lock:
             cap.tft_set_cameras(self._live(), a.ctypes.data)
 
-    def set_points_h(self, X: Any) -> None:
+    def set_points_h(self, X: ArrayInput) -> None:
         """Replace the 3D points: n x 4 homogeneous, in the frame of the
         cameras given to set_cameras()."""
         with self._lock:
             h = self._live()
             n, _ = cap.count(h)
             a = rows_exact(X, n, 4, "points_h")
-            cap.tft_set_points_h(h, a.ctypes.data if n else
-                                 np.empty(1).ctypes.data)
+            cap.tft_set_points_h(h, address_or_null(a))
 
-    def set_lines_h(self, L: Any) -> None:
+    def set_lines_h(self, L: ArrayInput) -> None:
         """Replace the 3D lines: m x 8, two homogeneous points on each."""
         with self._lock:
             h = self._live()
             _, m = cap.count(h)
             a = rows_exact(L, m, 8, "lines_h")
-            cap.tft_set_lines_h(h, a.ctypes.data if m else
-                                np.empty(1).ctypes.data)
+            cap.tft_set_lines_h(h, address_or_null(a))
 
     # ---- results ---------------------------------------------------------------
 
-    def _get(self, fn: Any, shape: Tuple[int, ...]) -> np.ndarray:
+    def _get(self, fn: Any, shape: Tuple[int, ...]) -> FloatArray:
         out = np.empty(shape)
         with self._lock:
             fn(self._live(), out.ctypes.data)
         return out
 
-    def tensor(self) -> np.ndarray:
+    def tensor(self) -> FloatArray:
         """(3, 3, 3) tensor, ``T[i, j, k] = T_i^{jk}``, pixel frame."""
         return self._get(cap.tft_get_tensor, (3, 3, 3))
 
-    def tensor_linear(self) -> np.ndarray:
+    def tensor_linear(self) -> FloatArray:
         """(3, 3, 3) raw least-squares tensor, pixel frame."""
         return self._get(cap.tft_get_tensor_linear, (3, 3, 3))
 
-    def singular_values(self) -> np.ndarray:
+    def singular_values(self) -> FloatArray:
         """(27,) singular values of the normalised equation matrix."""
         return self._get(cap.tft_get_singular_values, (27,))
 
-    def cameras(self) -> np.ndarray:
+    def cameras(self) -> FloatArray:
         """(3, 3, 4) cameras P1 = [I | 0], P2, P3."""
         return self._get(cap.tft_get_cameras, (3, 3, 4))
 
@@ -467,68 +463,65 @@ class Problem:
             cap.tft_get_fundamental(self._live(), a, a + 72)
         return {"F21": out[0], "F31": out[1]}
 
-    def points(self) -> Tuple[np.ndarray, np.ndarray]:
+    def points(self) -> Tuple[FloatArray, BoolArray]:
         """((n, 3) Euclidean points, (n,) bool finite); a point at infinity
         has its unit direction in its row."""
         with self._lock:
             h = self._live()
             n, _ = cap.count(h)
-            xyz = np.empty((max(n, 1), 3))
-            fin = np.empty(max(n, 1), dtype=np.intc)
-            cap.tft_get_points(h, xyz.ctypes.data, fin.ctypes.data)
-        return xyz[:n], fin[:n] != 0
+            xyz = np.empty((n, 3))
+            fin = np.empty(n, dtype=np.uint8)
+            cap.tft_get_points(h, address_or_null(xyz), address_or_null(fin))
+        return xyz, fin != 0
 
-    def points_h(self) -> np.ndarray:
+    def _per_feature(self, fn: Any, cols: int, lines: bool) -> FloatArray:
+        """fn(h, out) into an (n, cols) or (m, cols) array."""
+        with self._lock:
+            h = self._live()
+            out = np.empty((cap.count(h)[1 if lines else 0], cols))
+            fn(h, address_or_null(out))
+        return out
+
+    def points_h(self) -> FloatArray:
         """(n, 4) homogeneous points, unit norm, last coordinate >= 0."""
-        with self._lock:
-            h = self._live()
-            n, _ = cap.count(h)
-            out = np.empty((max(n, 1), 4))
-            cap.tft_get_points_h(h, out.ctypes.data)
-        return out[:n]
+        return self._per_feature(cap.tft_get_points_h, 4, False)
 
-    def lines(self) -> np.ndarray:
+    def lines(self) -> FloatArray:
         """(m, 6): two points (X1 Y1 Z1 X2 Y2 Z2) on each 3D line."""
-        with self._lock:
-            h = self._live()
-            _, m = cap.count(h)
-            out = np.empty((max(m, 1), 6))
-            cap.tft_get_lines(h, out.ctypes.data)
-        return out[:m]
+        return self._per_feature(cap.tft_get_lines, 6, True)
 
-    def lines_h(self) -> np.ndarray:
+    def lines_h(self) -> FloatArray:
         """(m, 8): the same two points, homogeneous, unit norm."""
-        with self._lock:
-            h = self._live()
-            _, m = cap.count(h)
-            out = np.empty((max(m, 1), 8))
-            cap.tft_get_lines_h(h, out.ctypes.data)
-        return out[:m]
+        return self._per_feature(cap.tft_get_lines_h, 8, True)
 
     def residuals(self, kind: str = "linear") -> RMS:
         """RMS residuals in pixels: kind "linear" (after solve) or
-        "refined" (after refine; NotSolved before)."""
-        k = _KINDS.get(kind) if isinstance(kind, str) else None
+        "refined" (after refine; NotSolved before). ``points_rms`` is None
+        without points, ``lines_rms`` None without lines."""
+        k = RESIDUAL_KINDS.get(kind) if isinstance(kind, str) else None
         if k is None:
             raise InvalidArgument(
-                "invalid argument: residual kind must be 'linear' or "
-                "'refined', got %r" % (kind,), cap.TFT_ERR_INVALID_ARGUMENT)
-        out = np.empty(2)
-        a = out.ctypes.data
+                "%s: residual kind must be one of %s, got %r" % (
+                    cap.message(cap.TFT_ERR_INVALID_ARGUMENT),
+                    ", ".join(RESIDUAL_KINDS), kind),
+                cap.TFT_ERR_INVALID_ARGUMENT)
+        p, q = c_double(), c_double()
         with self._lock:
-            cap.tft_get_residuals(self._live(), k, a, a + 8)
-        return {"points_rms": float(out[0]), "lines_rms": float(out[1])}
+            h = self._live()
+            cap.tft_get_residuals(h, k, byref(p), byref(q))
+            n, m = cap.count(h)
+        return rms(p.value, q.value, n, m)
 
-    def feature_residuals(self) -> Tuple[np.ndarray, np.ndarray]:
+    def feature_residuals(self) -> Tuple[FloatArray, FloatArray]:
         """((n,), (m,)) per-point and per-line RMS residuals (pixels) of the
         current solution."""
         with self._lock:
             h = self._live()
             n, m = cap.count(h)
-            out = np.empty(n + m + 1)
-            a = out.ctypes.data
-            cap.tft_get_feature_residuals(h, a, a + 8 * n)
-        return out[:n], out[n:n + m]
+            pr, lr = np.empty(n), np.empty(m)
+            cap.tft_get_feature_residuals(h, address_or_null(pr),
+                                          address_or_null(lr))
+        return pr, lr
 
     def result(self) -> Result:
         """Every result of the current solution at once (as solve() returns

@@ -2,19 +2,55 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, List, Optional, Tuple
 
 from . import _capi as cap
 from . import _options
-from ._arrays import address, rows
+from ._arrays import ArrayInput, address_or_null, rows
 from ._errors import TrifocalError, make_error
+from ._figures import diagnostic_values, is_refined
 from ._problem import robust_args
-from ._result import Result, collect, diagnostic_values, is_refined
+from ._result import Result, collect
+
+#: the defaults of the robust solve's own arguments (those of
+#: Problem.solve_robust and of `tft solve --ransac`)
+ROBUST_DEFAULTS = {"threshold": 2.0, "confidence": 0.999, "seed": 1}
+#: the options that only a robust solve reads
+_ROBUST_OPTIONS = tuple(_options.names_with_prefix("ransac_"))
 
 
-def solve(points: Any, lines: Any = None, *, refine: bool = True,
-          ransac: bool = False, threshold: float = 2.0,
-          confidence: float = 0.999, seed: int = 1,
+def _robust_only(given: List[str]) -> TypeError:
+    one = len(given) == 1
+    return TypeError(
+        "solve(): %s need%s ransac=True (%s only the robust solve's); pass "
+        "ransac=True or leave %s out" % (
+            ", ".join(given), "s" if one else "", "it is" if one else
+            "they are", "it" if one else "them"))
+
+
+def _robust_setup(ransac: bool, threshold: Optional[float],
+                  confidence: Optional[float], seed: Optional[int],
+                  options: Any) -> Optional[Tuple[float, float, int]]:
+    """The tft_solve_robust arguments with ransac, None without it; an
+    argument or option of the robust solve given without ransac=True is an
+    error rather than silently ignored."""
+    args = {"threshold": threshold, "confidence": confidence, "seed": seed}
+    if not ransac:
+        given = [k for k, v in args.items() if v is not None]
+        given += [k for k in options
+                  if k.replace("-", "_") in _ROBUST_OPTIONS]
+        if given:
+            raise _robust_only(given)
+        return None
+    full = {k: ROBUST_DEFAULTS[k] if v is None else v
+            for k, v in args.items()}
+    return robust_args(full["threshold"], full["confidence"], full["seed"])
+
+
+def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
+          *, refine: bool = True, ransac: bool = False,
+          threshold: Optional[float] = None,
+          confidence: Optional[float] = None, seed: Optional[int] = None,
           **options: Any) -> Result:
     """Solve three-view geometry from point and line correspondences.
 
@@ -31,13 +67,14 @@ def solve(points: Any, lines: Any = None, *, refine: bool = True,
             inliers, as ``tft solve --ransac`` does.
         threshold: with ransac, the inlier bound in pixels on a
             correspondence's RMS reprojection error (default 2).
-        confidence: with ransac, the stopping confidence in (0, 1).
-        seed: with ransac, the sampler's seed (0 <= seed < 2**64); the
-            result is deterministic for a given seed.
-        **options: library options by name (see Problem.set_option), e.g.
-            ``equations_per_point=4``, ``camera_method="closed_form"``,
-            ``max_iterations=50``, ``loss="huber"``,
-            ``ransac_sampler="six_point"``.
+        confidence: with ransac, the stopping confidence in (0, 1)
+            (default 0.999).
+        seed: with ransac, the sampler's seed (0 <= seed < 2**64, default
+            1); the result is deterministic for a given seed.
+        **options: library options by name, from the library's table
+            (:func:`trifocal.option_table`), e.g. ``equations_per_point=9``,
+            ``camera_method="closed-form"``, ``max_iterations=50``,
+            ``loss="huber"``, and with ransac ``ransac_sampler="six-point"``.
 
     Returns:
         A :class:`Result` (tensor (3, 3, 3) with ``tensor[i, j, k] =
@@ -47,47 +84,47 @@ def solve(points: Any, lines: Any = None, *, refine: bool = True,
 
     Raises:
         ValueError: an array of the wrong shape (before calling the library).
-        TypeError: a non-numeric array, an unknown option name.
+        TypeError: a non-numeric array, an unknown option name, an option
+            value that is no number, or threshold, confidence, seed or a
+            ``ransac_*`` option without ``ransac=True``.
         NonFinite: NaN or Inf in the input (a ValueError, from the library).
+        OutOfRange: a coordinate beyond +-1e100 (an InvalidArgument).
         ZeroLength: a segment with coinciding endpoints (a ValueError).
-        InvalidArgument: an option value out of range (a ValueError).
+        InvalidArgument: an option value the library refuses; the message
+            names the option and what is wrong.
         BadThreshold, BadConfidence: robust settings out of range
-            (ValueErrors).
+            (InvalidArguments).
         TooFew, Coincident, Collinear, Degenerate (and its subclasses
-        Planar, Concurrent, CoincidentCentres, NoGoodSample), LapackError,
-        OutOfMemory: as the library reports them, with its message; a
-        failed solve's error carries the library's degeneracy indicators in
-        ``.diagnostics`` (None if none were measured).
+            Planar, Concurrent, CoincidentCentres, NoGoodSample),
+            LapackError, OutOfMemory: as the library reports them, with its
+            message; a failed solve's error carries the library's
+            degeneracy indicators in ``.diagnostics`` (None if none were
+            measured).
     """
     pts = rows(points, 6, "points")
     seg = rows(lines, 12, "lines", "m")
+    robust = _robust_setup(ransac, threshold, confidence, seed, options)
     pairs = _options.encode_all(options, "solve(): ") if options else []
-    if ransac:
-        args = robust_args(threshold, confidence, seed)
-        if not refine:  # as `tft solve --ransac --no-refine`
-            pairs.append((cap.TFT_OPT_MAX_ITERATIONS, 0.0))
+    if robust is not None and not refine:  # as `tft solve --ransac --no-refine`
+        pairs.append((cap.TFT_OPT_MAX_ITERATIONS, 0.0))
+    n, m = pts.shape[0], seg.shape[0]
     u = cap.unchecked                   # statuses checked inline: lean
     h = cap.problem_create()
     try:
         if pairs:
             _options.apply(h, pairs)
-        n = m = rc = 0
-        if pts is not None:
-            n = pts.shape[0]
-            rc = u.tft_add_points(h, address(pts), n)
-        if seg is not None and not rc:
-            m = seg.shape[0]
-            rc = u.tft_add_lines(h, address(seg), m)
+        rc = (u.tft_add_points(h, address_or_null(pts), n)
+              or u.tft_add_lines(h, address_or_null(seg), m))
         if rc:
             cap.raise_for_status(rc, h)
-        if ransac:
-            rc = u.tft_solve_robust(h, *args)
+        if robust is not None:
+            rc = u.tft_solve_robust(h, *robust)
         else:
             rc = u.tft_solve(h) or (refine and u.tft_refine(h))
         if rc:
             raise _solve_error(rc, h)
-        refined = is_refined(h) if ransac else bool(refine)
-        return collect(h, n, m, refined, ransac)
+        refined = is_refined(h) if robust is not None else bool(refine)
+        return collect(h, n, m, refined, robust is not None)
     finally:
         cap.tft_problem_destroy(h)
 
