@@ -16,9 +16,10 @@ import json
 import os
 import subprocess
 import sys
-from typing import List
+from typing import List, Tuple
 
 import numpy as np
+import numpy.typing as npt
 
 import trifocal
 
@@ -83,12 +84,14 @@ def check_cli(scene: str, c_cli: str) -> None:
     if r.residuals["linear"] != j["residuals"]["linear"]:
         fail("the binding's residuals differ from tft's")
     print("wheel_smoke: tft, python -m trifocal%s and the binding agree "
-          "(points rms %.6f px)" % (" and " + c_cli if c_cli else "",
-                                    r.residuals["linear"]["points_rms"]))
+          "(linear rms %s)" % (", " + c_cli if c_cli else "",
+                               r.residuals["linear"]))
 
 
-def read_scene(path: str) -> tuple:
-    pts, segs = [], []
+def read_scene(path: str) -> Tuple[npt.NDArray[np.float64],
+                                   npt.NDArray[np.float64]]:
+    pts: List[List[float]] = []
+    segs: List[List[float]] = []
     with open(path) as f:
         for raw in f:
             w = raw.split("#", 1)[0].split()
@@ -106,10 +109,8 @@ def main() -> int:
     check_libraries()
     check_cli(scene, c_cli)
     r = trifocal.solve(*read_scene(scene))          # refined, as a user
-    print("wheel_smoke: OK, trifocal %s: refined rms points %.4f px, lines "
-          "%.4f px" % (trifocal.__version__,
-                       r.residuals["refined"]["points_rms"],
-                       r.residuals["refined"]["lines_rms"]))
+    print("wheel_smoke: OK, trifocal %s: refined rms %s" % (
+        trifocal.__version__, r.residuals["refined"]))
     return 0
 
 

@@ -12,11 +12,17 @@ linear pipeline, as `tft solve --no-refine` prints it).
 import argparse
 import os
 import sys
+from typing import Optional
 
 import trifocal
 
 DEMO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                     "demo_scene.txt")
+
+
+def px(rms: Optional[float]) -> str:
+    """An RMS in pixels; "none" for a kind of feature the file lacks."""
+    return "none" if rms is None else "%.6f px" % rms
 
 
 def main() -> int:
@@ -38,7 +44,8 @@ def main() -> int:
                 p.refine()
             r = p.result()
     except (OSError, trifocal.TrifocalError) as e:
-        where = ":%d" % e.line if getattr(e, "line", None) else ""
+        line = e.line if isinstance(e, trifocal.TrifocalError) else None
+        where = ":%d" % line if line else ""
         print("demo: %s%s: %s" % (args.file, where, e), file=sys.stderr)
         return 1
 
@@ -51,8 +58,8 @@ def main() -> int:
     for kind in ("linear", "refined"):
         res = r.residuals[kind]
         if res is not None:
-            print("%-8s residuals: points %.6f px, lines %.6f px"
-                  % (kind, res["points_rms"], res["lines_rms"]))
+            print("%-8s residuals: points %s, lines %s"
+                  % (kind, px(res["points_rms"]), px(res["lines_rms"])))
     s = r.refinement
     if s is not None:
         print("refinement: %d iterations, cost %.6g -> %.6g px^2 (%s)"

@@ -19,7 +19,7 @@ def test_bench_overhead_smoke():
     if not os.path.isfile(os.path.join(INCLUDE_DIR, "trifocal.h")):
         pytest.skip("trifocal.h not found in %s" % INCLUDE_DIR)
     r = subprocess.run([sys.executable,
-                        os.path.join(PKG_ROOT, "bench_overhead.py"),
+                        os.path.join(PKG_ROOT, "bench", "bench_overhead.py"),
                         "--points", "20", "--lines", "5", "--iterations", "2",
                         "--batches", "2", "--include", INCLUDE_DIR],
                        capture_output=True, text=True)

@@ -21,7 +21,7 @@ PROBE = ("import trifocal, sys; print(trifocal.library_path); "
          "print(trifocal.library_version())")
 
 
-def run(env_extra, pkg_parent=None, code=PROBE):
+def run(env_extra, pkg_parent=None, code=PROBE, cwd=None):
     env = {k: v for k, v in os.environ.items()
            if k not in ("TRIFOCAL_LIBRARY", "LD_LIBRARY_PATH", "PYTHONPATH")}
     env.update(env_extra)
@@ -29,7 +29,7 @@ def run(env_extra, pkg_parent=None, code=PROBE):
         env["PYTHONPATH"] = pkg_parent
     return subprocess.run([sys.executable, "-c", code], env=env,
                           capture_output=True, text=True,
-                          cwd=pkg_parent or os.getcwd())
+                          cwd=cwd or pkg_parent or os.getcwd())
 
 
 @pytest.fixture
@@ -105,6 +105,17 @@ def test_nothing_found_lists_every_candidate(bare_package):
     assert "ctypes.util.find_library('trifocal')" in err
     assert "the system loader: libtrifocal.so.1" in err
     assert "TRIFOCAL_LIBRARY" in err
+
+
+def test_installed_package_uses_its_own_copy(tmp_path):
+    """pip install puts the library inside the package; without
+    TRIFOCAL_LIBRARY that copy wins over any other."""
+    import glob
+    if not glob.glob(os.path.join(PKG_DIR, "libtrifocal.so*")):
+        pytest.skip("no library inside %s (a source checkout)" % PKG_DIR)
+    r = run({}, code=PROBE, cwd=str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert os.path.dirname(r.stdout.split("\n")[0]) == PKG_DIR
 
 
 def test_error_object():

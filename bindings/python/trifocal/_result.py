@@ -150,7 +150,8 @@ class Result:
     def points_finite(self) -> BoolArray:
         o = 8 * (_FIXED + 4 * self._n + 7 * self._m)
         flags = np.frombuffer(self._buf, np.uint8, self._n, o)
-        return flags != 0
+        finite: BoolArray = np.not_equal(flags, 0)
+        return finite
 
     def __repr__(self) -> str:
         s = "Result(points=%d, lines=%d, linear rms: %s" % (

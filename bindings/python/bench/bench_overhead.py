@@ -6,8 +6,8 @@ against the same library call sequence made from C and from raw ctypes.
 
 Three timings of the same synthetic scene (seeded) in one process:
 
-  C        bench/bench_solve.c, compiled here with cc as a shared object
-           against the library (include/ from the source tree; the library
+  C        bench_solve.c (next to this file), compiled here with cc as a
+           shared object against the library (include/ from the source tree; the library
            is --lib, else the one trifocal loaded) and called once per batch
            through ctypes: the loop and the clocks run in C, with
            caller-owned arrays;
@@ -174,7 +174,7 @@ class SolveSequence:
 
 
 class CSequence:
-    """bench/bench_solve.c built as a shared object and called once per
+    """bench_solve.c built as a shared object and called once per
     batch: the loop over calls and the clocks run in C, in this process."""
 
     def __init__(self, cc, include, libpath, workdir, pts, segs):
@@ -182,7 +182,7 @@ class CSequence:
         libdir = os.path.dirname(os.path.abspath(libpath))
         cmd = [cc, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
                "-shared", "-fPIC", "-DBENCH_NO_MAIN", "-I", include,
-               os.path.join(HERE, "bench", "bench_solve.c"), "-o", so,
+               os.path.join(HERE, "bench_solve.c"), "-o", so,
                os.path.abspath(libpath), "-Wl,-rpath," + libdir]
         subprocess.run(cmd, check=True)
         self.cmd = " ".join(cmd)
@@ -263,8 +263,8 @@ def main(argv=None):
     ap.add_argument("--batches", type=int, default=0,
                     help="batches per side (default: about 10 s in all)")
     ap.add_argument("--cc", default=os.environ.get("CC", "cc"))
-    ap.add_argument("--include", default=os.path.join(HERE, "..", "..",
-                                                      "include"))
+    ap.add_argument("--include", default=os.path.join(
+        HERE, "..", "..", "..", "include"))
     ap.add_argument("--lib", default=None,
                     help="library file (default: the one trifocal loaded)")
     ap.add_argument("--no-c", action="store_true",
