@@ -7,10 +7,10 @@ against the same library call sequence made from C and from raw ctypes.
 Three timings of the same synthetic scene (seeded) in one process:
 
   C        bench_solve.c (next to this file), compiled here with cc as a
-           shared object against the library (include/ from the source tree; the library
-           is --lib, else the one trifocal loaded) and called once per batch
-           through ctypes: the loop and the clocks run in C, with
-           caller-owned arrays;
+           shared object against the library (include/ from the source
+           tree; the library is --lib, else the one trifocal loaded) and
+           called once per batch through ctypes: the loop and the clocks
+           run in C, with caller-owned arrays;
   ctypes   the same sequence through bare ctypes (no error checks, no
            conversions, preallocated buffers);
   solve    trifocal.solve(points, lines, refine=False): arrays in, a Result
