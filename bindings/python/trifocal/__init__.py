@@ -21,6 +21,7 @@ installed inside this package, unless ``TRIFOCAL_LIBRARY`` names another
 from typing import Mapping
 
 from . import _capi
+from ._arrays import ArrayInput, BoolArray, FloatArray
 from ._errors import (BadConfidence, BadThreshold, Coincident,
                       CoincidentCentres, Collinear, Concurrent, Degenerate,
                       InvalidArgument, LapackError, LibraryNotFound, Misuse,
@@ -64,6 +65,7 @@ __all__ = [
     "solve", "Problem", "Result", "Residuals", "RMS", "Refinement",
     "Epipoles", "Fundamental", "Allocator", "Inliers", "RobustInfo",
     "Diagnostics", "OptionInfo", "OptionValue", "option_table",
+    "ArrayInput", "FloatArray", "BoolArray",
     "workspace_size",
     "tensor_from_cameras", "transfer_point", "transfer_line",
     "tensor_transform", "epipoles_from_tensor", "fundamental_from_tensor",

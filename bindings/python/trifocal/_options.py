@@ -32,9 +32,9 @@ class OptionInfo:
     """One row of the library's option table (tft_option_info).
 
     Attributes:
-        key: the TFT_OPT_* key.
-        name: the keyword, the lower-case TFT_OPT_ suffix
-            (``"max_iterations"``).
+        key: the ``TFT_OPT_*`` key.
+        name: the keyword, the lower-case suffix of its ``TFT_OPT_*``
+            constant (``"max_iterations"``).
         type: ``"int"``, ``"real"`` or ``"enum"``.
         min, max: the range (``max`` is ``inf`` without an upper bound).
         min_excluded: the range is (min, max] rather than [min, max].
