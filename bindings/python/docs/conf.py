@@ -41,7 +41,10 @@ def _options_page() -> str:
         if info.type == "enum":
             takes = ", ".join('``"%s"``' % v for v in info.values)
         else:
-            takes = "%s %s%g, %g%s" % (info.type, lo, info.min, info.max, hi)
+            num = "%d" if info.type == "int" else "%g"
+            takes = ("%s %s" + num + ", %s%s") % (
+                info.type, lo, info.min,
+                "inf" if info.max == float("inf") else num % info.max, hi)
         rows.append("   * - ``%s``\n     - %s\n     - ``%r``\n     - %s"
                     % (info.name, takes, info.default,
                        info.help.replace("|", "\\|")))
