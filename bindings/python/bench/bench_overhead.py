@@ -224,9 +224,11 @@ def run_only(args, libpath, pts, segs):
     return 0
 
 
-def count_instructions(args, names, calls=100):
+def count_instructions(args, names):
     """Instructions per call of each side: callgrind totals of runs with
-    1 and 1 + calls calls, differenced (start-up cancels out)."""
+    1 and 1 + args.calls calls, differenced (start-up cancels out, so a
+    few calls give the same figure as many)."""
+    calls = args.calls
     if shutil.which("valgrind") is None:
         print("instruction counts skipped: no valgrind")
         return None
@@ -273,6 +275,9 @@ def main(argv=None):
                     help="also count instructions per call of each side "
                          "under valgrind (callgrind): deterministic, immune "
                          "to load on the machine")
+    ap.add_argument("--calls", type=int, default=100,
+                    help="calls per side counted under callgrind "
+                         "(default 100)")
     ap.add_argument("--only", choices=["C", "ctypes", "solve"],
                     help=argparse.SUPPRESS)
     ap.add_argument("--check", type=float, default=None, metavar="FRACTION",
@@ -349,7 +354,12 @@ def main(argv=None):
               "%+6.2f%% (paired medians)" % (ref, 100 * pc, dc, 100 * pw))
     counts = None
     if args.instructions:
-        counts = count_instructions(args, [n for n, _ in sides])
+        # a check needs its two sides only (each count is two runs of
+        # Python under valgrind: the slow part of this program)
+        names = [n for n, _ in sides]
+        if args.check is not None:
+            names = ["C" if csq else "ctypes", "solve"]
+        counts = count_instructions(args, names)
         if counts:
             print("instructions per call (callgrind): " + ", ".join(
                 "%s %d" % kv for kv in counts.items()))

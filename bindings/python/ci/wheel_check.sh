@@ -13,8 +13,10 @@
 #
 #   bash bindings/python/ci/wheel_check.sh [WORKDIR]
 #
-# PYTHON: the interpreter for the venvs (default python3). TFT_CLI: the C
-# CLI built from the repository, compared byte for byte when set.
+# PYTHON: the interpreter for the venvs (default python3). TOOLS_VENV: a
+# venv that already has build, auditwheel and patchelf (default: one is
+# made in WORKDIR). TFT_CLI: the C CLI built from the repository, compared
+# byte for byte when set.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 PKG=$(dirname "$HERE")
@@ -26,10 +28,14 @@ mkdir -p "$WORK"
 WORK=$(cd "$WORK" && pwd)
 say() { echo "wheel_check: $*"; }
 
-say "tools (build, auditwheel, patchelf) in $WORK/tools"
-"$PY" -m venv "$WORK/tools"
-T="$WORK/tools/bin"
-"$T/pip" install --quiet build auditwheel patchelf
+if [ -n "${TOOLS_VENV:-}" ]; then
+  T="$TOOLS_VENV/bin"
+else
+  say "tools (build, auditwheel, patchelf) in $WORK/tools"
+  "$PY" -m venv "$WORK/tools"
+  T="$WORK/tools/bin"
+  "$T/pip" install --quiet build auditwheel patchelf
+fi
 export PATH="$T:$PATH"               # auditwheel runs patchelf from PATH
 
 say "1. sdist, and a wheel from the sdist alone"
