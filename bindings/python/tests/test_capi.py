@@ -9,6 +9,7 @@ from __future__ import annotations
 import ctypes
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -38,6 +39,19 @@ def test_every_generated_prototype_is_bound():
         assert f.restype is cap.ctype(ret), name
         assert f.argtypes == [cap.ctype(p) for p in params], name
         assert getattr(cap.lib, name)       # exported by the library
+
+
+def test_every_exported_function_has_a_prototype():
+    """The other direction: nothing the library exports is left unbound
+    (nm -D lists its dynamic symbols)."""
+    path = os.path.realpath(trifocal.library_path)
+    if shutil.which("nm") is None or not os.path.isfile(path):
+        pytest.skip("no nm, or the library was loaded by name")
+    out = subprocess.run(["nm", "-D", "--defined-only", path],
+                         capture_output=True, text=True, check=True).stdout
+    exported = {line.split()[2].split("@")[0] for line in out.splitlines()
+                if len(line.split()) == 3 and line.split()[1] == "T"}
+    assert exported == set(gen.PROTOTYPES)
 
 
 def test_type_mapping():

@@ -12,20 +12,15 @@ real ones. No key number or name is written here.
 
 from __future__ import annotations
 
-import sys
 from ctypes import byref, c_double, c_int, c_size_t
-from typing import Any, Callable, Dict, List, Tuple, get_type_hints
+from typing import (Any, Callable, Dict, List, Tuple, TypedDict,
+                    get_type_hints)
 
 import numpy as np
 
 from . import _capi as cap
 from ._arrays import BoolArray, address_or_null
 from ._errors import NotSolved
-
-if sys.version_info >= (3, 8):
-    from typing import TypedDict
-else:  # pragma: no cover
-    TypedDict = dict
 
 
 class Refinement(TypedDict):

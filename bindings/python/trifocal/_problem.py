@@ -59,6 +59,12 @@ def _seed(x: Any) -> int:
     return v
 
 
+#: the defaults of the robust solve's own arguments (as `tft solve --ransac`)
+DEFAULT_THRESHOLD = 2.0
+DEFAULT_CONFIDENCE = 0.999
+DEFAULT_SEED = 1
+
+
 def robust_args(threshold: Any, confidence: Any,
                 seed: Any) -> Tuple[float, float, int]:
     """The arguments of tft_solve_robust, converted (TypeError for a
@@ -338,8 +344,9 @@ class Problem:
         with self._lock:
             return refine_info(self._live())
 
-    def solve_robust(self, threshold: float = 2.0, confidence: float = 0.999,
-                     seed: int = 1) -> RobustInfo:
+    def solve_robust(self, threshold: float = DEFAULT_THRESHOLD,
+                     confidence: float = DEFAULT_CONFIDENCE,
+                     seed: int = DEFAULT_SEED) -> RobustInfo:
         """Robust estimation (tft_solve_robust): RANSAC over minimal
         samples scored by MSAC, with threshold the inlier bound in pixels
         on a correspondence's RMS reprojection error, stopping at the given

@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import sys
 from functools import cached_property
-from typing import Optional
+from typing import Optional, TypedDict
 
 import numpy as np
 
@@ -12,11 +11,6 @@ from . import _capi as cap
 from ._arrays import BoolArray, FloatArray, address
 from ._figures import (Inliers, Refinement, RobustInfo, inliers,
                        refine_info, robust_info)
-
-if sys.version_info >= (3, 8):
-    from typing import TypedDict
-else:  # pragma: no cover
-    TypedDict = dict
 
 
 class RMS(TypedDict):

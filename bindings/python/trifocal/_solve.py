@@ -9,12 +9,13 @@ from . import _options
 from ._arrays import ArrayInput, address_or_null, rows
 from ._errors import TrifocalError, make_error
 from ._figures import diagnostic_values, is_refined
-from ._problem import robust_args
+from ._problem import (DEFAULT_CONFIDENCE, DEFAULT_SEED, DEFAULT_THRESHOLD,
+                       robust_args)
 from ._result import Result, collect
 
-#: the defaults of the robust solve's own arguments (those of
-#: Problem.solve_robust and of `tft solve --ransac`)
-ROBUST_DEFAULTS = {"threshold": 2.0, "confidence": 0.999, "seed": 1}
+#: the defaults of the robust solve's own arguments (Problem.solve_robust's)
+ROBUST_DEFAULTS = {"threshold": DEFAULT_THRESHOLD,
+                   "confidence": DEFAULT_CONFIDENCE, "seed": DEFAULT_SEED}
 #: the options that only a robust solve reads
 _ROBUST_OPTIONS = tuple(_options.names_with_prefix("ransac_"))
 
