@@ -53,8 +53,8 @@ def main() -> int:
         for t in r.tensor.ravel():
             print(float(t).hex())
         return 0
-    print("scene: %s (%d points, %d lines)" % (os.path.normpath(args.file),
-                                                n, m))
+    print("scene: %s (%d points, %d lines)"
+          % (os.path.normpath(args.file), n, m))
     for kind in ("linear", "refined"):
         res = r.residuals[kind]
         if res is not None:

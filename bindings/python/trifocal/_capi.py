@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from ctypes import (CFUNCTYPE, byref, c_char_p, c_double, c_int, c_size_t,
                     c_uint64, c_void_p)
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Tuple
 
 from . import _generated
 from ._errors import make_error
@@ -243,4 +243,3 @@ def status_base(code: int) -> int:
     """tft_status_base(code): the family a code refines."""
     base: int = _namespace["tft_status_base"](code)
     return base
-

@@ -179,4 +179,3 @@ def apply(handle: int, pairs: Iterable[Tuple[int, float]]) -> None:
 def names_with_prefix(prefix: str) -> List[str]:
     """The option names that start with prefix (e.g. "ransac_")."""
     return [n for n in OPTIONS if n.startswith(prefix)]
-

@@ -91,7 +91,8 @@ def workspace_size(n_points: int, n_lines: int, *, refine: bool = False,
 
 
 def _wrap_allocator(fn: Allocator) -> Any:
-    def hook(ud: Optional[int], ptr: Optional[int], old: int, new: int) -> Optional[int]:
+    def hook(ud: Optional[int], ptr: Optional[int], old: int,
+             new: int) -> Optional[int]:
         try:
             return fn(ptr, old, new) or None
         except BaseException:  # a raising allocator is a failing one
@@ -215,7 +216,7 @@ class Problem:
         with self._lock:
             cap.tft_problem_clear(self._live())
 
-    # ---- input ------------------------------------------------------------
+    # ---- input --------------------------------------------------------------
 
     def add_point(self, xy: ArrayInput) -> None:
         """Add one point correspondence (x1, y1, x2, y2, x3, y3), pixels."""
@@ -287,7 +288,7 @@ class Problem:
         """Number of line correspondences held."""
         return self.counts()[1]
 
-    # ---- options --------------------------------------------------------------
+    # ---- options ------------------------------------------------------------
 
     def set_option(self, name: Union[str, int], value: Any) -> None:
         """Set one option by name (or raw TFT_OPT_* key): the names, types,
@@ -322,7 +323,7 @@ class Problem:
         """All options by name."""
         return {name: self.get_option(name) for name in _options.OPTIONS}
 
-    # ---- solving ---------------------------------------------------------------
+    # ---- solving ------------------------------------------------------------
 
     def solve(self) -> None:
         """The linear pipeline (tft_solve). Raises TooFew, Coincident,
@@ -430,7 +431,7 @@ class Problem:
             a = rows_exact(L, m, 8, "lines_h")
             cap.tft_set_lines_h(h, address_or_null(a))
 
-    # ---- results ---------------------------------------------------------------
+    # ---- results ------------------------------------------------------------
 
     def _get(self, fn: Any, shape: Tuple[int, ...]) -> FloatArray:
         out = np.empty(shape)

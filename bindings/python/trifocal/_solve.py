@@ -106,7 +106,7 @@ def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
     seg = rows(lines, 12, "lines", "m")
     robust = _robust_setup(ransac, threshold, confidence, seed, options)
     pairs = _options.encode_all(options, "solve(): ") if options else []
-    if robust is not None and not refine:  # as `tft solve --ransac --no-refine`
+    if robust is not None and not refine:  # `tft solve --ransac --no-refine`
         pairs.append((cap.TFT_OPT_MAX_ITERATIONS, 0.0))
     n, m = pts.shape[0], seg.shape[0]
     u = cap.unchecked                   # statuses checked inline: lean
