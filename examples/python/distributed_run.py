@@ -17,20 +17,13 @@ from typing import Tuple
 
 from distributed import Client, LocalCluster
 
+import solve_triple
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 #: what a worker imports, in dependency order
 MODULES = ("vgg_reader.py", "synthetic_scenes.py", "solve_triple.py")
 
 Row = Dict[str, Any]
-
-
-def _warm_up() -> str:
-    """Import the task module on a worker (loads the library once, before
-    any timing) and say which library it loaded."""
-    import trifocal
-
-    import solve_triple  # noqa: F401  (the task module, and the library)
-    return trifocal.library_path
 
 
 @contextmanager
@@ -50,7 +43,7 @@ def connect(scheduler: Optional[str], workers: int) -> Iterator[Client]:
     try:
         for name in MODULES:
             client.upload_file(os.path.join(HERE, name), load=True)
-        client.run(_warm_up)
+        client.run(solve_triple.warm_up)    # the library loads before timing
         yield client
     finally:
         client.close()

@@ -63,6 +63,12 @@ def tensor_error(t: Triple, T: FloatArray) -> float:
     return float(min(np.abs(a - b).max(), np.abs(a + b).max()))
 
 
+def warm_up() -> str:
+    """Run on every worker when the client connects: importing this
+    module there has loaded the library; says which one."""
+    return trifocal.library_path
+
+
 def solve_one(t: Triple, options: Dict[str, Any]) -> Row:
     """The row of one triple, solved with trifocal.solve(**options)."""
     row: Row = {k: math.nan for k in COLUMNS}
