@@ -118,6 +118,16 @@ def test_installed_package_uses_its_own_copy(tmp_path):
     assert os.path.dirname(r.stdout.split("\n")[0]) == PKG_DIR
 
 
+def test_env_var_overrides_the_packaged_copy(tmp_path, lib_file):
+    """TRIFOCAL_LIBRARY wins even over a library inside the package."""
+    other = tmp_path / "elsewhere" / "libtrifocal.so.1"
+    other.parent.mkdir()
+    shutil.copy(lib_file, other)
+    r = run({"TRIFOCAL_LIBRARY": str(other)}, cwd=str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split("\n")[0] == str(other)
+
+
 def test_error_object():
     from trifocal import _loader
     old = os.environ.get("TRIFOCAL_LIBRARY")
