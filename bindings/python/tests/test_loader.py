@@ -1,4 +1,4 @@
-"""Finding the shared library: TRIFOCAL_LIBRARY, a copy next to the package,
+"""Finding the shared library: TRIFOCAL_LIBRARY, the copy inside the package,
 the system; a clear error listing every candidate tried. Each case runs in
 a fresh interpreter with a controlled environment."""
 
@@ -21,7 +21,7 @@ PROBE = ("import trifocal, sys; print(trifocal.library_path); "
          "print(trifocal.library_version())")
 
 
-def run(env_extra, pkg_parent=None, code=PROBE):
+def run(env_extra, pkg_parent=None, code=PROBE, cwd=None):
     env = {k: v for k, v in os.environ.items()
            if k not in ("TRIFOCAL_LIBRARY", "LD_LIBRARY_PATH", "PYTHONPATH")}
     env.update(env_extra)
@@ -29,7 +29,7 @@ def run(env_extra, pkg_parent=None, code=PROBE):
         env["PYTHONPATH"] = pkg_parent
     return subprocess.run([sys.executable, "-c", code], env=env,
                           capture_output=True, text=True,
-                          cwd=pkg_parent or os.getcwd())
+                          cwd=cwd or pkg_parent or os.getcwd())
 
 
 @pytest.fixture
@@ -100,11 +100,32 @@ def test_nothing_found_lists_every_candidate(bare_package):
                     % r.stdout.split("\n")[0])
     err = r.stderr
     assert "cannot load libtrifocal; tried:" in err
-    assert "next to the package: %s" % os.path.join(
+    assert "inside the package: %s" % os.path.join(
         str(bare_package), "trifocal", "libtrifocal.so*") in err
     assert "ctypes.util.find_library('trifocal')" in err
     assert "the system loader: libtrifocal.so.1" in err
     assert "TRIFOCAL_LIBRARY" in err
+
+
+def test_installed_package_uses_its_own_copy(tmp_path):
+    """pip install puts the library inside the package; without
+    TRIFOCAL_LIBRARY that copy wins over any other."""
+    import glob
+    if not glob.glob(os.path.join(PKG_DIR, "libtrifocal.so*")):
+        pytest.skip("no library inside %s (a source checkout)" % PKG_DIR)
+    r = run({}, code=PROBE, cwd=str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert os.path.dirname(r.stdout.split("\n")[0]) == PKG_DIR
+
+
+def test_env_var_overrides_the_packaged_copy(tmp_path, lib_file):
+    """TRIFOCAL_LIBRARY wins even over a library inside the package."""
+    other = tmp_path / "elsewhere" / "libtrifocal.so.1"
+    other.parent.mkdir()
+    shutil.copy(lib_file, other)
+    r = run({"TRIFOCAL_LIBRARY": str(other)}, cwd=str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split("\n")[0] == str(other)
 
 
 def test_error_object():
