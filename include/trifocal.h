@@ -471,10 +471,15 @@ TFT_API int tft_get_feature_residuals(const tft_problem *p, double *point_rms,
  * tft_solve() fails when s26 <= 1e-9 s1 (exact data), with the code of
  * the cause these indicators show. Noise hides that test, so a solve also
  * fails when s27 / s26 > 0.25 or s26 / s1 < 1e-6 and the indicator of a
- * cause lies within 3 times the noise level implied by the linear
- * tensor's own residuals (at most 3 % of the image's spread): a homography
- * or a pencil then explains the data as well as the tensor does. A
- * collinear image fails whatever the singular values.
+ * cause lies within the noise level sigma implied by the linear tensor's
+ * own residuals: a homography or a pencil then explains the data as well
+ * as the tensor does. Each indicator is the RMS of a fit that leaves d of
+ * its r residuals free (a homography on 7 points: 6 of 14), so its
+ * tolerance is 6 sigma (at most 4.5 % of the image's spread) scaled by
+ * sqrt(chi2 / r), chi2 the 5 % point of chi-square with d degrees of
+ * freedom: for a homography 2.0 sigma at 7 points, 4.2 sigma at 20. A fit
+ * with no residual degree of freedom names no cause. A collinear image
+ * fails whatever the singular values.
  */
 typedef enum tft_diagnostic {
     /* s26 / s1 of the normalised equations (0: null space of dimension

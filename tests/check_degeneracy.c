@@ -3,15 +3,19 @@
  * undetermined, on generated scenes (support/tdegenerate.h): each must fail
  * with its own code and the indicator that names the cause; near misses
  * that are determined must solve exactly. Exact data and 0.1 px / 1 px
- * noise; the diagnostics getter and its errors.
+ * noise; random scenes at the minimal counts, whose fits have few residual
+ * degrees of freedom, must solve up to 2 px; the noise estimate; the
+ * diagnostics getter and its errors.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "suites.h"
 #include "api/handle.h"
 #include "geom/degeneracy.h"
 #include "tdegenerate.h"
 #include "tgeom.h"
+#include "tlight.h"
 #include "tscene.h"
 
 #define EXACT 1e-6 /* px: an indicator that vanishes in exact data */
@@ -388,6 +392,106 @@ START_TEST(test_noisy_determined)
 }
 END_TEST
 
+/* ---- minimal counts: few residual degrees of freedom --------------------- */
+
+static const struct {
+    size_t n;
+    double sigma;
+} minimal_cases[] = {{7, 0.5}, {7, 1.0}, {7, 2.0},
+                     {8, 0.5}, {8, 1.0}, {8, 2.0}};
+
+/* A homography fitted to 7 points keeps 6 of its 14 equations per
+ * direction, so its RMS is small even where the views have parallax, and
+ * the noise estimated from 7 or 8 points is rough: random scenes must
+ * still solve (the tolerances of before refused 0.1-0.5 % of them, as
+ * coincident centres or planar). 1000 scenes per case, or 40 of them
+ * evenly spread in light mode; the seeds of tests/bench/study_degeneracy. */
+START_TEST(test_minimal_counts_solve)
+{
+    size_t n = minimal_cases[_i].n;
+    double sigma = minimal_cases[_i].sigma;
+    int trials = tl_trials(1000), step = 1000 / trials;
+    for (int t = 0; t < trials; t++) {
+        tfs_scene s;
+        uint64_t seed = 1000003u * (uint64_t)n + (uint64_t)(t * step);
+        tft_problem *p;
+        int rc;
+        ck_assert_int_eq(tfs_scene_random(&s, n, 0, seed), 0);
+        tfs_scene_add_noise(&s, sigma, seed ^ 0x5eedu);
+        p = ts_problem(&s);
+        rc = tft_solve(p);
+        ck_assert_msg(rc == TFT_OK, "%zu points at %g px, seed %lu: %d (%s)",
+                      n, sigma, (unsigned long)seed, rc, tft_errmsg(p));
+        tft_problem_destroy(p);
+        tfs_scene_free(&s);
+    }
+}
+END_TEST
+
+/* Two lines always meet: their common point is a fit with no residual
+ * dof, its indicator 0 whatever the scene, and must not name CONCURRENT. */
+START_TEST(test_two_lines_not_concurrent)
+{
+    for (unsigned long seed = 1; seed <= 10; seed++) {
+        tfs_scene s;
+        tft_problem *p;
+        ts_scene(&s, 6, 2, 300 + seed);
+        p = solve_as(&s, 1.0, seed, TFT_OK);
+        ck_assert_double_lt(diag(p, TFT_DIAG_LINE_CONCURRENCY), 1e-6);
+        tft_problem_destroy(p);
+        tfs_scene_free(&s);
+    }
+}
+END_TEST
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The noise sigma the tolerances scale with, from 8 points on the median
+ * Sampson distance to the linear tensor's F21, F31, which are not fitted
+ * to it: no correction for the tensor's 26 parameters (the one applied
+ * before put the median at 2.6 sigma at 8 points, 1.7 at 10). The median
+ * over 201 scenes at 1 px lies within [0.8, 1.3] sigma (the estimate's
+ * bins are 9 % wide); 61 scenes and [0.7, 1.5] in light mode. */
+START_TEST(test_noise_estimate)
+{
+    static const size_t counts[3] = {8, 10, 20};
+    int trials = tl_light() ? 61 : 201;
+    double r[201], lo = tl_light() ? 0.7 : 0.8, hi = tl_light() ? 1.5 : 1.3;
+    for (int k = 0; k < trials; k++) {
+        tfs_scene s;
+        tft_problem *p;
+        ts_scene(&s, counts[_i], 0, 400 + (unsigned long)k);
+        p = solve_as(&s, 1.0, (unsigned long)k + 1, TFT_OK);
+        ck_assert(p->job.diag.valid);
+        r[k] = p->job.diag.noise;
+        tft_problem_destroy(p);
+        tfs_scene_free(&s);
+    }
+    qsort(r, (size_t)trials, sizeof r[0], cmp_double);
+    ck_assert_msg(r[trials / 2] > lo && r[trials / 2] < hi,
+                  "%zu points: median %g px", counts[_i], r[trials / 2]);
+}
+END_TEST
+
+/* 26 independent equations (6 points and a line, 13 lines): the tensor
+ * fits any data, its residuals have no dof and no noise can be told. */
+START_TEST(test_noise_without_dof)
+{
+    tfs_scene s;
+    tft_problem *p;
+    ts_scene(&s, _i ? 0 : 6, _i ? 13 : 1, 410 + (unsigned long)_i);
+    p = solve_as(&s, 1.0, 1, TFT_OK);
+    ck_assert(p->job.diag.valid);
+    ck_assert_double_eq(p->job.diag.noise, 0.0);
+    tft_problem_destroy(p);
+    tfs_scene_free(&s);
+}
+END_TEST
+
 /* ---- the indicators of a good solve and the getter ---------------------- */
 
 START_TEST(test_good_diagnostics)
@@ -571,6 +675,11 @@ Suite *degeneracy_suite(void)
     tcase_add_loop_test(tn, test_noisy_degenerate, 0,
                         (int)(sizeof noisy_cases / sizeof noisy_cases[0]));
     tcase_add_loop_test(tn, test_noisy_determined, 0, 2);
+    tcase_add_loop_test(tn, test_minimal_counts_solve, 0,
+                        (int)(sizeof minimal_cases / sizeof minimal_cases[0]));
+    tcase_add_test(tn, test_two_lines_not_concurrent);
+    tcase_add_loop_test(tn, test_noise_estimate, 0, 3);
+    tcase_add_loop_test(tn, test_noise_without_dof, 0, 2);
     tcase_add_test(td, test_good_diagnostics);
     tcase_add_test(td, test_getter_errors);
     tcase_add_test(td, test_diagnostics_after_failure);

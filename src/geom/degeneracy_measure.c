@@ -11,8 +11,8 @@
  * family, and taken from its median, which outliers hardly move (a mean
  * would let them inflate the tolerances). Otherwise it is the RMS transfer
  * error (eq. 7 to view 3, eq. 4 to view 1), which grows with the
- * transfer's conditioning. Either is scaled by sqrt(r / (r - 26)),
- * r = 4 n + 2 m independent equations, for the 26 fitted parameters.
+ * transfer's conditioning, scaled by sqrt(r / (r - 26)), r = 4 n + 2 m
+ * independent equations, for the 26 fitted parameters (noise_of).
  */
 #include <math.h>
 #include <string.h>
@@ -203,15 +203,26 @@ static void line_second(const tfti_input *in, const tfti_frames *f,
     }
 }
 
-/* Noise sigma (pixels) implied by the linear tensor (see the top). */
+/* Noise sigma (pixels) implied by the linear tensor (see the top). The
+ * Sampson distances need no correction for the tensor's fitted
+ * parameters: the linear tensor minimises an algebraic error of all three
+ * views, not these distances, and its F21, F31 fit them no better than
+ * the true ones (measured on random scenes: median ratio to the true
+ * sigma 1.11 at 8 points, 1.02 from 10 on; the factor sqrt(r / (r - 26))
+ * applied before made it 2.6 at 8 points). A transferred point carries
+ * the noise of views 1 and 2 besides its own, E |error|^2 about 4 sigma^2
+ * (2 sigma^2 for an endpoint's distance to a transferred line); those
+ * errors are residuals of the fit, so their sum keeps r - 26 of r
+ * independent equations. None left (r = 26): the tensor fits any data,
+ * the noise is unknown, 0. */
 static double noise_of(const tfti_input *in, const fits *w)
 {
-    double terms = (double)in->n + 2.0 * (double)in->m;
-    double eqs = 4.0 * (double)in->n + 2.0 * (double)in->m;
-    double s = w->epipolar /* median Sampson^2 = 0.455 sigma^2 (chi^2_1) */
-                   ? sqrt(tfti_hist_median(&w->esq) / 0.455)
-                   : sqrt(w->tsq / terms); /* per point or endpoint */
-    return s * sqrt(eqs / fmax(eqs - 26.0, 0.5));
+    double n = (double)in->n, m = (double)in->m, eqs = 4.0 * n + 2.0 * m;
+    if (w->epipolar) /* median Sampson^2 = 0.455 sigma^2 (chi^2_1) */
+        return sqrt(tfti_hist_median(&w->esq) / 0.455);
+    if (!(eqs > 26.0))
+        return 0.0;
+    return sqrt(w->tsq / (4.0 * (n + m)) * eqs / (eqs - 26.0));
 }
 
 static void store(const tfti_input *in, const tfti_frames *f, const fits *w,

@@ -66,3 +66,11 @@ add_executable(bench_robust bench_robust.c ../support/toutlier.c)
 target_compile_options(bench_robust PRIVATE ${TFT_WARN})
 target_include_directories(bench_robust PRIVATE ../support)
 target_link_libraries(bench_robust PRIVATE trifocal tftsynth m)
+
+# study_degeneracy: false rejections of random scenes, catch rates of the
+# degenerate families under noise, robust samples refused (public API).
+add_executable(study_degeneracy study_degeneracy.c ../support/tdegenerate.c
+  ../support/tgeom.c ../support/toutlier.c)
+target_compile_options(study_degeneracy PRIVATE ${TFT_WARN})
+target_include_directories(study_degeneracy PRIVATE ../support)
+target_link_libraries(study_degeneracy PRIVATE trifocal tftsynth m)
