@@ -455,16 +455,22 @@ static int cmp_double(const void *a, const void *b)
  * to it: no correction for the tensor's 26 parameters (the one applied
  * before put the median at 2.6 sigma at 8 points, 1.7 at 10). The median
  * over 201 scenes at 1 px lies within [0.8, 1.3] sigma (the estimate's
- * bins are 9 % wide); 61 scenes and [0.7, 1.5] in light mode. */
+ * bins are 9 % wide); 61 scenes and [0.7, 1.5] in light mode. Lines (and
+ * 3 points + 10 lines) take the median line Sampson distance, scaled for
+ * the 26 fitted parameters. */
 START_TEST(test_noise_estimate)
 {
-    static const size_t counts[3] = {8, 10, 20};
+    static const size_t counts[7][2] = {{8, 0}, {10, 0}, {20, 0}, {0, 15},
+                                        {0, 20}, {0, 40}, {3, 10}};
     int trials = tl_light() ? 61 : 201;
     double r[201], lo = tl_light() ? 0.7 : 0.8, hi = tl_light() ? 1.5 : 1.3;
+    if (4 * counts[_i][0] + 2 * counts[_i][1] < 34)
+        lo = 0.6; /* 15 lines: 4 dof left, the fit's residuals shrink more
+                   * than sqrt(r / (r - 26)) restores (median 0.69) */
     for (int k = 0; k < trials; k++) {
         tfs_scene s;
         tft_problem *p;
-        ts_scene(&s, counts[_i], 0, 400 + (unsigned long)k);
+        ts_scene(&s, counts[_i][0], counts[_i][1], 400 + (unsigned long)k);
         p = solve_as(&s, 1.0, (unsigned long)k + 1, TFT_OK);
         ck_assert(p->job.diag.valid);
         r[k] = p->job.diag.noise;
@@ -473,7 +479,8 @@ START_TEST(test_noise_estimate)
     }
     qsort(r, (size_t)trials, sizeof r[0], cmp_double);
     ck_assert_msg(r[trials / 2] > lo && r[trials / 2] < hi,
-                  "%zu points: median %g px", counts[_i], r[trials / 2]);
+                  "%zu points, %zu lines: median %g px", counts[_i][0],
+                  counts[_i][1], r[trials / 2]);
 }
 END_TEST
 
@@ -678,7 +685,7 @@ Suite *degeneracy_suite(void)
     tcase_add_loop_test(tn, test_minimal_counts_solve, 0,
                         (int)(sizeof minimal_cases / sizeof minimal_cases[0]));
     tcase_add_test(tn, test_two_lines_not_concurrent);
-    tcase_add_loop_test(tn, test_noise_estimate, 0, 3);
+    tcase_add_loop_test(tn, test_noise_estimate, 0, 7);
     tcase_add_loop_test(tn, test_noise_without_dof, 0, 2);
     tcase_add_test(td, test_good_diagnostics);
     tcase_add_test(td, test_getter_errors);

@@ -15,6 +15,9 @@ target_link_libraries(vgg_triples PRIVATE trifocal m)
 
 if(EXISTS "${TFT_DATA_DIR}")
   add_test(NAME vgg_triples COMMAND vgg_triples ${TFT_DATA_DIR})
+  # lines alone: none refused as degenerate (line Sampson noise estimate)
+  add_test(NAME vgg_lines_only COMMAND vgg_triples --lines-only
+           ${TFT_DATA_DIR})
   add_test(NAME vgg_discover COMMAND sh
            ${CMAKE_CURRENT_SOURCE_DIR}/check_discover.sh
            $<TARGET_FILE:vgg_triples> ${TFT_DATA_DIR})

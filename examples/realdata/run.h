@@ -11,6 +11,7 @@ typedef struct vgg_options {
     int max_iterations; /* tft_refine's limit; 0 = the library default */
     int from_reference; /* also refine starting from the reference */
     int per_view;       /* print per-view reference residuals */
+    int lines_only;     /* the lines alone (triples with 14 or more) */
     double linear_factor; /* fail if the linear combined RMS exceeds this
                            * times the refined one; 0 = no check */
 } vgg_options;

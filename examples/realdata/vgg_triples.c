@@ -31,7 +31,9 @@ static void usage(FILE *f, const char *argv0)
         "  --linear-factor F   also fail if the linear combined RMS exceeds\n"
         "                      F times the refined one\n"
         "  --from-reference    also refine from the reference solution\n"
-        "  --per-view          reference residuals of each view\n\n"
+        "  --per-view          reference residuals of each view\n"
+        "  --lines-only        the lines alone, without the points (triples\n"
+        "                      with at least 14 lines; 13 give no redundancy)\n\n"
         "Data: Visual Geometry Group, University of Oxford, VGG Multiview\n"
         "Dataset, http://www.robots.ox.ac.uk/~vgg/data/data-mview.html\n"
         "(not distributed with libtrifocal).\n", argv0);
@@ -50,6 +52,8 @@ static int parse_args(int argc, char **argv, vgg_options *o)
             o->from_reference = 1;
         else if (strcmp(argv[i], "--per-view") == 0)
             o->per_view = 1;
+        else if (strcmp(argv[i], "--lines-only") == 0)
+            o->lines_only = 1;
         else if (strcmp(argv[i], "--linear-factor") == 0 && i + 1 < argc &&
                  (o->linear_factor = atof(argv[i + 1])) > 0)
             i++;
@@ -73,6 +77,12 @@ static int run_set(const vgg_set *s, const vgg_options *o, vgg_summary *sum)
             fprintf(stderr, "%s: out of memory\n", s->info->name);
             return failed + 1;
         }
+        if (o->lines_only && t.m < 14) {
+            vgg_triple_free(&t);
+            continue;
+        }
+        if (o->lines_only)
+            t.n = 0; /* the arrays stay; vgg_triple_free needs no count */
         vgg_run_triple(&t, o, &r);
         failed += !vgg_report_row(s, &t, &r, o, sum);
         if (o->per_view)

@@ -74,6 +74,14 @@ typedef struct tfti_hist {
 } tfti_hist;
 void tfti_hist_add(tfti_hist *h, double sq);
 double tfti_hist_median(const tfti_hist *h);
+/* Squared Sampson distances (pixels^2) of a line's view-1 endpoints from
+ * eq. (4)'s incidence q . l1 = 0, l1 = T(l2, l3), l_v through the
+ * endpoints u[v][0], u[v][1] (normalised, third coordinate 1; scale[v]
+ * normalised units per pixel): the first-order distance in the 12
+ * endpoint coordinates, about the noise sigma whatever the transfer's
+ * conditioning (the transfer error alone grows with it). */
+void tfti_line_sampson_sq(const double t[27], const double u[3][2][3],
+                          const double scale[3], double out[2]);
 /* Squared Sampson distance (pixels^2) of (xa, xb) from x_b^T F x_a = 0. */
 double tfti_sampson_sq(const double F[9], const double xa[2],
                        const double xb[2]);

@@ -79,6 +79,40 @@ double tfti_sampson_sq(const double F[9], const double xa[2],
     return g > 0.0 ? r * r / g : TFTI_FAR * TFTI_FAR;
 }
 
+/* xy-part of the gradient of det[g, a, b] = g . (a x b) in a (b x g)
+ * or in b (g x a), squared. */
+static double grad2(const double g[3], const double a[3], const double b[3])
+{
+    double da[3], db[3];
+    tfti_cross(b, g, da);
+    tfti_cross(g, a, db);
+    return da[0] * da[0] + da[1] * da[1] + db[0] * db[0] + db[1] * db[1];
+}
+
+void tfti_line_sampson_sq(const double t[27], const double u[3][2][3],
+                          const double scale[3], double out[2])
+{
+    double l2[3], l3[3], l1[3];
+    tfti_cross(u[1][0], u[1][1], l2);
+    tfti_cross(u[2][0], u[2][1], l3);
+    tfti_transfer_line_raw(t, l2, l3, l1);
+    for (int e = 0; e < 2; e++) {
+        const double *q = u[0][e];
+        double g2[3] = {0.0, 0.0, 0.0}, g3[3] = {0.0, 0.0, 0.0};
+        for (int i = 0; i < 3; i++) /* de/dl2 = q^T T(., ., l3), de/dl3 */
+            for (int j = 0; j < 3; j++)
+                for (int k = 0; k < 3; k++) {
+                    g2[j] += q[i] * t[9 * i + 3 * j + k] * l3[k];
+                    g3[k] += q[i] * t[9 * i + 3 * j + k] * l2[j];
+                }
+        double r = tfti_dot3(q, l1);
+        double var = scale[0] * scale[0] * (l1[0] * l1[0] + l1[1] * l1[1]) +
+                     scale[1] * scale[1] * grad2(g2, u[1][0], u[1][1]) +
+                     scale[2] * scale[2] * grad2(g3, u[2][0], u[2][1]);
+        out[e] = var > 0.0 ? r * r / var : TFTI_FAR * TFTI_FAR;
+    }
+}
+
 /* ---- a streamed median of squares (no storage) ------------------------
  * Bins of a quarter octave over [2^-64, 2^64): the median comes back
  * within 9 % (4 % in the square root), plenty for a tolerance, and a few

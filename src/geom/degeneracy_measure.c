@@ -9,10 +9,15 @@
  * Zisserman eq. 11.9): well conditioned, about the noise sigma per
  * constraint whether the tensor is determined or a member of a degenerate
  * family, and taken from its median, which outliers hardly move (a mean
- * would let them inflate the tolerances). Otherwise it is the RMS transfer
- * error (eq. 7 to view 3, eq. 4 to view 1), which grows with the
- * transfer's conditioning, scaled by sqrt(r / (r - 26)), r = 4 n + 2 m
- * independent equations, for the 26 fitted parameters (noise_of).
+ * would let them inflate the tolerances). With fewer points and lines it
+ * is the same for the lines: the median first-order distance of view 1's
+ * endpoints from eq. (4) in all 12 endpoint coordinates
+ * (tfti_line_sampson_sq; the plain transfer error, used before, grows with
+ * the transfer's conditioning: on lines-only VGG triples it put the noise
+ * at 3-10x the residuals and 10 of 16 were refused as planar or coincident
+ * centres), scaled by sqrt(r / (r - 26)), r = 4 n + 2 m independent
+ * equations, for the 26 fitted parameters; points alone (7) keep the RMS
+ * transfer error of eq. 7 with that factor (noise_of).
  */
 #include <math.h>
 #include <string.h>
@@ -184,22 +189,23 @@ static void line_second(const tfti_input *in, const tfti_frames *f,
                         const double t[27], size_t i, fits *w)
 {
     const tfti_line *ln = &in->lines[i];
-    double q[2][3], l[3][3], l1[3];
+    double u[3][2][3], scale[3], sq[2];
     for (int k = 0; k < 3 && w->full; k++)
         w->hsq[k] += hom_line_sq(w, k, ln);
     for (int v = 0; v < 3; v++) {
         const double *e = ln->ends[v];
-        double a[3], b[3];
         if (w->full)
             w->csq[v] += tfti_pencil_sq(w->x[v], e);
-        tfti_norm_line(in, f, i, v, q, l[v]);
-        to_norm(f, v, e, a);
-        to_norm(f, v, e + 2, b);
-        w->lsq[v] += tfti_tls_sq(w->n[v], a) + tfti_tls_sq(w->n[v], b);
+        to_norm(f, v, e, u[v][0]);
+        to_norm(f, v, e + 2, u[v][1]);
+        scale[v] = f->N[v][0];
+        w->lsq[v] += tfti_tls_sq(w->n[v], u[v][0]) +
+                     tfti_tls_sq(w->n[v], u[v][1]);
     }
     if (!w->epipolar) {
-        tfti_transfer_line_raw(t, l[1], l[2], l1);
-        w->tsq += tfti_line_transfer_sq(f->N[0], l1, ln->ends[0]);
+        tfti_line_sampson_sq(t, u, scale, sq);
+        tfti_hist_add(&w->esq, sq[0]);
+        tfti_hist_add(&w->esq, sq[1]);
     }
 }
 
@@ -218,11 +224,13 @@ static void line_second(const tfti_input *in, const tfti_frames *f,
 static double noise_of(const tfti_input *in, const fits *w)
 {
     double n = (double)in->n, m = (double)in->m, eqs = 4.0 * n + 2.0 * m;
+    if (!(eqs > 26.0) && !w->epipolar)
+        return 0.0;
     if (w->epipolar) /* median Sampson^2 = 0.455 sigma^2 (chi^2_1) */
         return sqrt(tfti_hist_median(&w->esq) / 0.455);
-    if (!(eqs > 26.0))
-        return 0.0;
-    return sqrt(w->tsq / (4.0 * (n + m)) * eqs / (eqs - 26.0));
+    if (m > 0.0) /* the lines' endpoints, residuals of the fit */
+        return sqrt(tfti_hist_median(&w->esq) / 0.455 * eqs / (eqs - 26.0));
+    return sqrt(w->tsq / (4.0 * n) * eqs / (eqs - 26.0));
 }
 
 static void store(const tfti_input *in, const tfti_frames *f, const fits *w,
