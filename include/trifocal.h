@@ -248,7 +248,9 @@ typedef enum tft_option {
     /* Epipoles: TFT_EPIPOLES_ALGEBRAIC (default; Hartley & Zisserman
      * Algorithm 16.2: the epipoles minimising the algebraic error |A t|
      * of the tensor recomputed from them, Section 5.2, starting from
-     * Proposition 2's; the error never increases) or TFT_EPIPOLES_PAPER
+     * Proposition 2's; the error never increases; up to 64 points and
+     * lines the linear solution is that of Proposition 2's epipoles
+     * instead when its reprojection error is lower) or TFT_EPIPOLES_PAPER
      * (Proposition 2 only). */
     TFT_OPT_EPIPOLES = 15,
     /* Iterations of a re-weighting of the point equations towards a

@@ -137,6 +137,28 @@ START_TEST(test_median_lower)
 }
 END_TEST
 
+/* The default's linear solution is never worse than Proposition 2's by
+ * the reprojection error it reports, up to TFTI_COMPARE_MAX (64)
+ * correspondences: at minimal counts the algebraic minimisation alone is
+ * (7 points, 1 px: 9 of 300 scenes, up to 40 px RMS against 12). */
+START_TEST(test_never_worse_than_prop2)
+{
+    static const size_t sizes[4][2] = {{7, 0}, {8, 0}, {3, 7}, {40, 24}};
+    double sigma = _i % 2 ? 3.0 : 1.0;
+    for (int k = 0; k < 60; k++) {
+        tfs_scene s;
+        ts_scene(&s, sizes[_i / 2][0], sizes[_i / 2][1],
+                 700 + 100 * (unsigned long)_i + (unsigned long)k);
+        tfs_scene_add_noise(&s, sigma, 900 + (unsigned long)k);
+        double a = linear_rms(&s, 4, TFT_EPIPOLES_ALGEBRAIC);
+        double p2 = linear_rms(&s, 4, TFT_EPIPOLES_PAPER);
+        ck_assert_msg(a <= p2 * (1.0 + 1e-12), "scene %d: %g px > %g px", k,
+                      a, p2);
+        tfs_scene_free(&s);
+    }
+}
+END_TEST
+
 /* Options of one exact-data run: epipoles, eq, point re-weighting
  * iterations and variant, line re-weighting. */
 static void assert_exact(const tfs_scene *s, const int o[5])
@@ -468,6 +490,7 @@ Suite *algebraic_suite(void)
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
     tcase_add_loop_test(tc, test_never_increases, 0, N_CLASSES);
     tcase_add_loop_test(tc, test_median_lower, 0, 2 * N_CLASSES);
+    tcase_add_loop_test(tc, test_never_worse_than_prop2, 0, 8);
     tcase_add_loop_test(tc, test_exact_stays_exact, 0, 5);
     tcase_add_test(tc, test_weights_are_distances);
     tcase_add_test(tc, test_gram_kronecker);

@@ -26,6 +26,33 @@ int tfti_reconstruct(tfti_job *j, const tfti_frames *f, const tfti_views *vw)
     return TFT_OK;
 }
 
+double tfti_camera_cost(const tfti_job *j, const tfti_frames *f,
+                        double Pn[3][12])
+{
+    tfti_views vw;
+    double P[36] = {0.0}, cost = 0.0;
+    tfti_views_of(f, Pn, &vw);
+    P[0] = P[5] = P[10] = 1.0;
+    for (int v = 1; v < 3; v++)
+        tfti_denormalize_camera(f, v, Pn[v], P + 12 * v);
+    for (size_t i = 0; i < j->in.n; i++) {
+        double Xn[4], X[4];
+        if (tfti_triangulate(&j->in, f, &vw, i, j->lin.tri_iters, Xn))
+            return HUGE_VAL;
+        tfti_denormalize_point(f, Xn, X);
+        cost += tfti_point_sq(P, j->in.pts + 6 * i, X);
+    }
+    for (size_t i = 0; i < j->in.m; i++) {
+        double Ln[8], L[8];
+        if (tfti_line3d(&j->in, f, &vw, i, Ln))
+            return HUGE_VAL;
+        tfti_denormalize_point(f, Ln, L);
+        tfti_denormalize_point(f, Ln + 4, L + 4);
+        cost += tfti_line_sq(P, &j->in.lines[i], L);
+    }
+    return cost;
+}
+
 static void epipole_out(const double P[12], double e[3])
 {
     for (int r = 0; r < 3; r++)

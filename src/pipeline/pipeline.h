@@ -52,13 +52,20 @@ int tfti_job_frames(const tfti_job *j, tfti_frames *f);
 
 /* ---- estimate.c: Sections 4-5 in the normalised frames ----
  * Linear tensor t, singular values (j->res.sv), diagnostics, epipoles and
- * cameras Pn[1], Pn[2]. */
+ * cameras Pn[1], Pn[2]. With alt and has_alt non-NULL, for up to
+ * TFTI_COMPARE_MAX correspondences whose algebraic minimisation moved the
+ * epipoles, alt[1], alt[2] get the cameras of Proposition 2's epipoles
+ * and *has_alt 1 (a failure there other than TFT_ERR_NOMEM only leaves
+ * *has_alt 0). */
+#define TFTI_COMPARE_MAX 64
 int tfti_estimate(tfti_job *j, const tfti_frames *f, double t[27],
-                  double Pn[3][12]);
+                  double Pn[3][12], double (*alt)[12], int *has_alt);
 
 /* ---- results.c / finish.c ---- */
 int tfti_results_alloc(tfti_job *j);
 void tfti_results_free(tfti_job *j);
+/* The per-feature arrays only (the singular values etc. stay). */
+void tfti_results_free_arrays(tfti_job *j);
 /* Cameras of the normalised frames -> views for reconstruction. */
 void tfti_views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw);
 /* Triangulate every point and line with the cameras fixed. */
@@ -71,6 +78,12 @@ void tfti_job_residuals(tfti_job *j);
 /* All of the above plus residuals; marks j solved. */
 int tfti_finish(tfti_job *j, const tfti_frames *f, const double *t,
                 double Pn[3][12]);
+/* The sum of squared reprojection errors (pixels^2, points and line
+ * endpoints, as the residuals count them) the cameras Pn would report:
+ * every point and line reconstructed as tfti_reconstruct does, nothing
+ * stored. HUGE_VAL when a reconstruction fails. */
+double tfti_camera_cost(const tfti_job *j, const tfti_frames *f,
+                        double Pn[3][12]);
 
 /* ---- diagnostics.c: indicator key of the last solve (completed on
  * demand); TFT_ERR_NOT_SOLVED when there is none. ---- */

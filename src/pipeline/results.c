@@ -16,7 +16,7 @@ int tfti_results_alloc(tfti_job *j)
     return TFT_OK;
 }
 
-void tfti_results_free(tfti_job *j)
+void tfti_results_free_arrays(tfti_job *j)
 {
     tfti_result *r = &j->res;
     size_t n = j->in.n, m = j->in.m;
@@ -24,8 +24,14 @@ void tfti_results_free(tfti_job *j)
     tfti_free(j->c, r->point_res, tfti_mul(n, sizeof(double)));
     tfti_free(j->c, r->L, tfti_mul(m, 8 * sizeof(double)));
     tfti_free(j->c, r->line_res, tfti_mul(m, sizeof(double)));
-    memset(r, 0, sizeof *r);
+    r->X = r->point_res = r->L = r->line_res = NULL;
     j->solved = 0;
+}
+
+void tfti_results_free(tfti_job *j)
+{
+    tfti_results_free_arrays(j);
+    memset(&j->res, 0, sizeof j->res);
 }
 
 void tfti_job_residuals(tfti_job *j)
