@@ -63,15 +63,20 @@ endif()
 add_subdirectory(examples)
 
 # ---- install: header, both libraries, pkg-config, CMake package ----
+# Components (the Debian packages of cmake/packaging.cmake): runtime (the
+# versioned library and its SONAME link), dev (everything a build against
+# the library reads), cli (src/cli/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
-install(FILES include/trifocal.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/trifocal.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT dev)
 install(TARGETS trifocal trifocal_static EXPORT trifocalTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+                COMPONENT runtime NAMELINK_COMPONENT dev
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT trifocalTargets NAMESPACE trifocal::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal COMPONENT dev)
 configure_package_config_file(cmake/trifocalConfig.cmake.in
         ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
         INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
@@ -79,7 +84,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersi
         COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal COMPONENT dev)
 # The .pc file finds its prefix from its own folder, so an install with
 # --prefix P (decided after configuring) is found too.
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
@@ -99,4 +104,26 @@ else()
 endif()
 configure_file(cmake/trifocal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+
+# The API reference (Doxygen, docs/Doxyfile.in): `cmake --build B --target
+# docs` writes B/docs/c/html; any Doxygen warning fails it.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(TFT_DOCS_DIR "${CMAKE_CURRENT_BINARY_DIR}/docs/c")
+  configure_file(docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TFT_DOCS_DIR}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile include/trifocal.h
+            docs/reference.md docs/ABI.md
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Doxygen reference of include/trifocal.h"
+    VERBATIM)
+endif()
+
+# Packages (.deb set, .tar.gz) when this is the top-level project, not a
+# subproject (the Python wheel's build).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  include(cmake/packaging.cmake)
+endif()

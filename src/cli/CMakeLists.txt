@@ -7,10 +7,13 @@ add_executable(tft
 target_include_directories(tft PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tft PRIVATE ${TFT_WARN})
 target_link_libraries(tft PRIVATE trifocal tftsynth m)
-# Installed next to the library: find it relative to the binary.
-set_target_properties(tft PROPERTIES
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(TARGETS tft RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed next to the library: find it relative to the binary, except in
+# /usr (the loader's own path; the Debian package).
+if(NOT CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set_target_properties(tft PROPERTIES
+    INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+install(TARGETS tft RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 
 # Conformance vectors live outside the repository (../shared/vectors);
 # the CLI test uses them when the folder exists and skips them otherwise.
