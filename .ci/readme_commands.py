@@ -16,8 +16,11 @@ The convention (README.md follows it):
     starting with "$ " are the commands (a line ending in "\\" continues on
     the next), every other line is example output and is not compared.
   - Each block runs in a fresh `bash --noprofile --norc` with `set -e -o
-    pipefail` (every command must succeed; a `cd` lasts to the end of the
-    block), from the repository root, with a clean environment (HOME, PATH,
+    pipefail`, and every command as a reader types it (a line, or the
+    lines of one if/for/heredoc/continued command) must end with status 0:
+    `a && b` fails the block when a fails, `a || b` when both fail. A
+    `cd` lasts to the end of the block. Blocks start from the repository
+    root, with a clean environment (HOME, PATH,
     USER, LANG, TERM=dumb, and only the variables named by --env: the
     README may not rely on CI's variables; CI passes the ones that make
     the tests stricter or name the data folders). Blocks run in README order; files are all they share, so
@@ -36,6 +39,7 @@ Exit 1 when a block fails or times out, or when there is no block to run.
 import argparse
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -46,6 +50,37 @@ SHELLS = {"sh", "bash", "shell", "console"}
 FENCE = re.compile(r"^(\s*)(`{3,}|~{3,})\s*([\w+-]*)")
 NO_CI = re.compile(r"^\s*<!--\s*no-ci(?::\s*(.*?))?\s*-->\s*$")
 KEEP_ENV = ("HOME", "PATH", "USER", "LANG")
+
+
+def units(script):
+    """The script's top-level commands as a reader types them: lines joined
+    until bash parses them as complete (if/for/case, heredocs, trailing
+    backslash)."""
+    out, chunk = [], []
+    for line in script.split("\n"):
+        chunk.append(line)
+        text = "\n".join(chunk) + "\n"
+        p = subprocess.run(["bash", "-n"], input=text, capture_output=True,
+                           text=True)
+        if (p.returncode == 0 and "here-document" not in p.stderr and
+                not line.endswith("\\")):
+            out.append(text)
+            chunk = []
+    if chunk:  # unparsable to the end: bash reports it when run
+        out.append("\n".join(chunk) + "\n")
+    return out
+
+
+def checked(script):
+    """The script with a status check after each of its commands."""
+    out = []
+    for u in units(script):
+        out.append(u)
+        first = u.strip().split("\n")[0]
+        if first and not first.startswith("#"):
+            out.append('__rc=$?; [ "$__rc" = 0 ] || { echo "README command failed '
+                       '(exit $__rc): "%s >&2; exit "$__rc"; }\n' % shlex.quote(first))
+    return "".join(out)
 
 
 class Block:
@@ -107,7 +142,7 @@ def run(block, timeout, passed):
         try:
             rc = subprocess.run(
                 ["bash", "--noprofile", "--norc", "-e", "-o", "pipefail",
-                 "-c", block.script()], cwd=ROOT, env=env, stdin=subprocess.DEVNULL,
+                 "-c", checked(block.script())], cwd=ROOT, env=env, stdin=subprocess.DEVNULL,
                 stdout=log, stderr=subprocess.STDOUT, timeout=timeout).returncode
         except subprocess.TimeoutExpired:
             rc = "timeout after %d s" % timeout
