@@ -21,7 +21,6 @@
 set -euo pipefail
 BUILD=$(cd "${1:?usage: debs.sh BUILD}" && pwd)
 cd "$(dirname "$0")/.."
-ROOT=$PWD
 T0=$SECONDS
 field() { sed -n "s/^#define TFT_$1 \([0-9]*\)$/\1/p" include/trifocal.h; }
 V="$(field VERSION_MAJOR).$(field VERSION_MINOR).$(field VERSION_PATCH)"
@@ -51,9 +50,10 @@ tarball() {
   DESTDIR="$TMP/ref" cmake --install "$BUILD" --prefix /p >/dev/null
   diff <(listing "$TMP/ref/p") <(listing "$TMP/tgz/$top") >&2 ||
     fail "the tarball differs from cmake --install"
-  local p="$TMP/tgz/$top"
-  consume "$TMP/tgz-use" "$p/lib/cmake/trifocal" -DCMAKE_PREFIX_PATH="$p"
-  PKG_CONFIG_PATH="$p/lib/pkgconfig" pc_program "$TMP/tgz-use/minimal_pc"
+  local p="$TMP/tgz/$top" lib
+  lib=$(sed -n 's/^CMAKE_INSTALL_LIBDIR:PATH=//p' "$BUILD/CMakeCache.txt")
+  consume "$TMP/tgz-use" "$p/$lib/cmake/trifocal" -DCMAKE_PREFIX_PATH="$p"
+  PKG_CONFIG_PATH="$p/$lib/pkgconfig" pc_program "$TMP/tgz-use/minimal_pc"
   mv "$p" "$TMP/moved"
   tft_runs "$TMP/moved/bin/tft"
   echo "tarball $(basename "${tgz[0]}"): find_package, pkg-config and tft OK"
