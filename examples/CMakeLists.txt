@@ -20,3 +20,7 @@ add_subdirectory(experiments)
 
 # Real data (Oxford VGG multi-view sets), read from TFT_DATA_DIR.
 add_subdirectory(realdata)
+
+# The covariance of point transfer on real data (after realdata/, whose
+# TFT_DATA_DIR it reads).
+add_subdirectory(covariance)

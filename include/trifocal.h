@@ -136,7 +136,10 @@ typedef enum tft_status {
     TFT_ERR_NO_GOOD_SAMPLE = 19,  /**< no robust model: every sample was
                                        degenerate, or no model reached enough
                                        inliers for the final solve */
-    TFT_ERR_OUT_OF_RANGE = 20     /**< a coordinate beyond +-1e100 pixels */
+    TFT_ERR_OUT_OF_RANGE = 20,    /**< a coordinate beyond +-1e100 pixels */
+    TFT_ERR_AT_INFINITY = 21      /**< the quantity asked for is at infinity
+                                       (an epipole, a 3D point): it has no
+                                       covariance in pixels or coordinates */
 } tft_status;
 
 /** English description of a status code.
@@ -399,7 +402,13 @@ typedef enum tft_option {
      * are whitened by their first-order sensitivity to its image
      * coordinates (Sampson) at the previous estimate, like the Section 4
      * re-weighting of lines. 0 to 100. */
-    TFT_OPT_POINT_REWEIGHT = 16
+    TFT_OPT_POINT_REWEIGHT = 16,
+    /** Standard deviation (pixels) of the noise of every image coordinate
+     * for the covariances (tft_get_covariance, tft_transfer_point_cov);
+     * 0 (default) = estimated from the refined cost
+     * (TFT_COV_SIGMA_ESTIMATED). Read when a covariance is asked, so it
+     * may be set after the refinement. 0 to HUGE_VAL. */
+    TFT_OPT_NOISE_SIGMA = 17
 } tft_option;
 
 /** Values of TFT_OPT_RANSAC_SAMPLER. */
@@ -971,6 +980,116 @@ TFT_API int tft_get_robust_info(const tft_problem *p, int key, double *value);
  * @retval TFT_ERR_MISUSE p is not a live handle */
 TFT_API int tft_get_robust_count(const tft_problem *p, int key,
                                  size_t *value);
+
+/** @} */
+
+/**
+ * @defgroup covariance Covariance (first order)
+ * After tft_refine() (or a tft_solve_robust() that refined: then of the
+ * inliers' refinement), the covariance of the estimate for independent
+ * noise of standard deviation sigma on every image coordinate, to first
+ * order: the pseudo-inverse of the refinement's Gauss-Newton normal
+ * matrix (weighted by the loss, TFT_OPT_LOSS, of that refinement) at the
+ * returned solution, Schur-reduced on the 18 camera dimensions the gauge
+ * leaves, with a 3D point's block by back-substitution. sigma is
+ * TFT_OPT_NOISE_SIGMA, or when that is 0 the estimate sqrt(cost / (N - d))
+ * (N residuals: 6 per point, one per measured point of a line in each
+ * view; d parameters: 18 + 3 per point + 4 per line; with a robust loss
+ * the cost is the robust one). Covariances scale with sigma^2.
+ *
+ * Gauge of the cameras and points (projective: the data fix the tensor,
+ * not the frame): P1 = [I | 0] exactly, P2 and P3 of unit norm as
+ * tft_get_cameras returns them, and the remaining freedom P_v -> P_v +
+ * P_v[:, 3] w^T (w in R^4, which keeps P1 = [I | 0]) fixed as the
+ * refinement fixes it: expressed in the normalised image frames of
+ * Section 4 (those of all the handle's correspondences), a move of the
+ * cameras is orthogonal to the six directions that leave the tensor
+ * unchanged, the minimum-norm gauge there (in the pixel frame that gauge
+ * would be dominated by the scale of the pixel coordinates). The 24 x 24
+ * covariance has rank 18, with P2 and P3 in its null space. The 3D points
+ * are in the same gauge, so cameras and points are consistent. The
+ * tensor, the epipoles and transferred points do not depend on the gauge.
+ *
+ * The first call after a refinement forms the reduced camera system (one
+ * pass over the correspondences, about one iteration of the refinement;
+ * no allocation, so also in caller-owned memory and under a failing
+ * allocator) and keeps it in the handle until the solution changes; the
+ * blocks are then formed from it, a point's in O(1). This is why p is not
+ * const: the rule of one thread per handle applies.
+ * @{
+ */
+
+/** What tft_get_covariance returns (tft_covariance_size doubles). */
+typedef enum tft_covariance_kind {
+    TFT_COV_TENSOR = 1,  /**< 27 x 27 of tft_get_tensor's unit tensor (rank
+                              18: the unit norm and the 8 relations of a
+                              valid tensor are null directions) */
+    TFT_COV_E21 = 2,     /**< 2 x 2 of e21 (x, y), pixels^2 */
+    TFT_COV_E31 = 3,     /**< 2 x 2 of e31 */
+    TFT_COV_CAMERAS = 4, /**< 24 x 24 of P2 then P3 (row-major entries) */
+    TFT_COV_POINT = 5,   /**< 3 x 3 of point index's (X, Y, Z) */
+    TFT_COV_SIGMA = 6,   /**< 1 value: the sigma used, pixels */
+    TFT_COV_SIGMA_ESTIMATED = 7 /**< 1 value: sqrt(cost / (N - d)) */
+} tft_covariance_kind;
+
+/** Number of doubles tft_get_covariance writes for kind: 729, 4, 4, 576,
+ * 9, 1, 1.
+ * @param kind a tft_covariance_kind
+ * @param[out] count the number of doubles
+ * @retval TFT_OK
+ * @retval TFT_ERR_INVALID_ARGUMENT unknown kind or NULL count */
+TFT_API int tft_covariance_size(int kind, size_t *count);
+
+/**
+ * The covariance of kind, row-major and symmetric.
+ * @param p the handle (not const: the first call forms and keeps the
+ *          reduced camera system)
+ * @param kind a tft_covariance_kind
+ * @param index the point's for TFT_COV_POINT, 0 for the other kinds
+ * @param[out] out tft_covariance_size(kind) doubles
+ * @retval TFT_OK
+ * @retval TFT_ERR_INVALID_ARGUMENT p or out is NULL, unknown kind, index
+ *         out of range or not 0
+ * @retval TFT_ERR_MISUSE p is not a live handle
+ * @retval TFT_ERR_NOT_SOLVED no refinement of the current solution, or
+ *         the point is an outlier of the robust solve (it was not refined)
+ * @retval TFT_ERR_AT_INFINITY the epipole or the point is at infinity (by
+ *         the rules of tft_get_epipoles and tft_get_points)
+ * @retval TFT_ERR_TOO_FEW sigma must be estimated and N <= d: set
+ *         TFT_OPT_NOISE_SIGMA
+ * @retval TFT_ERR_DEGENERATE the reduced camera system vanished
+ * @retval TFT_ERR_LAPACK
+ */
+TFT_API int tft_get_covariance(tft_problem *p, int kind, size_t index,
+                               double *out);
+
+/**
+ * Guided matching: the point x3 that x1, x2 (a new correspondence, not one
+ * of the estimate's) transfer to in view 3 by the returned tensor
+ * (equation 7, as tft_transfer_point), and its 2 x 2 covariance: the
+ * tensor's, plus that of the measured x1, x2 when cov12 is given, the two
+ * independent. The region to search for x3's own feature adds that
+ * feature's noise (sigma^2 I for the model of the refinement).
+ * @param p the handle (as for tft_get_covariance)
+ * @param x1 the point in view 1, pixels
+ * @param x2 the point in view 2, pixels
+ * @param cov12 4 x 4 covariance of (x1, y1, x2, y2), pixels^2, symmetric;
+ *              NULL: exact points
+ * @param[out] x3 the transferred point, pixels
+ * @param[out] cov3 its 2 x 2 covariance, pixels^2
+ * @retval TFT_OK
+ * @retval TFT_ERR_INVALID_ARGUMENT p, x1, x2, x3 or cov3 is NULL, or cov12
+ *         is not symmetric or has a negative diagonal
+ * @retval TFT_ERR_NONFINITE a NaN or Inf in x1, x2 or cov12
+ * @retval TFT_ERR_MISUSE p is not a live handle
+ * @retval TFT_ERR_NOT_SOLVED no refinement of the current solution
+ * @retval TFT_ERR_TOO_FEW as tft_get_covariance
+ * @retval TFT_ERR_DEGENERATE the transfer is undefined or at infinity
+ * @retval TFT_ERR_LAPACK
+ */
+TFT_API int tft_transfer_point_cov(tft_problem *p, const double x1[2],
+                                   const double x2[2], const double cov12[16],
+                                   double x3[2], double cov3[4]);
 
 /** @} */
 

@@ -28,6 +28,7 @@ static const struct { int key; const char *name; } keys[] = {
     {TFT_OPT_RANSAC_LOCAL_ROUNDS, "ransac_local_rounds"},
     {TFT_OPT_EPIPOLES, "epipoles"},
     {TFT_OPT_POINT_REWEIGHT, "point_reweight"},
+    {TFT_OPT_NOISE_SIGMA, "noise_sigma"},
 };
 #define N_KEYS ((int)(sizeof keys / sizeof keys[0]))
 

@@ -209,7 +209,8 @@ START_TEST(test_option_defaults_and_ranges)
     reject(p, TFT_OPT_LOSS, 0.5, EINV);
     reject(p, TFT_OPT_LOSS_SCALE, 0, EINV);
     reject(p, TFT_OPT_INITIAL_DAMPING, 0, EINV);
-    ck_assert_int_eq(tft_set_option(p, 17, 1), EINV); /* after the last */
+    ck_assert_int_eq(tft_set_option(p, tft_option_count() + 1, 1),
+                     EINV); /* after the last */
     ts_option(p, TFT_OPT_MAX_ITERATIONS, 0);
     ts_option(p, TFT_OPT_FUNCTION_TOLERANCE, 0);
     ts_option(p, TFT_OPT_PARAMETER_TOLERANCE, 0);

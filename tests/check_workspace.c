@@ -146,10 +146,12 @@ typedef struct outcome {
     size_t nv;
 } outcome;
 
-static void collect(const tft_problem *p, size_t n, size_t m, outcome *o)
+/* Everything returned, the covariances of a refinement included (they
+ * allocate nothing: the handle holds their blocks). */
+static void collect(tft_problem *p, size_t n, size_t m, outcome *o)
 {
     double *v;
-    o->nv = 27 + 27 + 36 + 4 * n + 8 * m + n + m + 4;
+    o->nv = 27 + 27 + 36 + 4 * n + 8 * m + n + m + 4 + 729 + 9;
     o->v = v = calloc(o->nv, sizeof(double));
     ck_assert_ptr_nonnull(v);
     if (o->rc[1] != TFT_OK)
@@ -168,8 +170,13 @@ static void collect(const tft_problem *p, size_t n, size_t m, outcome *o)
     v += n + m;
     ck_assert_int_eq(tft_get_residuals(p, TFT_RESIDUALS_LINEAR, v, v + 1),
                      TFT_OK);
-    if (o->rc[2] == TFT_OK)
-        ck_assert_int_eq(tft_get_refine_info(p, TFT_INFO_FINAL_COST, v + 2),
+    if (o->rc[2] != TFT_OK)
+        return;
+    ck_assert_int_eq(tft_get_refine_info(p, TFT_INFO_FINAL_COST, v + 2),
+                     TFT_OK);
+    ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, v + 4), TFT_OK);
+    if (n)
+        ck_assert_int_eq(tft_get_covariance(p, TFT_COV_POINT, 0, v + 733),
                          TFT_OK);
 }
 
@@ -395,7 +402,7 @@ START_TEST(test_bad_buffers)
     tft_problem *p = (tft_problem *)&b, *q = NULL;
     size_t over = tfti_arena_overhead(sizeof(tft_problem)), np = 0;
     const double xy[6] = {1, 2, 3, 4, 5, 6};
-    abuf_make(&b, 4096);
+    abuf_make(&b, over + 4096); /* the handle alone may exceed 4096 */
     ck_assert_int_eq(tft_problem_create_in(NULL, 4096, &p),
                      TFT_ERR_INVALID_ARGUMENT);
     ck_assert_ptr_null(p);
@@ -536,11 +543,12 @@ START_TEST(test_arena_blocks)
 }
 END_TEST
 
-/* Robust solve + refine on the handle: codes, tensor and inlier mask. */
+/* Robust solve + refine on the handle: codes, tensor, inlier mask and the
+ * inliers' tensor covariance. */
 static void robust_run(tft_problem *p, const tfs_scene *s, outcome *o)
 {
     size_t k = s->n_points + s->n_lines;
-    o->nv = 27 + k;
+    o->nv = 27 + k + 729;
     o->v = calloc(o->nv, sizeof(double));
     ck_assert_ptr_nonnull(o->v);
     o->rc[0] = add_mixed(p, s);
@@ -553,6 +561,8 @@ static void robust_run(tft_problem *p, const tfs_scene *s, outcome *o)
         for (size_t i = 0; i < k; i++)
             o->v[27 + i] = mask[i];
         free(mask);
+        ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0,
+                                            o->v + 27 + k), TFT_OK);
     }
     o->rc[2] = o->rc[1] ? -1 : tft_refine(p);
     if (o->rc[1] == TFT_OK)

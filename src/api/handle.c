@@ -35,6 +35,13 @@ void tfti_robust_forget(tft_problem *p)
     tfti_free(&p->ctx, p->inliers, p->job.in.n + p->job.in.m);
     p->inliers = NULL;
     memset(&p->robust, 0, sizeof p->robust);
+    p->cov.valid = 0;
+}
+
+void tfti_cov_refined(tft_problem *p)
+{
+    p->cov.valid = 0;
+    p->cov.lm = p->job.lm;
 }
 
 void tfti_input_changed(tft_problem *p)

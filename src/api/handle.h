@@ -6,6 +6,7 @@
 #ifndef TFT_API_HANDLE_H
 #define TFT_API_HANDLE_H
 
+#include "pipeline/covariance.h"
 #include "robust/robust.h"
 
 #define TFTI_MAGIC 0x54465431u /* "TFT1": a live handle */
@@ -22,6 +23,8 @@ struct tft_problem {
     tfti_robust_options ransac;
     unsigned char *inliers;     /* n + m after tft_solve_robust, else NULL */
     tfti_robust_summary robust;
+    double noise_sigma;         /* TFT_OPT_NOISE_SIGMA */
+    tfti_cov cov;               /* covariance blocks (valid: of the solution) */
 };
 
 /* handle.c */
@@ -30,8 +33,11 @@ int tfti_check(const tft_problem *p); /* TFT_OK, INVALID_ARGUMENT, MISUSE */
 int tfti_api_fail(tft_problem *p, int code, const char *what);
 /* Results, robust result and diagnostics go (the input changed). */
 void tfti_input_changed(tft_problem *p);
-/* The robust result ends: the solution no longer is that of its inliers. */
+/* The robust result ends: the solution no longer is that of its inliers
+ * (every change of the solution calls it; its covariance goes too). */
 void tfti_robust_forget(tft_problem *p);
+/* A refinement produced the solution: its options for the covariance. */
+void tfti_cov_refined(tft_problem *p);
 
 /* input.c: room for extra more points / lines (NOMEM with a message);
  * the bytes the input arrays can take in an arena for n points and m

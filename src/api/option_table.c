@@ -72,6 +72,10 @@ static const tfti_option_def defs[] = {
      AT(job.lin.point_reweight), NULL,
      "passes of the re-weighting of the point equations towards a "
      "geometric distance (Sampson)"},
+    {TFT_OPT_NOISE_SIGMA, "noise_sigma", REAL, 0, 0, HUGE_VAL, 0,
+     AT(noise_sigma), NULL, NULL,
+     "noise of the image coordinates for the covariances, pixels (0: "
+     "estimated from the refined cost)"},
 };
 
 int tfti_option_count(void) { return (int)(sizeof defs / sizeof defs[0]); }

@@ -25,6 +25,7 @@ int tft_solve_robust(tft_problem *p, double threshold_px, double confidence,
         return rc;
     }
     p->inliers = mask;
+    tfti_cov_refined(p);
     return TFT_OK;
 }
 

@@ -27,8 +27,10 @@ int tft_refine(tft_problem *p)
     int rc = tfti_check(p);
     if (rc)
         return rc;
-    if ((rc = tfti_job_refine(&p->job)) == TFT_OK)
+    if ((rc = tfti_job_refine(&p->job)) == TFT_OK) {
         tfti_robust_forget(p);
+        tfti_cov_refined(p);
+    }
     return rc;
 }
 

@@ -3,7 +3,7 @@ add_executable(tft
   main.c args.c options.c usage.c read_file.c status.c result.c
   output.c json_out.c json_result.c ply_out.c cmd_solve.c
   demo.c demo_args.c demo_print.c demo_truth.c dump.c robust_opts.c
-  json_robust.c)
+  json_robust.c covariance.c json_covariance.c)
 target_include_directories(tft PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(tft PRIVATE ${TFT_WARN})
 target_link_libraries(tft PRIVATE trifocal tftsynth m)

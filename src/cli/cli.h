@@ -34,6 +34,7 @@ typedef struct cli_opts {
     int n_set;
     int paper;       /* 1 after --paper: the paper's exact method */
     int refine;      /* 0 after --no-refine */
+    int covariance;  /* 1 after --covariance */
     const char *ply; /* PLY output path or NULL */
 } cli_opts;
 
@@ -44,6 +45,19 @@ typedef struct cli_refinement {
     int termination; /* tft_termination */
     int cost_evaluations, jacobian_evaluations;
 } cli_refinement;
+
+/* The first-order covariances of a refined solution (--covariance); a
+ * has_ flag of 0 marks a block the library says is undefined (an epipole
+ * or a point at infinity, an outlier of --ransac, sigma without
+ * redundancy): null in the JSON. */
+typedef struct cli_covariance {
+    double sigma, sigma_estimated;
+    int has_sigma, has_estimate;
+    double T[27 * 27], e[2][4], P[24 * 24];
+    int has_T, has_e[2], has_P;
+    double *points;           /* n x 9 */
+    unsigned char *has_point; /* n */
+} cli_covariance;
 
 /* Everything the library returns after a solve, in caller-owned memory. */
 typedef struct cli_result {
@@ -69,6 +83,7 @@ typedef struct cli_result {
     double robust_score;
     double threshold, confidence;
     uint64_t seed;
+    cli_covariance *covariance; /* after --covariance, else NULL */
 } cli_result;
 
 /* robust_opts.c: tft solve --ransac [--threshold PX] [--confidence C]
@@ -95,6 +110,15 @@ int cli_robust_solve_and_get(tft_problem *p, const char *name,
                              const cli_robust *o, int refine, cli_result *r);
 /* json_robust.c: "inliers" and "robust" members (nothing if not robust). */
 void cli_json_robust(FILE *f, const cli_result *r);
+
+/* covariance.c: --covariance needs the refinement and the JSON (a usage
+ * error, exit code, else 0); the covariances into r (failures reported
+ * like cli_solve_and_get); freeing them. */
+int cli_covariance_check(const cli_opts *o, int json, const char *usage);
+int cli_covariance_get(tft_problem *p, const char *name, cli_result *r);
+void cli_covariance_free(cli_result *r);
+/* json_covariance.c: the "covariance" member (nothing without one). */
+void cli_json_covariance(FILE *f, const cli_result *r);
 
 /* main.c */
 extern const char cli_solve_usage[];

@@ -43,7 +43,8 @@ static int parse_args(int argc, char **argv, cli_opts *o, cli_robust *ro,
     }
     if (!*file)
         return cli_usage_error(cli_solve_usage, "%s", "missing FILE");
-    if (cli_robust_check(ro, o, cli_solve_usage))
+    if (cli_robust_check(ro, o, cli_solve_usage) ||
+        cli_covariance_check(o, 1, cli_solve_usage))
         return CLI_USAGE;
     return -1;
 }
@@ -101,6 +102,8 @@ int cli_solve(int argc, char **argv)
     else if (code == CLI_OK)
         code = cli_solve_and_get(p, cli_display_name(file), o.refine,
                                  &r);
+    if (code == CLI_OK && o.covariance)
+        code = cli_covariance_get(p, cli_display_name(file), &r);
     if (code == CLI_OK) {
         code = write_outputs(p, &r, file, &o);
         cli_result_free(&r);

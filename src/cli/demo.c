@@ -58,6 +58,8 @@ static int solve_scene(const demo_opts *o, const tfs_scene *s,
     code = add_scene(p, s);
     if (code == CLI_OK)
         code = cli_solve_and_get(p, "demo", o->solve.refine, &r);
+    if (code == CLI_OK && o->solve.covariance)
+        code = cli_covariance_get(p, "demo", &r);
     if (code == CLI_OK) {
         code = show(p, o, s, &r, desc);
         cli_result_free(&r);

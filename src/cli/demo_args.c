@@ -87,6 +87,8 @@ int demo_parse_args(int argc, char **argv, demo_opts *o)
         if (r < 0)
             return CLI_USAGE;
     }
+    if (cli_covariance_check(&o->solve, o->json, cli_demo_usage))
+        return CLI_USAGE;
     return -1;
 }
 

@@ -23,6 +23,7 @@ static void write_options(FILE *f, const tft_problem *p, const cli_opts *o)
             json_number(f, v);
     }
     fprintf(f, ", \"refine\": %s", o->refine ? "true" : "false");
+    fprintf(f, ", \"covariance\": %s", o->covariance ? "true" : "false");
     fputs(", \"ply\": ", f);
     if (o->ply)
         json_string(f, o->ply);
@@ -151,6 +152,7 @@ void cli_json_result(FILE *f, const tft_problem *p, const cli_result *r,
     write_infinite(f, r);
     write_rows(f, "lines", r->lines, r->m, 6);
     cli_json_robust(f, r);
+    cli_json_covariance(f, r);
     write_residuals(f, r);
     write_refinement(f, r);
     fputs("}\n", f);

@@ -28,6 +28,12 @@ static const char help_head[] =
     "                             epipoles, no re-weighting (the options\n"
     "                             given with it override it)\n"
     "  --no-refine                report the linear solution, unrefined\n"
+    "  --covariance               add the first-order covariances of the\n"
+    "                             refined solution (\"covariance\": sigma,\n"
+    "                             tensor, epipoles, cameras, points; null\n"
+    "                             where undefined); demo: with --json\n"
+    "  --sigma PX                 the noise for them (--noise-sigma; default:\n"
+    "                             estimated from the refined cost)\n"
     "  --ply OUT.ply              write 3D points and lines as ASCII PLY\n";
 
 static const char help_robust[] =

@@ -5,7 +5,7 @@
  * forms below, enum values by name. Every value is tried on a scratch
  * handle as it is parsed, so a bad one is a usage error (exit 64) that
  * quotes the library's reason before any input is read. Also --paper,
- * --no-refine and --ply, which are not library options.
+ * --no-refine, --covariance and --ply, which are not library options.
  */
 #include <stdio.h>
 #include <string.h>
@@ -18,6 +18,7 @@ static const char *const aliases[][2] = {
     {"sampler", "ransac_sampler"},
     {"max-samples", "ransac_max_samples"},
     {"local-rounds", "ransac_local_rounds"},
+    {"sigma", "noise_sigma"},
 };
 
 const char *cli_option_flag(int key, char *buf, size_t size)
@@ -144,6 +145,10 @@ int cli_opts_parse(cli_opts *o, int argc, char **argv, int *i,
     }
     if (!strcmp(argv[*i], "--paper")) {
         o->paper = 1;
+        return 1;
+    }
+    if (!strcmp(argv[*i], "--covariance")) {
+        o->covariance = 1;
         return 1;
     }
     if ((r = cli_arg_value(argc, argv, i, "--ply", &v)) == 1) {

@@ -108,6 +108,7 @@ void cli_result_free(cli_result *r)
     free(r->finite);
     free(r->lines);
     free(r->inliers);
+    cli_covariance_free(r);
     r->inliers = NULL;
     r->points = NULL;
     r->finite = NULL;

@@ -74,3 +74,8 @@ add_executable(study_degeneracy study_degeneracy.c ../support/tdegenerate.c
 target_compile_options(study_degeneracy PRIVATE ${TFT_WARN})
 target_include_directories(study_degeneracy PRIVATE ../support)
 target_link_libraries(study_degeneracy PRIVATE trifocal tftsynth m)
+
+# bench_covariance: tft_get_covariance against the refine it follows.
+add_executable(bench_covariance bench_covariance.c)
+target_compile_options(bench_covariance PRIVATE ${TFT_WARN})
+target_link_libraries(bench_covariance PRIVATE trifocal tftsynth m)

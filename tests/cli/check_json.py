@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
-"""check_json.py JSON N M [exact] [norefine]: the output of 'tft solve' has
+"""check_json.py JSON N M [exact] [norefine] [covariance]: the output of
+'tft solve' has
 every required key, the right shapes for N points and M lines, P1 = [I | 0],
 a unit-norm tensor equal to the tensor of the cameras (eq. 3), null
 residuals for absent features, and either (default) a refinement whose
 summary is complete, whose final cost is the refined residuals' sum of
 squares and not above the linear one, or (norefine) "refinement": null and
-no refined residuals. With 'exact', residuals below 1e-6 px. Prints the
-problems, exits 1 if any."""
+no refined residuals. With 'exact', residuals below 1e-6 px. With
+'covariance' (and whenever the member is there) "covariance" holds sigma
+and its estimate (numbers or null), symmetric matrices with non-negative
+diagonals or null: the tensor's 27 x 27 with the tensor in its null space,
+e21 and e31 2 x 2, the cameras' 24 x 24 with P2 and P3 in its null space,
+and one 3 x 3 per point. Prints the problems, exits 1 if any."""
 import json
 import math
 import sys
@@ -141,6 +146,52 @@ def check_values(d, n, m, exact, refined, err):
         check_refinement(d, n, m, err)
 
 
+def symmetric(v, k):
+    """k x k rows, symmetric, diagonal >= 0."""
+    if not rows(v, k, k):
+        return False
+    big = max(abs(x) for r in v for x in r) or 1.0
+    return all(abs(v[a][b] - v[b][a]) <= 1e-12 * big and v[a][a] >= 0
+               for a in range(k) for b in range(k))
+
+
+def null_direction(C, x, err, what):
+    """|C x| small against |C| |x|."""
+    big = max(abs(y) for r in C for y in r)
+    Cx = [sum(a * b for a, b in zip(r, x)) for r in C]
+    if max(abs(y) for y in Cx) > 1e-9 * big * max(abs(y) for y in x):
+        err.append("covariance: %s is not in the null space" % what)
+
+
+def check_covariance(d, n, err):
+    c = d.get("covariance")
+    if not isinstance(c, dict):
+        err.append("covariance is %r" % (c,))
+        return
+    for k in ("sigma", "sigma_estimated"):
+        if c.get(k) is not None and not (is_number(c[k]) and c[k] >= 0):
+            err.append("covariance.%s is %r" % (k, c.get(k)))
+    shapes = [("tensor", c.get("tensor"), 27), ("cameras", c.get("cameras"),
+                                                24)]
+    shapes += [("epipoles." + e, c.get("epipoles", {}).get(e, "missing"), 2)
+               for e in ("e21", "e31")]
+    shapes += [("points[%d]" % i, p, 3)
+               for i, p in enumerate(c.get("points", []))]
+    if len(c.get("points", [])) != n:
+        err.append("covariance.points is not %d entries" % n)
+    for what, v, k in shapes:
+        if v is not None and not symmetric(v, k):
+            err.append("covariance.%s is not a symmetric %d x %d" % (what, k,
+                                                                    k))
+    if err or c["tensor"] is None:
+        return
+    null_direction(c["tensor"], d["tensor"], err, "the tensor")
+    for v in (1, 2):
+        x = [0.0] * 24
+        x[12 * (v - 1):12 * v] = d["cameras"][v]
+        null_direction(c["cameras"], x, err, "P%d" % (v + 1))
+
+
 def main():
     n, m = int(sys.argv[2]), int(sys.argv[3])
     flags = sys.argv[4:]
@@ -152,6 +203,10 @@ def main():
     if not err:
         check_values(d, n, m, "exact" in flags, "norefine" not in flags,
                      err)
+    if "covariance" in flags and "covariance" not in d:
+        err.append("missing key covariance")
+    if not err and "covariance" in d:
+        check_covariance(d, n, err)
     for e in err:
         print(e)
     return 1 if err else 0

@@ -184,6 +184,37 @@ for l in huber cauchy; do
 done
 run solve --loss none "$T/noisy.txt"; json "--loss none" 20 10
 
+# ---- covariance (--covariance, --sigma) -------------------------------------
+run solve --covariance "$T/noisy.txt"; cp "$T/out" "$T/cov.json"
+json "--covariance" 20 10 covariance
+pyexpr "--covariance: sigma estimated, sqrt(cost / (N - d)), N - d = 62" \
+    'd["covariance"]["sigma"] == d["covariance"]["sigma_estimated"] and
+abs(d["covariance"]["sigma"] - (d["refinement"]["final_cost"] / 62) ** 0.5)
+<= 1e-9 * d["covariance"]["sigma"] and d["options"]["noise_sigma"] == 0'
+pyexpr "--covariance: every point and both epipoles defined, the rest as without it" \
+    'None not in d["covariance"]["points"] and None not in
+d["covariance"]["epipoles"].values() and d["options"]["covariance"] is True
+and {k: v for k, v in d.items() if k not in ("covariance", "options")} == {k:
+v for k, v in json.load(open("'"$T/noisy-refined.json"'")).items() if k !=
+"options"}'
+run solve --covariance --sigma 2 "$T/noisy.txt"
+json "--covariance --sigma 2" 20 10 covariance
+pyexpr "--sigma 2: sigma given, covariances scale with sigma^2" \
+    '(lambda c, c0: c["sigma"] == 2 and c["sigma_estimated"] ==
+c0["sigma_estimated"] and all(abs(x - y * (2 / c0["sigma"]) ** 2) <= 1e-12 *
+abs(y) + 1e-300 for r, r0 in zip(c["tensor"] + c["cameras"], c0["tensor"] +
+c0["cameras"]) for x, y in zip(r, r0)))(d["covariance"],
+json.load(open("'"$T/cov.json"'"))["covariance"])'
+run solve --covariance --no-refine "$T/noisy.txt"
+expect "--covariance --no-refine: usage" 64 "drop --no-refine"
+run solve --covariance --sigma -1 "$T/noisy.txt"
+expect "--sigma -1: usage" 64 "option noise_sigma: -1 is out of range"
+run demo --covariance
+expect "demo --covariance without --json: usage" 64 "add --json"
+run demo --json --covariance --points 12 --lines 4
+pyexpr "demo --json --covariance" \
+    'len(d["covariance"]["points"]) == 12 and len(d["covariance"]["tensor"]) == 27'
+
 # ---- PLY --------------------------------------------------------------------
 run solve --ply "$T/out.ply" "$T/mixed.txt"
 if [ "$rc" -eq 0 ] && grep -qx 'element vertex 20' "$T/out.ply" &&
@@ -322,6 +353,11 @@ cp "$T/out" "$T/ransac1.json"
 run solve --ransac --threshold 2 --seed 3 "$T/robust_bad.txt"
 pyexpr "solve --ransac: same seed, same JSON" \
     'd == json.load(open("'"$T/ransac1.json"'"))'
+run solve --ransac --threshold 2 --seed 3 --covariance "$T/robust_bad.txt"
+json "solve --ransac --covariance" 40 12 covariance
+pyexpr "--ransac --covariance: the inliers', null for outlier points" \
+    'all((p is None) == (not i) for p, i in zip(d["covariance"]["points"],
+d["inliers"])) and d["covariance"]["sigma"] < 1'
 run solve --ransac --sampler six-point "$T/robust_bad.txt"
 pyexpr "solve --ransac --sampler six-point" 'sum(d["inliers"]) == 42'
 run solve "$T/robust.txt"

@@ -7,7 +7,8 @@
  * own - passes through them, and counts the calls made while armed.
  * Armed: tft_workspace_size, create_in, every kind of input call (text
  * included), solve
- * and refine under several option settings, the getters, destroy, and an
+ * and refine under several option settings, the getters and covariances,
+ * destroy, and an
  * exhausted buffer. Also reported (not asserted): whether the LAPACK calls
  * the core makes allocate on a cold first call and on later calls.
  * Not built with TFT_SANITIZE (ASan replaces the allocator itself).
@@ -172,7 +173,7 @@ static int run(const job *j, const tfs_scene *s, const char *text,
                void *buf, size_t size)
 {
     tft_problem *p = NULL;
-    double T[27], rms[2];
+    double T[27], rms[2], C[729], x3[2];
     int rc = tft_problem_create_in(buf, size, &p);
     for (const int *o = j->opts; !rc && o[0]; o += 2)
         rc = tft_set_option(p, o[0], o[1]);
@@ -186,6 +187,12 @@ static int run(const job *j, const tfs_scene *s, const char *text,
         rc = tft_get_tensor(p, T);
     if (!rc)
         rc = tft_get_residuals(p, TFT_RESIDUALS_REFINED, rms, rms + 1);
+    if (!rc) /* the covariance's blocks live in the handle */
+        rc = tft_get_covariance(p, TFT_COV_TENSOR, 0, C);
+    if (!rc)
+        rc = tft_get_covariance(p, TFT_COV_POINT, 0, C);
+    if (!rc)
+        rc = tft_transfer_point_cov(p, s->pts, s->pts + 2, NULL, x3, C);
     tft_problem_destroy(p);
     return rc;
 }

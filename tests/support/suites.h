@@ -35,5 +35,8 @@ Suite *algebraic_suite(void);
 Suite *options_suite(void);
 Suite *messages_suite(void);
 Suite *cameras_suite(void);
+Suite *covariance_suite(void);
+Suite *covariance_api_suite(void);
+Suite *covariance_mc_suite(void);
 
 #endif

@@ -27,6 +27,7 @@ TFT_ERR_BAD_THRESHOLD = 17
 TFT_ERR_BAD_CONFIDENCE = 18
 TFT_ERR_NO_GOOD_SAMPLE = 19
 TFT_ERR_OUT_OF_RANGE = 20
+TFT_ERR_AT_INFINITY = 21
 TFT_OPT_EQUATIONS_PER_POINT = 1
 TFT_OPT_CAMERA_METHOD = 2
 TFT_OPT_LINE_REWEIGHT = 3
@@ -43,6 +44,7 @@ TFT_OPT_RANSAC_SAMPLER = 13
 TFT_OPT_RANSAC_LOCAL_ROUNDS = 14
 TFT_OPT_EPIPOLES = 15
 TFT_OPT_POINT_REWEIGHT = 16
+TFT_OPT_NOISE_SIGMA = 17
 TFT_SAMPLER_LINEAR = 0
 TFT_SAMPLER_SIX_POINT = 1
 TFT_SAMPLER_AUTO = 2
@@ -86,6 +88,13 @@ TFT_RINFO_INLIER_POINTS = 4
 TFT_RINFO_INLIER_LINES = 5
 TFT_RINFO_SCORE = 6
 TFT_RINFO_REQUIRED_SAMPLES = 7
+TFT_COV_TENSOR = 1
+TFT_COV_E21 = 2
+TFT_COV_E31 = 3
+TFT_COV_CAMERAS = 4
+TFT_COV_POINT = 5
+TFT_COV_SIGMA = 6
+TFT_COV_SIGMA_ESTIMATED = 7
 TFT_WORK_SOLVE = 0
 TFT_WORK_REFINE = 1
 TFT_WORK_ROBUST = 2
@@ -142,6 +151,9 @@ PROTOTYPES = {
     'tft_get_inliers': ('int', ['const tft_problem *', 'unsigned char *']),
     'tft_get_robust_info': ('int', ['const tft_problem *', 'int', 'double *']),
     'tft_get_robust_count': ('int', ['const tft_problem *', 'int', 'size_t *']),
+    'tft_covariance_size': ('int', ['int', 'size_t *']),
+    'tft_get_covariance': ('int', ['tft_problem *', 'int', 'size_t', 'double *']),
+    'tft_transfer_point_cov': ('int', ['tft_problem *', 'const double *', 'const double *', 'const double *', 'double *', 'double *']),
     'tft_workspace_size': ('int', ['size_t', 'size_t', 'int', 'size_t *']),
     'tft_problem_create_in': ('int', ['void *', 'size_t', 'tft_problem * *']),
     'tft_tensor_from_cameras': ('int', ['const double *', 'const double *', 'const double *', 'double *']),
