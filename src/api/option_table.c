@@ -73,7 +73,7 @@ static const tfti_option_def defs[] = {
      "passes of the re-weighting of the point equations towards a "
      "geometric distance (Sampson)"},
     {TFT_OPT_NOISE_SIGMA, "noise_sigma", REAL, 0, 0, HUGE_VAL, 0,
-     AT(noise_sigma), NULL, NULL,
+     AT(noise_sigma), NULL,
      "noise of the image coordinates for the covariances, pixels (0: "
      "estimated from the refined cost)"},
 };
