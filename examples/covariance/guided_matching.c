@@ -34,7 +34,7 @@
 
 #define HOLD_OUT 6 /* every 6th point is held out */
 #define SPARSE 15  /* points of the sparse estimate */
-#define MIN_INSIDE 0.90 /* real corners have a few gross errors */
+#define MIN_INSIDE 0.90 /* measured: 0.90 and 1.00 (the README) */
 
 typedef struct transfer {
     double x3[2], region[4], tensor[4], d2;
