@@ -28,8 +28,8 @@
 #include "tscene.h"
 
 #define FD_H 2e-4      /* pixels */
-#define FD_TOL 3e-5    /* relative Frobenius error of a block (the
-                          differences reach 1e-5 at worst) */
+#define FD_TOL 3e-5    /* relative Frobenius error of a block (measured
+                          at most 1.7e-6; a scale error of 1e-4 fails) */
 #define N_TEST 3       /* transferred test points */
 
 typedef struct fd_case {
