@@ -1011,11 +1011,11 @@ TFT_API int tft_get_robust_count(const tft_problem *p, int key,
  * tensor, the epipoles and transferred points do not depend on the gauge.
  *
  * The first call after a refinement forms the reduced camera system (one
- * pass over the correspondences, about one iteration of the refinement;
- * no allocation, so also in caller-owned memory and under a failing
- * allocator) and keeps it in the handle until the solution changes; the
- * blocks are then formed from it, a point's in O(1). This is why p is not
- * const: the rule of one thread per handle applies.
+ * pass over the correspondences, about one iteration of the refinement)
+ * in one allocation of about 7 KB (counted by tft_workspace_size with
+ * TFT_WORK_REFINE) and keeps it in the handle until the solution changes;
+ * the blocks are then formed from it, a point's in O(1). This is why p is
+ * not const: the rule of one thread per handle applies.
  * @{
  */
 
@@ -1058,6 +1058,8 @@ TFT_API int tft_covariance_size(int kind, size_t *count);
  * @retval TFT_ERR_TOO_FEW sigma must be estimated and N <= d: set
  *         TFT_OPT_NOISE_SIGMA
  * @retval TFT_ERR_DEGENERATE the reduced camera system vanished
+ * @retval TFT_ERR_NOMEM the first request after a refinement could not
+ *         allocate the reduced camera system
  * @retval TFT_ERR_LAPACK
  */
 TFT_API int tft_get_covariance(tft_problem *p, int kind, size_t index,
@@ -1085,6 +1087,7 @@ TFT_API int tft_get_covariance(tft_problem *p, int kind, size_t index,
  * @retval TFT_ERR_NOT_SOLVED no refinement of the current solution
  * @retval TFT_ERR_TOO_FEW as tft_get_covariance
  * @retval TFT_ERR_DEGENERATE the transfer is undefined or at infinity
+ * @retval TFT_ERR_NOMEM as tft_get_covariance
  * @retval TFT_ERR_LAPACK
  */
 TFT_API int tft_transfer_point_cov(tft_problem *p, const double x1[2],

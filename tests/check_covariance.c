@@ -496,9 +496,11 @@ START_TEST(test_robust_inliers)
 }
 END_TEST
 
-/* No covariance call allocates: none reaches the handle's allocator
- * (so caller-owned memory and failing allocators cannot fail them). */
-START_TEST(test_no_allocation)
+/* The covariance blocks are one allocation, made by the first request
+ * after a refinement and kept for the later ones (which allocate
+ * nothing); refused, the request fails with TFT_ERR_NOMEM and the next
+ * one succeeds; a new solution frees the block. */
+START_TEST(test_one_allocation)
 {
     tfs_scene s;
     talloc t;
@@ -513,12 +515,21 @@ START_TEST(test_no_allocation)
     ck_assert_int_eq(tft_add_lines(p, s.segs, 5), TFT_OK);
     ts_solve(p);
     tr_refine(p);
-    long before = t.requests;
+    long before = t.requests, blocks = t.blocks;
+    t.fail_at = before; /* the first request is refused */
+    ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, out),
+                     TFT_ERR_NOMEM);
+    ck_assert_int_eq(t.blocks, blocks);
+    t.fail_at = -1;
     for (int kind = TFT_COV_TENSOR; kind <= TFT_COV_SIGMA_ESTIMATED; kind++)
         tc_cov(p, kind, kind == TFT_COV_POINT ? 14 : 0, out);
     ck_assert_int_eq(tft_transfer_point_cov(p, x12, x12 + 2, NULL, x3, out),
                      TFT_OK);
-    ck_assert_int_eq(t.requests, before);
+    ck_assert_int_eq(t.requests, before + 2); /* refused + the block */
+    ck_assert_int_eq(t.blocks, blocks + 1);
+    ts_solve(p); /* a new solution: the block goes */
+    ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, out),
+                     TFT_ERR_NOT_SOLVED);
     tft_problem_destroy(p);
     ck_assert_int_eq(t.live, 0);
     tfs_scene_free(&s);
@@ -536,7 +547,7 @@ Suite *covariance_suite(void)
     tcase_add_test(tc, test_structure);
     tcase_add_test(tc, test_loss_of_the_refinement);
     tcase_add_test(tc, test_robust_inliers);
-    tcase_add_test(tc, test_no_allocation);
+    tcase_add_test(tc, test_one_allocation);
     suite_add_tcase(s, tc);
     return s;
 }

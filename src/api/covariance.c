@@ -17,23 +17,32 @@ int tft_covariance_size(int kind, size_t *count)
     return TFT_OK;
 }
 
-/* The refined solution, its camera blocks formed (p->cov). */
+/* The refined solution, its camera blocks formed (p->cov: allocated on
+ * the first request after a refinement, freed when the solution changes;
+ * counted in tft_workspace_size's TFT_WORK_REFINE). */
 static int blocks(tft_problem *p)
 {
+    int rc;
     if (!p->job.solved || !p->job.res.refined)
         return tfti_api_fail(p, TFT_ERR_NOT_SOLVED,
                              "a covariance needs tft_refine() (or a "
                              "robust solve that refined)");
-    if (p->cov.valid)
+    if (p->cov && p->cov->valid)
         return TFT_OK;
+    if (!p->cov && !(p->cov = tfti_alloc(&p->ctx, sizeof *p->cov)))
+        return tfti_api_fail(p, TFT_ERR_NOMEM, "covariance blocks");
     p->msg.text[0] = '\0';
-    return tfti_cov_prepare(&p->job, p->inliers, &p->cov);
+    p->cov->valid = 0;
+    p->cov->lm = p->cov_lm;
+    if ((rc = tfti_cov_prepare(&p->job, p->inliers, p->cov)) != TFT_OK)
+        tfti_cov_forget(p);
+    return rc;
 }
 
 /* sigma^2 of the covariances: the option, else cost / (N - d). */
 static int variance(tft_problem *p, int estimated, double *s2)
 {
-    const tfti_cov *cv = &p->cov;
+    const tfti_cov *cv = p->cov;
     if (!estimated && p->noise_sigma > 0.0) {
         *s2 = p->noise_sigma * p->noise_sigma;
         return TFT_OK;
@@ -83,15 +92,15 @@ int tft_get_covariance(tft_problem *p, int kind, size_t index, double *out)
     if (rc)
         return rc;
     switch (kind) {
-    case TFT_COV_TENSOR: tfti_cov_tensor(&p->job, &p->cov, s2, out); break;
+    case TFT_COV_TENSOR: tfti_cov_tensor(&p->job, p->cov, s2, out); break;
     case TFT_COV_CAMERAS:
-        tfti_cov_cameras(&p->job, &p->cov, s2, out);
+        tfti_cov_cameras(&p->job, p->cov, s2, out);
         break;
     case TFT_COV_POINT:
-        return tfti_cov_point(&p->job, &p->cov, index, s2, out);
+        return tfti_cov_point(&p->job, p->cov, index, s2, out);
     case TFT_COV_E21:
     case TFT_COV_E31:
-        if (!tfti_cov_epipole(&p->job, &p->cov, kind == TFT_COV_E21 ? 1 : 2,
+        if (!tfti_cov_epipole(&p->job, p->cov, kind == TFT_COV_E21 ? 1 : 2,
                               s2, out))
             return tfti_api_fail(p, TFT_ERR_AT_INFINITY,
                                  kind == TFT_COV_E21 ? "epipole e21"
@@ -138,7 +147,7 @@ int tft_transfer_point_cov(tft_problem *p, const double x1[2],
         return rc;
     if ((rc = blocks(p)) || (rc = variance(p, 0, &s2)))
         return rc;
-    if (!tfti_cov_transfer(&p->job, &p->cov, s2, x1, x2, cov12, x3, cov3))
+    if (!tfti_cov_transfer(&p->job, p->cov, s2, x1, x2, cov12, x3, cov3))
         return tfti_api_fail(p, TFT_ERR_DEGENERATE,
                              "the transferred point is undefined or at "
                              "infinity");

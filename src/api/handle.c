@@ -35,13 +35,19 @@ void tfti_robust_forget(tft_problem *p)
     tfti_free(&p->ctx, p->inliers, p->job.in.n + p->job.in.m);
     p->inliers = NULL;
     memset(&p->robust, 0, sizeof p->robust);
-    p->cov.valid = 0;
+    tfti_cov_forget(p);
+}
+
+void tfti_cov_forget(tft_problem *p)
+{
+    tfti_free(&p->ctx, p->cov, sizeof *p->cov);
+    p->cov = NULL;
 }
 
 void tfti_cov_refined(tft_problem *p)
 {
-    p->cov.valid = 0;
-    p->cov.lm = p->job.lm;
+    tfti_cov_forget(p);
+    p->cov_lm = p->job.lm;
 }
 
 void tfti_input_changed(tft_problem *p)

@@ -24,7 +24,9 @@ struct tft_problem {
     unsigned char *inliers;     /* n + m after tft_solve_robust, else NULL */
     tfti_robust_summary robust;
     double noise_sigma;         /* TFT_OPT_NOISE_SIGMA */
-    tfti_cov cov;               /* covariance blocks (valid: of the solution) */
+    tfti_cov *cov;              /* covariance blocks of the solution, formed
+                                 * on the first request, or NULL */
+    tfti_lm_options cov_lm;     /* the loss of the refinement behind it */
 };
 
 /* handle.c */
@@ -38,6 +40,8 @@ void tfti_input_changed(tft_problem *p);
 void tfti_robust_forget(tft_problem *p);
 /* A refinement produced the solution: its options for the covariance. */
 void tfti_cov_refined(tft_problem *p);
+/* The covariance blocks go (the solution changed), memory included. */
+void tfti_cov_forget(tft_problem *p);
 
 /* input.c: room for extra more points / lines (NOMEM with a message);
  * the bytes the input arrays can take in an arena for n points and m

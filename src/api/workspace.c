@@ -14,7 +14,8 @@
  *            before the results are allocated;
  *  results   the per-feature result arrays (pipeline/results.c);
  *  refine    the LM's state and work, on top of the results (TFT_WORK_
- *            REFINE, pipeline/workspace.c);
+ *            REFINE, pipeline/workspace.c), or after it the covariance
+ *            blocks (tft_get_covariance: freed with the solution);
  *  robust    the sampler's buffers and a second set of results (robust/),
  *            plus the inlier mask (here); the robust pipeline ends with a
  *            refinement, so TFT_WORK_ROBUST implies REFINE.
@@ -41,8 +42,12 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
     tfti_input_workspace(&total, n_points, n_lines);
     tfti_solve_workspace(&solve, n_points, n_lines);
     tfti_results_workspace(&after, n_points, n_lines);
-    if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST))
-        tfti_refine_workspace(&after, n_points, n_lines);
+    if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST)) {
+        tfti_wsum refine = {0, 0}, cov = {0, 0};
+        tfti_refine_workspace(&refine, n_points, n_lines);
+        tfti_wsum_block(&cov, sizeof(tfti_cov)); /* after the refinement */
+        tfti_wsum_add_max(&after, &refine, &cov);
+    }
     tfti_wsum_add_max(&total, &solve, &after);
     if (flags & TFT_WORK_ROBUST) {
         tfti_robust_workspace(&robust, n_points, n_lines);
