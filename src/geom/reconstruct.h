@@ -8,7 +8,7 @@
  * view's scale (normalised units per pixel). */
 typedef struct tfti_views {
     double P[3][12];
-    double scale[3];
+    double px[3];     /* pixels per normalised unit (1 / N[v][0]) */
     double weight[3]; /* 1 / |P_v|, balances the views' DLT rows */
 } tfti_views;
 

@@ -101,7 +101,7 @@ void tfti_views_of(const tfti_frames *f, double Pn[3][12], tfti_views *vw)
     Pn[0][0] = Pn[0][5] = Pn[0][10] = 1.0;
     for (int v = 0; v < 3; v++) {
         memcpy(vw->P[v], Pn[v], 12 * sizeof(double));
-        vw->scale[v] = f->N[v][0];
+        vw->px[v] = 1.0 / f->N[v][0];
         vw->weight[v] = 1.0 / tfti_norm(Pn[v], 12);
     }
 }
