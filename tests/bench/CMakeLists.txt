@@ -1,6 +1,8 @@
-# Benchmarks (not ctest tests): bench_linear times the linear pipeline and
-# reports its memory; run_bench.sh BUILD_DIR runs it against the numpy
-# reference (numpy_pipeline.py, bench_numpy.py).
+# Benchmarks (not ctest tests; README.md says what each measures):
+# run_all.sh BUILD_DIR runs them all against the baselines in one table.
+# bench_linear times the linear pipeline and reports its memory;
+# run_bench.sh BUILD_DIR runs it against the numpy loop reference
+# (numpy_pipeline.py, bench_numpy.py).
 add_executable(bench_linear bench_linear.c whole_a.c)
 target_compile_options(bench_linear PRIVATE ${TFT_WARN})
 set_target_properties(bench_linear PROPERTIES C_STANDARD 99
@@ -60,6 +62,15 @@ else()
   message(STATUS "bench_boofcv: Maven or a JDK >= 17 not found, not built")
 endif()
 # ---- end BoofCV ------------------------------------------------------------
+
+# bench_lapack_floor: the dgesvd calls of a 7-point paper-mode solve alone
+# (the floor issue 12 states), and the BLAS/compiler for run_all.sh.
+add_executable(bench_lapack_floor bench_lapack_floor.c)
+target_compile_options(bench_lapack_floor PRIVATE ${TFT_WARN})
+set_target_properties(bench_lapack_floor PROPERTIES C_STANDARD 99
+  C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(bench_lapack_floor PRIVATE PkgConfig::LAPACKE
+  PkgConfig::OPENBLAS)
 
 # bench_robust: 7-point linear vs 6-point samples in tft_solve_robust.
 add_executable(bench_robust bench_robust.c ../support/toutlier.c)

@@ -183,9 +183,10 @@ static double timed_refine(tft_problem *p, double *cpu)
     return t;
 }
 
-/* Best and median wall time and best CPU time of runs refines. */
+/* Best, median and worst wall time and best CPU time of runs refines
+ * (worst may be NULL). */
 static int time_refines(tft_problem *p, int runs, double *best, double *med,
-                        double *best_cpu)
+                        double *best_cpu, double *worst)
 {
     double t[MAX_RUNS], c;
     *best_cpu = 1e300;
@@ -196,6 +197,8 @@ static int time_refines(tft_problem *p, int runs, double *best, double *med,
     }
     *med = median(t, runs); /* sorts t */
     *best = t[0];
+    if (worst)
+        *worst = t[runs - 1];
     return 0;
 }
 
@@ -380,6 +383,7 @@ static void put(FILE *f, const double *x, size_t n)
 
 typedef struct ours {
     double best, med, best_cpu, iters, final_cost, initial_cost;
+    double worst, successful; /* slowest run; accepted steps */
     int it01;         /* iterations to within 0.1% of the final cost */
     double best01, best01_cpu; /* best time of a refine limited to it01 */
     double start_cost; /* cost of the exported state (tfti_lm_evaluate) */
@@ -485,13 +489,15 @@ static int run_size(bench_size sz, int runs, int dense_big,
     memset(out, 0, sizeof *out);
     out->sz = sz;
     ours *o = &out->o;
-    if (time_refines(p, runs, &o->best, &o->med, &o->best_cpu)) {
+    if (time_refines(p, runs, &o->best, &o->med, &o->best_cpu,
+                     &o->worst)) {
         tft_problem_destroy(p);
         return -1;
     }
     o->iters = info(p, TFT_INFO_ITERATIONS);
     o->initial_cost = info(p, TFT_INFO_INITIAL_COST);
     o->final_cost = info(p, TFT_INFO_FINAL_COST);
+    o->successful = info(p, TFT_INFO_SUCCESSFUL_STEPS);
     printf("  %zu + %zu: %.0f iterations (%.0f successful), cost %.6g -> "
            "%.10g, termination %.0f\n", sz.n, sz.m, o->iters,
            info(p, TFT_INFO_SUCCESSFUL_STEPS), o->initial_cost,
@@ -507,7 +513,7 @@ static int run_size(bench_size sz, int runs, int dense_big,
     {
         double med01;
         tft_set_option(p, TFT_OPT_MAX_ITERATIONS, o->it01);
-        time_refines(p, runs, &o->best01, &med01, &o->best01_cpu);
+        time_refines(p, runs, &o->best01, &med01, &o->best01_cpu, NULL);
         tft_set_option(p, TFT_OPT_MAX_ITERATIONS, 100);
     }
     out->per_iter = o->best / o->iters;
@@ -651,15 +657,18 @@ static void print_tables(row *rows, int nr)
                    rows[i].dense_lm_time / rows[i].o.best_cpu);
 }
 
-/* One machine-readable line per size (tests/bench/ceres/run_compare.sh). */
+/* One machine-readable line per size (tests/bench/ceres/run_compare.sh,
+ * tests/bench/run_all.sh): "RESULT ours N M best median best_cpu
+ * iterations final_cost it01 best01 best01_cpu worst successful" (seconds;
+ * new fields only ever go at the end). */
 static void print_results(const row *rows, int nr)
 {
     for (int i = 0; i < nr; i++) {
         const row *r = &rows[i];
-        printf("RESULT ours %zu %zu %.9g %.9g %.9g %.0f %.17g %d %.9g %.9g\n",
-               r->sz.n, r->sz.m, r->o.best, r->o.med, r->o.best_cpu,
-               r->o.iters, r->o.final_cost, r->o.it01, r->o.best01,
-               r->o.best01_cpu);
+        printf("RESULT ours %zu %zu %.9g %.9g %.9g %.0f %.17g %d %.9g %.9g "
+               "%.9g %.0f\n", r->sz.n, r->sz.m, r->o.best, r->o.med,
+               r->o.best_cpu, r->o.iters, r->o.final_cost, r->o.it01,
+               r->o.best01, r->o.best01_cpu, r->o.worst, r->o.successful);
     }
 }
 

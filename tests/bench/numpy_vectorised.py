@@ -78,7 +78,7 @@ Usage (python >= 3.8, numpy, threadpoolctl; OpenBLAS limited to one thread):
     numpy_vectorised.py FILE...                  # JSON of the results
     numpy_vectorised.py --check [--vectors DIR] [--bench BENCH_LINEAR]
                         [--library LIBTRIFOCAL_SO] [FILE...]
-    numpy_vectorised.py --time [--repeat N] FILE...   # median wall time
+    numpy_vectorised.py --time [--repeat N] FILE...   # median (min, max) wall time
     numpy_vectorised.py --compare FILE...        # the alternatives, timed
 --check runs check 1 (the shared conformance vectors) and check 2 (the
 library's paper mode with triangulation iterations 0, through the ctypes
@@ -1130,17 +1130,19 @@ def time_solve(pts, segs, repeat=None, min_total=2.0, **opts):
             break
     med = {s: float(np.median([st.get(s, 0.0) for st in stages])) for s in STAGES}
     return {"wall": float(np.median(runs)), "cpu": float(np.median(cpus)),
+            "min": float(min(runs)), "max": float(max(runs)),
             "stages": med, "runs": n, "result": res}
 
 
 def print_time(path, pts, segs, tm, opts):
     res = tm["result"]
     print("%s points=%d lines=%d median_s=%.6g cpu_s=%.6g runs=%d %s "
-          "points_rms=%.9g lines_rms=%.9g" % (
+          "points_rms=%.9g lines_rms=%.9g min_s=%.6g max_s=%.6g" % (
               path, len(pts), len(segs), tm["wall"], tm["cpu"], tm["runs"],
               " ".join("%s=%s" % (k, opts.get(k, v)) for k, v in DEFAULTS.items()
                        if k != "triangulation_iterations"),
-              res["residuals"]["points_rms"], res["residuals"]["lines_rms"]))
+              res["residuals"]["points_rms"], res["residuals"]["lines_rms"],
+              tm["min"], tm["max"]))
     print("  stages (median ms): " + " ".join(
         "%s=%.3f" % (s, 1e3 * tm["stages"][s]) for s in STAGES) +
         " system=%s" % res["system"])

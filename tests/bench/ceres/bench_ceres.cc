@@ -46,7 +46,8 @@
 // The last lines ("RESULT ceres ...") repeat the figures for scripts; after
 // the target rule's fields they give the converge rule's start cost,
 // iterations and termination type (without the target rule its fields are
-// -1).
+// -1), then the converge rule's slowest solve time and accepted steps (new
+// fields only ever go at the end).
 #include <ceres/ceres.h>
 #include <ceres/manifold.h>
 #include <ceres/sphere_manifold.h>
@@ -586,7 +587,7 @@ double median_of(std::vector<double> v) {
 struct Stats {
   RunResult first;
   double best = 0, med = 0, best_cpu = 0, best_total = 0, best_min = 0,
-         best_build = 0;
+         best_build = 0, worst = 0;
 };
 
 Stats repeat(const Start &s, bool autodiff, bool target, int max_iter,
@@ -604,6 +605,7 @@ Stats repeat(const Start &s, bool autodiff, bool target, int max_iter,
   }
   st.best_cpu = *std::min_element(cp.begin(), cp.end());
   st.best = *std::min_element(t.begin(), t.end());
+  st.worst = *std::max_element(t.begin(), t.end());
   st.med = median_of(t);
   st.best_total = *std::min_element(tot.begin(), tot.end());
   st.best_min = *std::min_element(mn.begin(), mn.end());
@@ -615,7 +617,7 @@ Stats repeat(const Start &s, bool autodiff, bool target, int max_iter,
 Stats skipped() {
   Stats st;
   st.best = st.med = st.best_cpu = st.best_total = st.best_min =
-      st.best_build = -1.0;
+      st.best_build = st.worst = -1.0;
   st.first.solves = st.first.iterations = -1;
   st.first.final_cost = -1.0;
   st.first.termination = "SKIPPED";
@@ -724,12 +726,13 @@ int main(int argc, char **argv) {
                 l.tgt.best / l.ours01, l.tgt.best_cpu / l.our_cpu01);
   for (const Line &l : table)
     std::printf("RESULT ceres %zu %zu %.9g %.9g %.9g %d %.17g %.9g %.9g %.9g "
-                "%d %.17g %.17g %d %s\n",
+                "%d %.17g %.17g %d %s %.9g %d\n",
                 l.n, l.m, l.conv.best, l.conv.med, l.conv.best_cpu,
                 l.conv.first.solves, l.conv.first.final_cost, l.tgt.best,
                 l.tgt.med, l.tgt.best_cpu, l.tgt.first.solves,
                 l.tgt.first.final_cost, l.conv.first.initial,
-                l.conv.first.iterations, l.conv.first.termination.c_str());
+                l.conv.first.iterations, l.conv.first.termination.c_str(),
+                l.conv.worst, l.conv.first.successful);
   std::printf("  it = our iterations (one linear solve each); ls = Ceres's "
               "linear solves.\n");
   std::printf("  converge = Ceres to its own convergence (tolerances as ours) "
