@@ -14,9 +14,11 @@
  * library). Per size: the median, smallest and largest time of one call
  * over N timed runs (default 15), each repeating the call until >= 20 ms
  * have passed (CLOCK_MONOTONIC), after an untimed warm-up. Lines:
- *   RESULT dgesvd JOBVT M N median_s min_s max_s reps
- *   RESULT floor 27x27+27x15 median_s min_s max_s reps
- * (the floor: the sum of the two calls, per run). --info prints instead
+ *   RESULT dgesvd JOBVT M N median_s min_s max_s reps cpu_s
+ *   RESULT floor 27x27+27x15 median_s min_s max_s reps cpu_s
+ * (the floor: the sum of the two calls, per run; cpu_s: the median process
+ * CPU time per call, which load on a shared machine inflates less than
+ * the wall time). --info prints instead
  * the BLAS the program runs (OpenBLAS's configuration and kernel) and the
  * compiler that built it, for tests/bench/run_all.sh's header.
  * Run with OPENBLAS_NUM_THREADS=1.
@@ -82,8 +84,15 @@ static int svd_once(const svd_case *c, const double *A0, double *A)
                                c->jobvt == 'A' ? c->n : 1, work, lwork) != 0;
 }
 
-/* Seconds of one call, for every timed run. */
-static int time_case(const svd_case *c, int reps, double *t)
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Wall (t) and CPU (cpu) seconds of one call, for every timed run. */
+static int time_case(const svd_case *c, int reps, double *t, double *cpu)
 {
     double A0[ROWS * 27], A[ROWS * 27];
     fill(A0, c->m * c->n);
@@ -91,24 +100,29 @@ static int time_case(const svd_case *c, int reps, double *t)
         return 1;
     for (int r = 0; r < reps; r++) {
         long k = 0;
-        double t0 = now_s(), el;
+        double t0 = now_s(), c0 = cpu_s(), el;
         do {
             if (svd_once(c, A0, A))
                 return 1;
             k++;
         } while ((el = now_s() - t0) < MIN_BATCH_S);
         t[r] = el / (double)k;
+        cpu[r] = (cpu_s() - c0) / (double)k;
     }
     return 0;
 }
 
-static void print_stats(const char *what, double *t, int reps)
+static double median(double *t, int reps) /* sorts t */
 {
     qsort(t, (size_t)reps, sizeof *t, cmp_double);
-    double med = reps % 2 ? t[reps / 2]
-                          : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
-    printf("RESULT %s %.9g %.9g %.9g %d\n", what, med, t[0], t[reps - 1],
-           reps);
+    return reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
+}
+
+static void print_stats(const char *what, double *t, double *cpu, int reps)
+{
+    double med = median(t, reps);
+    printf("RESULT %s %.9g %.9g %.9g %d %.9g\n", what, med, t[0],
+           t[reps - 1], reps, median(cpu, reps));
 }
 
 static void info(void)
@@ -142,21 +156,24 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_lapack_floor: --reps 1..%d\n", MAX_REPS);
         return 2;
     }
-    double t[CASES][MAX_REPS], sum[MAX_REPS];
+    double t[CASES][MAX_REPS], cpu[CASES][MAX_REPS];
+    double sum[MAX_REPS], sum_cpu[MAX_REPS];
     for (size_t c = 0; c < CASES; c++) {
-        if (time_case(&cases[c], reps, t[c])) {
+        if (time_case(&cases[c], reps, t[c], cpu[c])) {
             fprintf(stderr, "bench_lapack_floor: dgesvd failed\n");
             return 1;
         }
     }
-    for (int r = 0; r < reps; r++)
+    for (int r = 0; r < reps; r++) {
         sum[r] = t[0][r] + t[1][r];
+        sum_cpu[r] = cpu[0][r] + cpu[1][r];
+    }
     for (size_t c = 0; c < CASES; c++) {
         char what[64];
         snprintf(what, sizeof what, "dgesvd %c %d %d", cases[c].jobvt,
                  cases[c].m, cases[c].n);
-        print_stats(what, t[c], reps);
+        print_stats(what, t[c], cpu[c], reps);
     }
-    print_stats("floor 27x27+27x15", sum, reps);
+    print_stats("floor 27x27+27x15", sum, sum_cpu, reps);
     return 0;
 }

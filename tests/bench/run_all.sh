@@ -352,20 +352,23 @@ EOF
     floor_of() { awk -v w="$1" '$1 == "RESULT" && $2 " " $3 " " $4 " " $5 == w {
         printf "%.9g %.9g %.9g\n", $6, $7, $8; found = 1; exit }
         END { if (!found) print "n/a" }' "$TMP/floor.txt"; }
-    floor_sum() { awk '$1 == "RESULT" && $2 == "floor" { printf "%.9g %.9g %.9g\n", $4, $5, $6; found = 1; exit }
+    # the floor's "median min max cpu"
+    floor_sum() { awk '$1 == "RESULT" && $2 == "floor" { printf "%.9g %.9g %.9g %.9g\n", $4, $5, $6, $8; found = 1; exit }
         END { if (!found) print "n/a" }' "$TMP/floor.txt"; }
     echo "-- floor: LAPACKE_dgesvd_work jobu='N', LAPACK's minimum work (bench_lapack_floor), one call"
     row "dgesvd V^T 27x27" "$(floor_of "dgesvd A 27 27")" "" "" "-" "" "-" "the tensor (Section 4)"
     row "dgesvd V^T 27x15" "$(floor_of "dgesvd A 27 15")" "" "" "-" "" "-" "the recomputation (Section 5.2)"
-    row "floor 27x27+27x15" "$(floor_sum)" "" "" "-" "" "-" "the two calls of a paper-mode 7-point solve"
+    row "floor 27x27+27x15" "$(floor_sum | cut -d' ' -f1-3)" "" "" "-" "" "-" "the two calls of a paper-mode 7-point solve"
     row "dgesvd V^T 27x18" "$(floor_of "dgesvd A 27 18")" "" "" "-" "" "-" "for reference"
     row "dgesvd no V^T 27x27" "$(floor_of "dgesvd N 27 27")" "" "" "-" "" "-" "for reference (jobvt='N')"
     flush_rows
     p7=$(ours_file paper "$(file_of 7)")
     fl=$(floor_sum)
     if [ "$p7" != n/a ] && [ "$fl" != n/a ]; then
-        echo "${p7%% *} ${fl%% *}" | awk '{ printf "   paper mode, 7 points: %.3f ms = %.2fx the floor (%.3f ms), %.3f ms above it; target <= 0.180 ms\n",
-            1e3 * $1, $1 / $2, 1e3 * $2, 1e3 * ($1 - $2) }'
+        # wall medians, then CPU medians (p7: median min max cpu)
+        echo "$p7 $fl" | awk '{ printf "   paper mode, 7 points: %.3f ms = %.2fx the floor (%.3f ms), %.3f ms above it", 1e3 * $1, $1 / $5, 1e3 * $5, 1e3 * ($1 - $5)
+            if (NF >= 8 && $8 > 0) printf "; CPU time %.3f ms = %.2fx the floor'"'"'s %.3f ms", 1e3 * $4, $4 / $8, 1e3 * $8
+            printf "; target <= 0.180 ms\n" }'
     fi
     echo
 fi
@@ -494,8 +497,10 @@ if want refine; then
         row "refine $n+$m" "$med $best $worst" "$it it" "Ceres" "$base" "$bnote" "r>=5,it" "$note"
         flush_rows
     done
-    echo "   1 px noise, start: the paper-mode linear solution; it = iterations (Ceres: LM trust region,"
-    echo "   DENSE_SCHUR, analytic Jacobians, tolerances as ours); cost = sum of squared pixel residuals."
+    echo "   1 px noise, start: the paper-mode linear solution; cost = sum of squared pixel residuals;"
+    echo "   Ceres: LM trust region, DENSE_SCHUR, analytic Jacobians, tolerances as ours, one thread."
+    echo "   it = iterations: ours make one linear solve each; Ceres's count (Summary::iterations) can"
+    echo "   leave out a last step that it solved for and stopped on, which its linear solves include."
     [ -n "$CERES" ] || echo "   Ceres: $CE_SKIP"
     echo
 fi
