@@ -19,7 +19,8 @@ int main(void)
         six_point_suite,
         degeneracy_suite,
         algebraic_suite, options_suite, messages_suite, cameras_suite,
-        covariance_suite, covariance_api_suite, covariance_mc_suite};
+        covariance_suite, covariance_api_suite, covariance_mc_suite,
+        linalg_suite};
     size_t i, n = sizeof suites / sizeof suites[0];
     SRunner *sr;
     int failed;

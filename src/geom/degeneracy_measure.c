@@ -102,11 +102,11 @@ static void first_pass(const tfti_input *in, const tfti_frames *f, fits *w)
 static int common_point(const tfti_frames *f, int v, double C[9],
                         double x[3])
 {
-    double s[3], Vt[9], xn[3];
-    if (tfti_svd_small(3, 3, C, s, NULL, Vt) != TFT_OK)
+    double s[3], V[9], xn[3];
+    if (tfti_svd3(C, s, V) != TFT_OK) /* C is symmetric */
         return TFT_ERR_LAPACK;
     for (int c = 0; c < 3; c++)
-        xn[c] = Vt[2 + 3 * c];
+        xn[c] = V[3 * c + 2];
     tfti_mat3_vec(f->Ninv[v], xn, x);
     return TFT_OK;
 }

@@ -6,19 +6,23 @@
 #include <math.h>
 #include "geom/geom.h"
 
-/* Null vectors of T_i (3x3, rows j, columns k) by SVD. */
+/* Null vectors of T_i (3x3, rows j, columns k): the right singular
+ * vectors of the least singular value of T_i and of its transpose
+ * (tfti_svd3: LAPACK's set-up would cost more than the solve here). */
 static int null_vectors(const double T[27], double left[9], double right[9])
 {
     for (int i = 0; i < 3; i++) {
-        double A[9], s[3], U[9], Vt[9];
+        double A[9], At[9], s[3], V[9], W[9];
         for (int j = 0; j < 3; j++)
-            for (int k = 0; k < 3; k++)
-                A[j + 3 * k] = T[9 * i + 3 * j + k]; /* column-major */
-        if (tfti_svd_small(3, 3, A, s, U, Vt) != TFT_OK)
+            for (int k = 0; k < 3; k++) {
+                A[3 * j + k] = T[9 * i + 3 * j + k];
+                At[3 * k + j] = T[9 * i + 3 * j + k];
+            }
+        if (tfti_svd3(A, s, V) != TFT_OK || tfti_svd3(At, s, W) != TFT_OK)
             return TFT_ERR_LAPACK;
         for (int c = 0; c < 3; c++) {
-            left[3 * i + c] = U[c + 3 * 2];   /* column 3 of U */
-            right[3 * i + c] = Vt[2 + 3 * c]; /* row 3 of Vt */
+            left[3 * i + c] = W[3 * c + 2];
+            right[3 * i + c] = V[3 * c + 2];
         }
     }
     return TFT_OK;
@@ -27,16 +31,13 @@ static int null_vectors(const double T[27], double left[9], double right[9])
 /* Unit vector perpendicular to the three rows of M (row-major 3x3). */
 static int common_perpendicular(const double M[9], double e[3])
 {
-    double A[9], s[3], Vt[9];
-    for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++)
-            A[r + 3 * c] = M[3 * r + c];
-    if (tfti_svd_small(3, 3, A, s, NULL, Vt) != TFT_OK)
+    double s[3], V[9];
+    if (tfti_svd3(M, s, V) != TFT_OK)
         return TFT_ERR_LAPACK;
     if (!(s[1] > 1e-10 * s[0])) /* null vectors not spanning a plane */
         return TFT_ERR_DEGENERATE;
     for (int c = 0; c < 3; c++)
-        e[c] = Vt[2 + 3 * c];
+        e[c] = V[3 * c + 2];
     return TFT_OK;
 }
 

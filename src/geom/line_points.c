@@ -61,7 +61,7 @@ int tfti_line_view_from_points(const double *xy, size_t n, double q[2][3],
                                double *xi0, double ends[4])
 {
     scatter sc;
-    double A[9], s[3], U[9];
+    double A[9], s[3], V[9];
     build_scatter(xy, n, &sc);
     if (!tfti_all_finite(sc.E, 9)) /* squares of huge coordinates */
         return TFT_ERR_NONFINITE;
@@ -70,10 +70,10 @@ int tfti_line_view_from_points(const double *xy, size_t n, double q[2][3],
     *xi0 = smallest_root(sc.E);
     for (int k = 0; k < 9; k++)
         A[k] = sc.E[k] - (k == 0 || k == 4 ? *xi0 : 0.0); /* symmetric */
-    if (tfti_svd_small(3, 3, A, s, U, NULL) != TFT_OK)
+    if (tfti_svd3(A, s, V) != TFT_OK) /* symmetric PSD: U = V */
         return TFT_ERR_LAPACK;
     for (int e = 0; e < 2; e++) {
-        double w = sqrt(s[e]), v[3] = {U[3 * e], U[3 * e + 1], U[3 * e + 2]};
+        double w = sqrt(s[e]), v[3] = {V[e], V[3 + e], V[6 + e]};
         /* back to pixels: q = Tc^-1 q_centred keeps q . l invariant */
         q[e][0] = w * (v[0] + sc.cx * v[2]);
         q[e][1] = w * (v[1] + sc.cy * v[2]);

@@ -22,6 +22,10 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3]);
 double tfti_det3(const double A[9]);
 int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
+/* SVD of the row-major 3x3 A (svd3.c, one-sided Jacobi): singular values
+ * s descending, right singular vectors the columns of the row-major V.
+ * TFT_ERR_LAPACK for NaN/Inf input. */
+int tfti_svd3(const double A[9], double s[3], double V[9]);
 /* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
 /* A x = b for SPD n x n A (column-major, lower triangle; destroyed),

@@ -35,6 +35,7 @@ Suite *algebraic_suite(void);
 Suite *options_suite(void);
 Suite *messages_suite(void);
 Suite *cameras_suite(void);
+Suite *linalg_suite(void);
 Suite *covariance_suite(void);
 Suite *covariance_api_suite(void);
 Suite *covariance_mc_suite(void);
