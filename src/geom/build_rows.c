@@ -3,15 +3,6 @@
 #include <math.h>
 #include "geom/system.h"
 
-void tfti_norm_point(const tfti_input *in, const tfti_frames *f, size_t i,
-                     int v, double u[3])
-{
-    const double *N = f->N[v], *x = in->pts + 6 * i + 2 * v;
-    u[0] = N[0] * x[0] + N[2];
-    u[1] = N[4] * x[1] + N[5];
-    u[2] = 1.0;
-}
-
 /* The two (weighted) points of view v and the unit line through them. */
 void tfti_norm_line(const tfti_input *in, const tfti_frames *f, size_t i,
                     int v, double q[2][3], double l[3])
@@ -42,7 +33,7 @@ static int point_coords(const tfti_sys *s, size_t i, double u[3][3])
 static int add_point(const double u[3][3], tfti_sys *s, double rows[9 * 27])
 {
     if (s->eq == 4 && s->mode == TFTI_SYS_GRAM) {
-        tfti_gram_point4(u[0], u[1], u[2], s->pmom); /* Kronecker form */
+        tfti_stage_point4(s, u[0], u[1], u[2]); /* Kronecker form */
         s->rows += 4;
         return TFT_OK;
     }
@@ -54,7 +45,7 @@ static int add_point(const double u[3][3], tfti_sys *s, double rows[9 * 27])
         tfti_point_rows9_compact(u[0], u[1], u[2], rows);
         return tfti_sys_add(s, rows, 4);
     }
-    tfti_gram_point9(u[0], u[1], u[2], s->mom); /* their normal matrix */
+    tfti_stage_point9(s, u[0], u[1], u[2]); /* their normal matrix */
     s->rows += 9;
     return TFT_OK;
 }
@@ -121,8 +112,7 @@ int tfti_add_line_rows(tfti_sys *s, const double *t)
             tfti_norm_line(s->in, s->f, i, 0, q1, l1);
             tfti_norm_line(s->in, s->f, i, 1, q, l2);
             tfti_norm_line(s->in, s->f, i, 2, q, l3);
-            tfti_gram_line(q1, l2, l3, transfer_weight(s->tw, l2, l3),
-                           s->mom);
+            tfti_stage_line(s, q1, l2, l3, transfer_weight(s->tw, l2, l3));
             s->rows += 2;
             continue;
         }

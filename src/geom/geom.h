@@ -44,9 +44,17 @@ int tfti_normalization(const tfti_input *in, int v, double N[9]);
 /* The exact inverse of a normalisation [k 0 -k cx; 0 k -k cy; 0 0 1]. */
 void tfti_normalization_inverse(const double N[9], double Ninv[9]);
 /* Normalised view-v coordinates of point i / the two points of line i
- * and the unit line through them. */
-void tfti_norm_point(const tfti_input *in, const tfti_frames *f, size_t i,
-                     int v, double u[3]);
+ * and the unit line through them. The point's is inline: it runs several
+ * times per point in every pass over the data. */
+static inline void tfti_norm_point(const tfti_input *in,
+                                   const tfti_frames *f, size_t i, int v,
+                                   double u[3])
+{
+    const double *N = f->N[v], *x = in->pts + 6 * i + 2 * v;
+    u[0] = N[0] * x[0] + N[2];
+    u[1] = N[4] * x[1] + N[5];
+    u[2] = 1.0;
+}
 void tfti_norm_line(const tfti_input *in, const tfti_frames *f, size_t i,
                     int v, double q[2][3], double l[3]);
 

@@ -111,6 +111,79 @@ void tfti_gram_line(const double q1[2][3], const double l2[3],
     moments_add(mom, a, b, c);
 }
 
+/* ---- staged moments -------------------------------------------------
+ * A feature's moments are a (x) b (x) c (216, or 6 x 16 reduced); summed
+ * over features they are one matrix product, (a (x) b) c^T of 36 x K by
+ * K x 6 (a (x) bc of 6 x K by K x 16), which BLAS runs at several times
+ * the speed of the scalar loops: a stage of TFTI_STAGE features' factors,
+ * one dgemm per stage. Layout of s->stage (cap features): c (6 x cap),
+ * a (x) b (36 x cap), a (6 x cap), bc (16 x cap), column-major. */
+size_t tfti_stage_doubles(size_t cap) { return 64 * cap; }
+
+void tfti_stage_flush(tfti_sys *s)
+{
+    size_t cap = s->stage_cap;
+    double *c9 = s->stage, *ab9 = c9 + 6 * cap, *a4 = ab9 + 36 * cap;
+    double *bc4 = a4 + 6 * cap;
+    /* mom[36 p + 6 q + r]: element (r, 6 p + q) of a 6 x 36 matrix */
+    tfti_gemm_nt(6, 36, (int)s->staged9, c9, 6, ab9, 36, s->mom, 6);
+    /* pm[6 (4 i + j) + p]: element (p, 4 i + j) of a 6 x 16 matrix */
+    tfti_gemm_nt(6, 16, (int)s->staged4, a4, 6, bc4, 16, s->pmom, 6);
+    s->staged9 = s->staged4 = 0;
+}
+
+static void stage9(tfti_sys *s, const double a[6], const double b[6],
+                   const double c[6])
+{
+    size_t k = s->staged9, cap = s->stage_cap;
+    double *c9 = s->stage + 6 * k, *ab = s->stage + 6 * cap + 36 * k;
+    for (int r = 0; r < 6; r++)
+        c9[r] = c[r];
+    for (int p = 0; p < 6; p++)
+        for (int q = 0; q < 6; q++)
+            ab[6 * p + q] = a[p] * b[q];
+    if (++s->staged9 == cap)
+        tfti_stage_flush(s);
+}
+
+void tfti_stage_point9(tfti_sys *s, const double u1[3], const double u2[3],
+                       const double u3[3])
+{
+    double a[6], b[6], c[6];
+    outer6(u1, 1.0, a);
+    skew_gram6(u2, b);
+    skew_gram6(u3, c);
+    stage9(s, a, b, c);
+}
+
+void tfti_stage_line(tfti_sys *s, const double q1[2][3], const double l2[3],
+                     const double l3[3], double w)
+{
+    double a[6], a1[6], b[6], c[6];
+    outer6(q1[0], w * w, a);
+    outer6(q1[1], w * w, a1);
+    for (int k = 0; k < 6; k++)
+        a[k] += a1[k];
+    outer6(l2, 1.0, b);
+    outer6(l3, 1.0, c);
+    stage9(s, a, b, c);
+}
+
+void tfti_stage_point4(tfti_sys *s, const double u1[3], const double u2[3],
+                       const double u3[3])
+{
+    size_t k = s->staged4, cap = s->stage_cap;
+    double *a = s->stage + 42 * cap + 6 * k, *bc = s->stage + 48 * cap + 16 * k;
+    double b[4] = {1.0, u2[0], u2[1], u2[0] * u2[0] + u2[1] * u2[1]};
+    double c[4] = {1.0, u3[0], u3[1], u3[0] * u3[0] + u3[1] * u3[1]};
+    outer6(u1, 1.0, a);
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            bc[4 * i + j] = b[i] * c[j];
+    if (++s->staged4 == cap)
+        tfti_stage_flush(s);
+}
+
 /* Lower triangle of G += the moments, entry (9i+3j+k, 9i'+3j'+k') being
  * moment (sym(i,i'), sym(j,j'), sym(k,k')); mom is zeroed. */
 void tfti_moments_expand(double mom[216], double *G)
@@ -137,29 +210,50 @@ void tfti_gram_rows(const double *rows, int n, double *G)
     }
 }
 
+/* c = u x v. */
+static void cross(const double u[3], const double v[3], double c[3])
+{
+    c[0] = u[1] * v[2] - u[2] * v[1];
+    c[1] = u[2] * v[0] - u[0] * v[2];
+    c[2] = u[0] * v[1] - u[1] * v[0];
+}
+
 /* g += A_i^T (A_i t) for the point's 9 rows; returns |A_i t|^2. With
  * M = sum_i u1_i T_i the residuals of the 9 equations are
  * E = [u2]_x M [u3]_x^T, and A_i^T E = u1 (x) ([u2]_x^T E [u3]_x): formed
  * from the residuals themselves, so |A_i t|^2 >= 0 is accurate to rounding
- * of the rows, not of their products. */
+ * of the rows, not of their products. Every product with a [u]_x is a
+ * cross product: the columns of [u2]_x M are u2 x M_c, the rows of
+ * (.) [u3]_x^T are u3 x (.)_r, E [u3]_x has rows -(u3 x E_r), and
+ * [u2]_x^T (.) = -[u2]_x (.) columns -(u2 x (.)_c). */
 double tfti_normal_point9(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27], double g[27])
 {
-    double S2[9], S3[9], M[9], SM[9], E[9], ES[9], Q[9], e = 0.0;
-    tfti_skew(u2, S2);
-    tfti_skew(u3, S3);
+    double M[9], SM[9], E[9], F[9], Q[9], col[3], x[3], e = 0.0;
     for (int jk = 0; jk < 9; jk++)
         M[jk] = u1[0] * t[jk] + u1[1] * t[9 + jk] + u1[2] * t[18 + jk];
-    tfti_mat3_mul(S2, M, SM);
-    for (int r = 0; r < 3; r++) /* E = S2 M S3^T */
-        for (int c = 0; c < 3; c++)
-            E[3 * r + c] = SM[3 * r] * S3[3 * c] + SM[3 * r + 1] * S3[3 * c + 1] +
-                           SM[3 * r + 2] * S3[3 * c + 2];
-    tfti_mat3_mul(E, S3, ES);
-    for (int r = 0; r < 3; r++) /* Q = S2^T (E S3) */
-        for (int c = 0; c < 3; c++)
-            Q[3 * r + c] = S2[r] * ES[c] + S2[3 + r] * ES[3 + c] +
-                           S2[6 + r] * ES[6 + c];
+    for (int c = 0; c < 3; c++) { /* SM = [u2]_x M, by columns */
+        col[0] = M[c];
+        col[1] = M[3 + c];
+        col[2] = M[6 + c];
+        cross(u2, col, x);
+        SM[c] = x[0];
+        SM[3 + c] = x[1];
+        SM[6 + c] = x[2];
+    }
+    for (int r = 0; r < 3; r++) { /* E = SM [u3]_x^T, F = E [u3]_x */
+        cross(u3, SM + 3 * r, E + 3 * r);
+        cross(E + 3 * r, u3, F + 3 * r);
+    }
+    for (int c = 0; c < 3; c++) { /* Q = [u2]_x^T F, by columns */
+        col[0] = F[c];
+        col[1] = F[3 + c];
+        col[2] = F[6 + c];
+        cross(col, u2, x);
+        Q[c] = x[0];
+        Q[3 + c] = x[1];
+        Q[6 + c] = x[2];
+    }
     for (int jk = 0; jk < 9; jk++) {
         e += E[jk] * E[jk];
         for (int i = 0; i < 3; i++)

@@ -28,6 +28,19 @@ static size_t work_bytes(size_t rows)
     return tfti_qr_work_size(27, (int)rows) * sizeof(double);
 }
 
+/* Features a GRAM stage holds: all of them when fewer. */
+static size_t stage_cap(size_t features)
+{
+    if (features < 1)
+        return 1;
+    return features < TFTI_STAGE ? features : TFTI_STAGE;
+}
+
+static size_t stage_bytes(size_t cap)
+{
+    return tfti_stage_doubles(cap) * sizeof(double);
+}
+
 int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
                   const tfti_frames *f, const tfti_linear_opts *o, int mode,
                   size_t total_rows)
@@ -46,6 +59,11 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
     s->pmom = s->mom + 216;
     if (mode != TFTI_SYS_QR) {
         s->R = s->M + M_DOUBLES;
+        s->stage_cap = stage_cap(in->n + in->m);
+        if (!(s->stage = tfti_alloc(c, stage_bytes(s->stage_cap)))) {
+            tfti_sys_free(c, s);
+            return TFT_ERR_NOMEM;
+        }
         return TFT_OK;
     }
     s->blk_rows = block_rows(total_rows);
@@ -60,17 +78,19 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
 
 void tfti_sys_free(const tfti_ctx *c, tfti_sys *s)
 {
+    tfti_free(c, s->stage, stage_bytes(s->stage_cap));
     tfti_free(c, s->M, main_bytes(s->mode));
     tfti_free(c, s->blk, block_bytes(s->blk_rows));
     tfti_free(c, s->work, work_bytes(s->blk_rows));
-    s->M = s->blk = s->work = s->R = NULL;
+    s->M = s->blk = s->work = s->R = s->stage = NULL;
 }
 
-void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
+void tfti_sys_workspace(tfti_wsum *w, size_t total_rows, size_t features)
 {
     size_t b = block_rows(total_rows);
     tfti_wsum gram = {0, 0}, qr = {0, 0};
     tfti_wsum_block(&gram, main_bytes(TFTI_SYS_GRAM));
+    tfti_wsum_block(&gram, stage_bytes(stage_cap(features)));
     tfti_wsum_block(&qr, main_bytes(TFTI_SYS_QR));
     tfti_wsum_block(&qr, block_bytes(b));
     tfti_wsum_block(&qr, work_bytes(b));
@@ -83,6 +103,7 @@ void tfti_sys_workspace(tfti_wsum *w, size_t total_rows)
 static int factor_gram(tfti_sys *s)
 {
     double tr = 0.0;
+    tfti_stage_flush(s);
     tfti_moments_fold_pair(s->pmom, s->mom);
     tfti_moments_expand(s->mom, s->M);
     for (int c = 0; c < 27; c++) {
@@ -137,6 +158,7 @@ int tfti_sys_add(tfti_sys *s, const double *rows, int nrows)
 void tfti_sys_clear(tfti_sys *s)
 {
     memset(s->M, 0, M_DOUBLES * sizeof(double));
+    s->staged9 = s->staged4 = 0;
     s->rows = 0;
     s->blk_used = 0;
 }

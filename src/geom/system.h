@@ -32,6 +32,7 @@ enum { TFTI_PW_POINT = 0, TFTI_PW_ROW = 1, TFTI_PW_SAMPSON = 2 };
  */
 enum { TFTI_SYS_GRAM = 0, TFTI_SYS_QR = 1 };
 #define TFTI_BLOCK_ROWS 512 /* rows folded per QR update, at most */
+#define TFTI_STAGE 128      /* features per moment product, at most */
 
 typedef struct tfti_sys {
     const tfti_input *in;
@@ -42,6 +43,9 @@ typedef struct tfti_sys {
     double *M;          /* G, or R (QR) */
     double *mom;        /* GRAM: moments not yet in G (gram.c) */
     double *pmom;       /* GRAM: reduced moments of eq. 11 points */
+    double *stage;      /* GRAM: factors of features not yet in the moments */
+    size_t stage_cap;   /* features the stage holds (of each kind) */
+    size_t staged9, staged4; /* staged: full moments (eq. 9, lines), reduced */
     size_t rows;        /* rows of A folded or added */
     double *blk, *work; /* QR: the block being filled, dtpqrt workspace */
     size_t blk_rows, blk_used;
@@ -60,8 +64,9 @@ int tfti_sys_init(const tfti_ctx *c, tfti_sys *s, const tfti_input *in,
                   size_t total_rows);
 void tfti_sys_free(const tfti_ctx *c, tfti_sys *s);
 /* Bytes tfti_sys_init holds, the larger of the two modes, for total_rows
- * (tfti_linear_tensor may set up one after the other). */
-void tfti_sys_workspace(tfti_wsum *w, size_t total_rows);
+ * rows of features correspondences (tfti_linear_tensor may set up one
+ * after the other). */
+void tfti_sys_workspace(tfti_wsum *w, size_t total_rows, size_t features);
 /* Append nrows row-major rows of 27. */
 int tfti_sys_add(tfti_sys *s, const double *rows, int nrows);
 /* Complete G and factor it (normal-matrix mode). */
@@ -103,6 +108,18 @@ void tfti_moments_fold_pair(double pm[96], double mom[216]);
 void tfti_gram_line(const double q1[2][3], const double l2[3],
                     const double l3[3], double w, double mom[216]);
 void tfti_moments_expand(double mom[216], double *G);
+/* The same, staged: each feature's factors wait in s->stage, and a full
+ * stage (or tfti_stage_flush) adds them to the moments by one matrix
+ * product. */
+void tfti_stage_point9(tfti_sys *s, const double u1[3], const double u2[3],
+                       const double u3[3]);
+void tfti_stage_point4(tfti_sys *s, const double u1[3], const double u2[3],
+                       const double u3[3]);
+void tfti_stage_line(tfti_sys *s, const double q1[2][3], const double l2[3],
+                     const double l3[3], double w);
+void tfti_stage_flush(tfti_sys *s);
+/* Doubles of a stage of cap features. */
+size_t tfti_stage_doubles(size_t cap);
 void tfti_gram_rows(const double *rows, int n, double *G);
 double tfti_normal_point9(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27],

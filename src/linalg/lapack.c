@@ -1,9 +1,10 @@
 /*
- * lapack.c - the only user of lapacke.h. Column-major _work entry points
- * only: the high-level LAPACKE wrappers and the row-major path allocate
- * behind our back. Arguments are validated by the callers, so xerbla never
+ * lapack.c - the only user of lapacke.h and cblas.h. Column-major _work
+ * entry points only: the high-level LAPACKE wrappers and the row-major
+ * path allocate behind our back. Arguments are validated by the callers, so xerbla never
  * prints; any info != 0 becomes TFT_ERR_LAPACK.
  */
+#include <cblas.h>
 #include <lapacke.h>
 #include "linalg/linalg.h"
 
@@ -120,4 +121,13 @@ size_t tfti_svd_vt_lwork(int m, int n)
     int mn = m < n ? m : n, mx = m < n ? n : m;
     int a = 3 * mn + mx, b = 5 * mn;
     return (size_t)(a > b ? a : b);
+}
+
+/* C += A B^T (column-major; A m x k, B n x k): one BLAS-3 call. */
+void tfti_gemm_nt(int m, int n, int k, const double *A, int lda,
+                  const double *B, int ldb, double *C, int ldc)
+{
+    if (m > 0 && n > 0 && k > 0)
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, m, n, k, 1.0, A,
+                    lda, B, ldb, 1.0, C, ldc);
 }

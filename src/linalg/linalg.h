@@ -47,6 +47,9 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
 /* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
 int tfti_cholesky_upper(int n, double *A);
+/* C += A B^T for column-major A (m x k), B (n x k), C (m x n): BLAS dgemm. */
+void tfti_gemm_nt(int m, int n, int k, const double *A, int lda,
+                  const double *B, int ldb, double *C, int ldc);
 /* A x = b for n x n SPD A by Cholesky (dposv; n <= 32 by
  * tfti_chol_solve_small); A destroyed, b <- x. */
 int tfti_spd_solve(int n, double *A, double *b);

@@ -16,7 +16,7 @@ void tfti_solve_workspace(tfti_wsum *w, size_t n, size_t m)
 {
     tfti_wsum tensor = {0, 0}, rec = {0, 0}, alg = {0, 0}, most = {0, 0};
     size_t rows = tfti_wsum_mul(w, n, 9);
-    tfti_sys_workspace(w, rows + tfti_wsum_mul(w, m, 2));
+    tfti_sys_workspace(w, rows + tfti_wsum_mul(w, m, 2), n + m);
     tfti_linear_tensor_workspace(&tensor);
     tfti_recompute_workspace(&rec);
     tfti_algebraic_epipoles_workspace(&alg);
