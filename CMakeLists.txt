@@ -24,6 +24,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
+# Large-file support for every program (CLI, tests, examples): on 32-bit
+# targets (armhf) off_t, ino_t and the file calls (stat, readdir, fopen,
+# fseeko ...) become their 64-bit forms; without it readdir fails with
+# EOVERFLOW where a directory offset or an inode number needs more than
+# 32 bits (ext4 directories read through qemu-user, XFS, NFS) and stat
+# does so on a file over 2 GiB. No effect on 64-bit targets, nor on the
+# core, which does no I/O and has no off_t in its API.
+add_compile_definitions(_FILE_OFFSET_BITS=64)
+
 set(TFT_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
 if(TFT_WERROR)
   list(APPEND TFT_WARN -Werror)
@@ -37,6 +46,17 @@ if(TFT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+
+# The ctest time limits (TIMEOUT) are for native runs. Under an emulator
+# (a cross build's CMAKE_CROSSCOMPILING_EMULATOR: qemu-user runs the
+# tests 20 to 30 times slower) they are multiplied by this factor.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(TFT_TIMEOUT_FACTOR_DEFAULT 5)
+else()
+  set(TFT_TIMEOUT_FACTOR_DEFAULT 1)
+endif()
+set(TFT_TEST_TIMEOUT_FACTOR ${TFT_TIMEOUT_FACTOR_DEFAULT} CACHE STRING
+    "Multiplier of the ctest time limits (5 under an emulator, else 1)")
 
 enable_testing()
 add_subdirectory(src)

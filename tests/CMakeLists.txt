@@ -16,8 +16,34 @@ target_compile_definitions(tft_tests PRIVATE _XOPEN_SOURCE=700
 target_link_libraries(tft_tests PRIVATE trifocal_internal tftsynth
   PkgConfig::CHECK m)
 
-add_test(NAME unit COMMAND tft_tests)
-set_tests_properties(unit PROPERTIES TIMEOUT 600)
+math(EXPR TFT_UNIT_TIMEOUT "600 * ${TFT_TEST_TIMEOUT_FACTOR}")
+# Under an emulator the suite takes minutes (qemu-user: about 2.5
+# CPU-minutes in light mode), so a cross build registers every suite of
+# support/suites.h as a test of its own, unit_<suite> (CK_RUN_SUITE),
+# which ctest -j spreads over the cores. A suite that runs no check fails.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(TFT_UNIT_PER_SUITE_DEFAULT ON)
+else()
+  set(TFT_UNIT_PER_SUITE_DEFAULT OFF)
+endif()
+option(TFT_UNIT_PER_SUITE "One ctest test per Check suite (unit_<suite>)"
+       ${TFT_UNIT_PER_SUITE_DEFAULT})
+if(TFT_UNIT_PER_SUITE)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/support/suites.h)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/support/suites.h TFT_SUITES
+       REGEX "^Suite \\*[a-z0-9_]+_suite\\(void\\);$")
+  list(TRANSFORM TFT_SUITES REPLACE "^Suite \\*([a-z0-9_]+)_suite.*" "\\1")
+  foreach(suite IN LISTS TFT_SUITES)
+    add_test(NAME unit_${suite} COMMAND tft_tests)
+    set_tests_properties(unit_${suite} PROPERTIES TIMEOUT ${TFT_UNIT_TIMEOUT}
+      ENVIRONMENT "CK_RUN_SUITE=${suite}"
+      FAIL_REGULAR_EXPRESSION "Checks: 0,")
+  endforeach()
+else()
+  add_test(NAME unit COMMAND tft_tests)
+  set_tests_properties(unit PROPERTIES TIMEOUT ${TFT_UNIT_TIMEOUT})
+endif()
 
 # No allocator call from a handle in a caller-owned buffer (own executable).
 add_subdirectory(noheap)

@@ -8,6 +8,7 @@
  * the true cameras. Skipped, with a note, when the folder is absent.
  */
 #include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -153,20 +154,24 @@ START_TEST(test_vectors)
     const char *dir = tf_vectors_dir();
     struct dirent *d;
     char name[256];
-    int count = 0;
+    int count = 0, err;
     DIR *dp;
     if (!dir)
         return;
     dp = opendir(dir);
-    ck_assert_msg(dp != NULL, "cannot list %s", dir);
-    while ((d = readdir(dp)) != NULL)
+    ck_assert_msg(dp != NULL, "cannot list %s: %s", dir, strerror(errno));
+    /* readdir's end and its failure (e.g. EOVERFLOW: a 32-bit build
+     * without large-file support) differ only in errno. */
+    for (errno = 0; (d = readdir(dp)) != NULL; errno = 0)
         if (vector_name(d->d_name, name, sizeof name)) {
             check_vector(dir, name);
             count++;
         }
+    err = errno;
     closedir(dp);
     printf("vectors: %d vectors checked in %s\n", count, dir);
     fflush(stdout);
+    ck_assert_msg(err == 0, "readdir %s: %s", dir, strerror(err));
     ck_assert_int_gt(count, 0);
 }
 END_TEST

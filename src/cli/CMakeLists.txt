@@ -14,8 +14,10 @@ install(TARGETS tft RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Conformance vectors live outside the repository (../shared/vectors);
 # the CLI test uses them when the folder exists and skips them otherwise.
+# A cross build's tft runs through CMAKE_CROSSCOMPILING_EMULATOR.
 set(TFT_VECTORS_DIR "${PROJECT_SOURCE_DIR}/../shared/vectors" CACHE PATH
     "Folder of conformance vectors (NAME.txt + NAME.expected.json)")
 add_test(NAME cli
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/run_cli_tests.sh
-          $<TARGET_FILE:tft> ${TFT_VECTORS_DIR})
+          $<TARGET_FILE:tft> "${TFT_VECTORS_DIR}"
+          ${CMAKE_CROSSCOMPILING_EMULATOR})

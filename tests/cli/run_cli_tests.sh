@@ -1,19 +1,41 @@
 #!/bin/sh
-# run_cli_tests.sh TFT_BINARY [VECTORS_DIR]
+# run_cli_tests.sh TFT_BINARY [VECTORS_DIR [EMULATOR [EMULATOR_ARG...]]]
 #
 # End-to-end tests of the tft program: JSON output, exit codes, error
 # messages naming FILE:LINE, PLY output and the demo. Input files are made
 # here (mostly by 'tft demo --dump'). With VECTORS_DIR, every NAME.txt
 # that has a NAME.expected.json is solved and compared (compare_vector.py);
 # a missing folder is reported and skipped. Needs python3 for the JSON.
+#
+# With EMULATOR (or, when none is given, $TFT_EMULATOR: a command split
+# at blanks), tft runs as EMULATOR [EMULATOR_ARG...] TFT_BINARY ARGS: a
+# cross-built tft under qemu-user. ctest passes CMake's
+# CMAKE_CROSSCOMPILING_EMULATOR (see cmake/toolchain-*.cmake).
 
 set -u
-TFT=${1:?usage: run_cli_tests.sh TFT_BINARY [VECTORS_DIR]}
+USAGE="usage: run_cli_tests.sh TFT_BINARY [VECTORS_DIR [EMULATOR [ARG...]]]"
+TFT=${1:?$USAGE}
 VEC=${2:-}
+shift
+[ $# -gt 0 ] && shift
+# shellcheck disable=SC2086 # TFT_EMULATOR is a command line
+[ $# -eq 0 ] && [ -n "${TFT_EMULATOR:-}" ] && set -- $TFT_EMULATOR
 HERE=$(cd "$(dirname "$0")" && pwd)
 T=$(mktemp -d "${TMPDIR:-/tmp}/tftcli.XXXXXX") || exit 2
 trap 'rm -rf "$T"' EXIT
 trap 'exit 130' INT TERM
+if [ $# -gt 0 ]; then
+    # $T/tft-emulated: exec EMULATOR ARG... TFT_BINARY "$@", each word
+    # single-quoted, so that the rest of the script runs it as it would tft.
+    quote() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"; }
+    {
+        printf '#!/bin/sh\nexec'
+        for w in "$@" "$TFT"; do printf ' %s' "$(quote "$w")"; done
+        printf ' "$@"\n'
+    } >"$T/tft-emulated" && chmod +x "$T/tft-emulated" || exit 2
+    echo "# tft runs as: $(sed -n 2p "$T/tft-emulated")"
+    TFT=$T/tft-emulated
+fi
 pass=0
 fail=0
 

@@ -32,5 +32,6 @@ Suite *workspace_suite(void);
 Suite *six_point_suite(void);
 Suite *degeneracy_suite(void);
 Suite *algebraic_suite(void);
+Suite *files_suite(void);
 
 #endif

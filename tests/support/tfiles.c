@@ -1,9 +1,11 @@
 /*
  * tfiles.c - reading test data and locating the conformance vectors.
  */
+#include <errno.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include "tfiles.h"
 
@@ -27,10 +29,18 @@ char *tf_read_file(const char *path, size_t *len)
     return buf;
 }
 
+/* Whether path is a directory; if not, errno says why (ENOTDIR for
+ * another kind of file). */
 static int is_dir(const char *path)
 {
     struct stat st;
-    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+    if (stat(path, &st) != 0)
+        return 0;
+    if (!S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return 0;
+    }
+    return 1;
 }
 
 void tf_resolve_vectors_dir(void)
@@ -56,8 +66,8 @@ const char *tf_vectors_dir(void)
         return NULL;
     }
     if (!is_dir(v)) {
-        printf("NOTE: TFT_VECTORS_DIR=%s is absent: vector tests skipped\n",
-               v);
+        printf("NOTE: TFT_VECTORS_DIR=%s is absent (%s): vector tests "
+               "skipped\n", v, strerror(errno));
         return NULL;
     }
     return v;

@@ -8,5 +8,6 @@ target_compile_options(tft_threads PRIVATE ${TFT_WARN})
 target_compile_definitions(tft_threads PRIVATE _XOPEN_SOURCE=700)
 target_link_libraries(tft_threads PRIVATE trifocal tftsynth Threads::Threads m)
 add_test(NAME threads COMMAND tft_threads 4 3)
-set_tests_properties(threads PROPERTIES TIMEOUT 600
+math(EXPR TFT_THREADS_TIMEOUT "600 * ${TFT_TEST_TIMEOUT_FACTOR}")
+set_tests_properties(threads PROPERTIES TIMEOUT ${TFT_THREADS_TIMEOUT}
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
