@@ -84,7 +84,7 @@ int fz_is_rms(double r) { return !isnan(r) && r >= 0.0; }
 typedef struct bufs {
     size_t n, m;
     double *xyz, *X, *seg, *segh, *pres, *lres;
-    int *finite;
+    unsigned char *finite;
 } bufs;
 
 static void bufs_alloc(bufs *b, const tft_problem *p)
@@ -94,7 +94,7 @@ static void bufs_alloc(bufs *b, const tft_problem *p)
     b->xyz = malloc((3 * b->n + 1) * sizeof(double));
     b->X = malloc((4 * b->n + 1) * sizeof(double));
     b->pres = malloc((b->n + 1) * sizeof(double));
-    b->finite = malloc((b->n + 1) * sizeof(int));
+    b->finite = malloc(b->n + 1);
     b->seg = malloc((6 * b->m + 1) * sizeof(double));
     b->segh = malloc((8 * b->m + 1) * sizeof(double));
     b->lres = malloc((b->m + 1) * sizeof(double));

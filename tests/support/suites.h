@@ -39,5 +39,6 @@ Suite *linalg_suite(void);
 Suite *covariance_suite(void);
 Suite *covariance_api_suite(void);
 Suite *covariance_mc_suite(void);
+Suite *files_suite(void);
 
 #endif
