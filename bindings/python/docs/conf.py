@@ -40,6 +40,10 @@ def _options_page() -> str:
         hi = ")" if info.max == float("inf") else "]"
         if info.type == "enum":
             takes = ", ".join('``"%s"``' % v for v in info.values)
+        elif info.min_or_max:
+            num = "%d" if info.type == "int" else "%g"
+            takes = ("%s " + num + " or " + num) % (info.type, info.min,
+                                                    info.max)
         else:
             num = "%d" if info.type == "int" else "%g"
             takes = ("%s %s" + num + ", %s%s") % (

@@ -188,6 +188,30 @@ def test_status_families_agree_with_the_error_classes():
                if cap.status_base(c) == gen.TFT_ERR_INVALID_ARGUMENT}
     assert degenerate == {7, 14, 15, 16, 19}
     assert invalid == {1, 17, 18, 20}
+    assert cap.status_base(gen.TFT_ERR_AT_INFINITY) == 21    # its own
+
+
+def test_min_or_max_options_take_only_their_bounds():
+    """An option flagged TFT_OPTION_MIN_OR_MAX takes its min and its max
+    and nothing between (equations_per_point: 4 or 9); the others take
+    their whole range."""
+    table = trifocal.option_table()
+    flagged = [name for name, i in table.items() if i.min_or_max]
+    assert flagged == ["equations_per_point"]
+    info = table["equations_per_point"]
+    assert (info.min, info.max) == (4, 9) and info.default in (4, 9)
+    with trifocal.Problem() as p:
+        for name in flagged:
+            lo, hi = table[name].min, table[name].max
+            p.set_option(name, lo)
+            p.set_option(name, hi)
+            assert p.get_option(name) == hi
+            for between in range(int(lo) + 1, int(hi)):
+                with pytest.raises(trifocal.InvalidArgument, match=name):
+                    p.set_option(name, between)
+            assert p.get_option(name) == hi
+        p.set_option("max_iterations", 7)           # unflagged: a range
+        assert p.get_option("max_iterations") == 7
 
 
 def test_enum_name_helpers_read_the_constants():

@@ -34,6 +34,8 @@ def test_python_m_trifocal_equals_c_cli(packaged, demo_path):
         pytest.skip("TFT_CLI is not set")
     for args in (["solve", "--no-refine", demo_path],
                  ["solve", "--ransac", "--seed", "3", demo_path],
+                 ["solve", "--covariance", demo_path],
+                 ["solve", "--covariance", "--sigma", "0.5", demo_path],
                  ["version"]):
         want = run([exe] + args)
         got = run([sys.executable, "-m", "trifocal"] + args)

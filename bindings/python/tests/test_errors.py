@@ -21,6 +21,7 @@ CLASSES = {
     15: trifocal.Concurrent, 16: trifocal.CoincidentCentres,
     17: trifocal.BadThreshold, 18: trifocal.BadConfidence,
     19: trifocal.NoGoodSample, 20: trifocal.OutOfRange,
+    21: trifocal.AtInfinity,
 }
 
 
@@ -76,6 +77,9 @@ def test_python_base_classes():
                 trifocal.OutOfRange):
         assert issubclass(cls, trifocal.InvalidArgument)
         assert not issubclass(cls, trifocal.Degenerate)
+    # its own family: not an input value, not a degeneracy of the solve
+    assert not issubclass(trifocal.AtInfinity, (
+        trifocal.Degenerate, trifocal.InvalidArgument, ValueError))
     assert issubclass(trifocal.OutOfMemory, MemoryError)
     assert issubclass(trifocal.NotSolved, RuntimeError)
     assert issubclass(trifocal.LibraryNotFound, ImportError)
@@ -497,7 +501,8 @@ CALLS = [("clear", ()), ("add_point", (np.ones(6),)),
          ("points_h", ()), ("lines", ()), ("lines_h", ()), ("residuals", ()),
          ("feature_residuals", ()), ("result", ()), ("solve_robust", ()),
          ("robust_info", ()), ("inliers", ()), ("diagnostic", ("null_gap",)),
-         ("diagnostics", ())]
+         ("diagnostics", ()), ("covariance", ("tensor",)),
+         ("covariances", ()), ("transfer_point_cov", ([1, 2], [3, 4]))]
 
 
 def test_calls_cover_the_public_methods():

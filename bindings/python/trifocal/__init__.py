@@ -8,6 +8,8 @@ IJCV 1997), through ctypes.
 >>> r.residuals["refined"]["points_rms"]        # pixels
 >>> r = trifocal.solve(points, lines, ransac=True, threshold=2.0, seed=1)
 >>> r.inliers["points"], r.robust["samples"]    # (n,) bool, robust figures
+>>> r = trifocal.solve(points, lines, covariance=True)
+>>> r.covariance["tensor"].shape, r.covariance["sigma"]  # (27, 27), pixels
 
 ``solve`` is the one-call entry point; :class:`Problem` exposes the library
 handle step by step.  Errors are :class:`TrifocalError` subclasses, one per
@@ -22,7 +24,8 @@ from typing import Mapping
 
 from . import _capi
 from ._arrays import ArrayInput, BoolArray, FloatArray
-from ._errors import (BadConfidence, BadThreshold, Coincident,
+from ._covariance import Covariance, EpipoleCovariances
+from ._errors import (AtInfinity, BadConfidence, BadThreshold, Coincident,
                       CoincidentCentres, Collinear, Concurrent, Degenerate,
                       InvalidArgument, LapackError, LibraryNotFound, Misuse,
                       NoConvergence, NoGoodSample, NonFinite, NotSolved,
@@ -64,7 +67,8 @@ def option_table() -> Mapping[str, OptionInfo]:
 __all__ = [
     "solve", "Problem", "Result", "Residuals", "RMS", "Refinement",
     "Epipoles", "Fundamental", "Allocator", "Inliers", "RobustInfo",
-    "Diagnostics", "OptionInfo", "OptionValue", "option_table",
+    "Diagnostics", "Covariance", "EpipoleCovariances", "OptionInfo",
+    "OptionValue", "option_table",
     "ArrayInput", "FloatArray", "BoolArray",
     "workspace_size",
     "tensor_from_cameras", "transfer_point", "transfer_line",
@@ -73,6 +77,6 @@ __all__ = [
     "Coincident", "Collinear", "Degenerate", "NoConvergence", "OutOfMemory",
     "LapackError", "Misuse", "NotSolved", "ParseError", "Planar",
     "Concurrent", "CoincidentCentres", "BadThreshold", "BadConfidence",
-    "NoGoodSample", "OutOfRange", "LibraryNotFound",
+    "NoGoodSample", "OutOfRange", "AtInfinity", "LibraryNotFound",
     "library_path", "library_version", "strerror", "__version__",
 ]

@@ -12,7 +12,8 @@ code that refines an older one derives from the older one's class, so code
 written before the refinement still catches it. :class:`Planar`,
 :class:`Concurrent`, :class:`CoincidentCentres` and :class:`NoGoodSample`
 are :class:`Degenerate`; :class:`BadThreshold`, :class:`BadConfidence` and
-:class:`OutOfRange` are :class:`InvalidArgument`.
+:class:`OutOfRange` are :class:`InvalidArgument`; every other code (also
+:class:`AtInfinity`) is its own family.
 
 The codes come from :mod:`trifocal._generated` (written from the header);
 this module does not load the library, so the loader can raise
@@ -47,6 +48,7 @@ __all__ = [
     "BadConfidence",
     "NoGoodSample",
     "OutOfRange",
+    "AtInfinity",
     "LibraryNotFound",
     "error_class",
     "make_error",
@@ -210,6 +212,13 @@ class OutOfRange(InvalidArgument):
     code = g.TFT_ERR_OUT_OF_RANGE
 
 
+class AtInfinity(TrifocalError):
+    """TFT_ERR_AT_INFINITY: the quantity asked for (an epipole, a 3D point)
+    is at infinity, so it has no covariance in pixels or coordinates."""
+
+    code = g.TFT_ERR_AT_INFINITY
+
+
 class LibraryNotFound(ImportError):
     """The shared library libtrifocal could not be loaded.
 
@@ -228,7 +237,7 @@ _BY_CODE: Dict[int, Type[TrifocalError]] = {
                 Collinear, Degenerate, NoConvergence, OutOfMemory,
                 LapackError, Misuse, NotSolved, ParseError, Planar,
                 Concurrent, CoincidentCentres, BadThreshold, BadConfidence,
-                NoGoodSample, OutOfRange)
+                NoGoodSample, OutOfRange, AtInfinity)
 }
 
 

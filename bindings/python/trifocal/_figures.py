@@ -20,7 +20,6 @@ import numpy as np
 
 from . import _capi as cap
 from ._arrays import BoolArray, address_or_null
-from ._errors import NotSolved
 
 
 class Refinement(TypedDict):
@@ -123,12 +122,6 @@ def robust_info(h: int) -> RobustInfo:
 
 def inliers(h: int, n: int, m: int) -> Inliers:
     """The inlier masks of the last robust solve (n points, m lines)."""
-    if n + m == 0:
-        # Without correspondences there is no robust solution. The header
-        # allows NULL for this empty mask, but libtrifocal 1.0.0 answers
-        # NULL with INVALID_ARGUMENT before it looks for a solution.
-        raise NotSolved(cap.message(cap.TFT_ERR_NOT_SOLVED),
-                        cap.TFT_ERR_NOT_SOLVED)
     mask = np.empty(n + m, dtype=np.uint8)
     cap.tft_get_inliers(h, address_or_null(mask))
     return {"points": mask[:n] != 0, "lines": mask[n:] != 0}

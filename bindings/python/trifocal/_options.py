@@ -38,6 +38,8 @@ class OptionInfo:
         type: ``"int"``, ``"real"`` or ``"enum"``.
         min, max: the range (``max`` is ``inf`` without an upper bound).
         min_excluded: the range is (min, max] rather than [min, max].
+        min_or_max: min and max are the only values (not the range
+            between them): ``equations_per_point`` takes 4 or 9.
         default: the default value, decoded like :meth:`decode`.
         values: for an enum option, its value names in value order (the
             library's spelling, e.g. ``("recompute", "closed-form",
@@ -51,6 +53,7 @@ class OptionInfo:
     min: float
     max: float
     min_excluded: bool
+    min_or_max: bool
     default: OptionValue
     values: Tuple[str, ...]
     help: str
@@ -118,6 +121,7 @@ def _info(key: int) -> OptionInfo:
         key=key, name=(name.value or b"").decode(), type=kind,
         min=lo.value, max=hi.value,
         min_excluded=bool(flags.value & cap.TFT_OPTION_MIN_EXCLUDED),
+        min_or_max=bool(flags.value & cap.TFT_OPTION_MIN_OR_MAX),
         default=0, values=values,
         help=(cap.tft_option_help(key) or b"").decode())
     object.__setattr__(info, "default", info.decode(default.value))

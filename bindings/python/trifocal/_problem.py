@@ -7,14 +7,16 @@ import os
 import threading
 import weakref
 from ctypes import addressof, byref, c_char, c_double, c_size_t
-from typing import Any, Callable, Dict, List, Optional, Tuple, Union
+from typing import (Any, Callable, Dict, List, Literal, Optional, Tuple,
+                    Union, overload)
 
 import numpy as np
 
 from . import _capi as cap
-from . import _options
+from . import _covariance, _options
 from ._arrays import (CAMERAS_SHAPES, ArrayInput, BoolArray, FloatArray,
                       address_or_null, fixed, rows, rows_exact)
+from ._covariance import Covariance
 from ._errors import InvalidArgument, Misuse
 from ._figures import (DIAGNOSTICS, Diagnostics, Inliers, Refinement,
                        RobustInfo, diagnostics, inliers, is_refined,
@@ -531,11 +533,79 @@ class Problem:
                                           address_or_null(lr))
         return pr, lr
 
-    def result(self) -> Result:
+    def result(self, *, covariance: bool = False) -> Result:
         """Every result of the current solution at once (as solve() returns
         them); ``refinement`` is None unless it comes from a refinement,
-        ``inliers`` and ``robust`` unless from solve_robust()."""
+        ``inliers`` and ``robust`` unless from solve_robust(), and
+        ``covariance`` unless ``covariance=True`` (see
+        :meth:`covariances`)."""
         with self._lock:
             h = self._live()
             n, m = cap.count(h)
-            return collect(h, n, m, is_refined(h), is_robust(h))
+            return collect(h, n, m, is_refined(h), is_robust(h), covariance)
+
+    # ---- covariances (after refine(), or a solve_robust() that refined) --
+
+    @overload
+    def covariance(self, kind: Literal["sigma", "sigma_estimated"],
+                   index: int = 0) -> float: ...
+
+    @overload
+    def covariance(self, kind: Literal["tensor", "e21", "e31", "cameras",
+                                       "point"],
+                   index: int = 0) -> FloatArray: ...
+
+    @overload
+    def covariance(self, kind: Union[str, int],
+                   index: int = 0) -> Union[float, FloatArray]: ...
+
+    def covariance(self, kind: Union[str, int],
+                   index: int = 0) -> Union[float, FloatArray]:
+        """One first-order covariance of the refined solution
+        (tft_get_covariance), for noise of standard deviation sigma on
+        every image coordinate (the option ``noise_sigma``, or when it is
+        0 the estimate from the refined cost):
+
+        - ``"tensor"``: (27, 27) of :meth:`tensor`'s unit tensor (rank 18);
+        - ``"e21"``, ``"e31"``: (2, 2) of the epipole's (x, y), pixels^2;
+        - ``"cameras"``: (24, 24) of P2 then P3 (rank 18; the gauge is the
+          refinement's, see the library's documentation);
+        - ``"point"``: (3, 3) of point ``index``'s (X, Y, Z);
+        - ``"sigma"``, ``"sigma_estimated"``: the sigma used and the
+          estimate sqrt(cost / (N - d)), pixels (floats).
+
+        A raw TFT_COV_* value works too. Raises NotSolved without a
+        refinement of the current solution (or for an outlier of the
+        robust solve), AtInfinity for an epipole or a point at infinity,
+        TooFew when sigma must be estimated without redundancy (set
+        ``noise_sigma``), InvalidArgument for an unknown kind or an index
+        out of range."""
+        with self._lock:
+            return _covariance.covariance(self._live(), kind, index)
+
+    def covariances(self) -> Covariance:
+        """Every covariance of the refined solution at once (as
+        ``solve(..., covariance=True)`` gives them in
+        ``Result.covariance``), None where the library says a block is
+        undefined: an epipole or a point at infinity, an outlier of the
+        robust solve, ``sigma_estimated`` without redundancy."""
+        with self._lock:
+            h = self._live()
+            return _covariance.covariances(h, cap.count(h)[0])
+
+    def transfer_point_cov(self, x1: ArrayInput, x2: ArrayInput,
+                           cov12: Optional[ArrayInput] = None
+                           ) -> Tuple[FloatArray, FloatArray]:
+        """Guided matching (tft_transfer_point_cov): the point x3 (2,) that
+        x1, x2 (pixels; a new correspondence, not one of the estimate's)
+        transfer to in view 3 by the refined tensor (eq. 7), and its
+        (2, 2) covariance: the tensor's, plus that of the measured x1, x2
+        when cov12 ((4, 4) or (16,), of (x1, y1, x2, y2), pixels^2) is
+        given. The region to search for x3's own feature adds that
+        feature's noise (sigma^2 I). Raises NotSolved without a refinement,
+        Degenerate when the transfer is undefined or at infinity,
+        InvalidArgument for a cov12 that is not symmetric or has a negative
+        variance, NonFinite for NaN/Inf."""
+        with self._lock:
+            return _covariance.transfer_point_cov(self._live(), x1, x2,
+                                                  cov12)

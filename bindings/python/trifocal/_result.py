@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _capi as cap
 from ._arrays import BoolArray, FloatArray, address
+from ._covariance import Covariance, covariances
 from ._figures import (Inliers, Refinement, RobustInfo, inliers,
                        refine_info, robust_info)
 
@@ -80,12 +81,18 @@ class Result:
             (m,) bool}`` (True = inlier), else None.
         robust: after a robust solve, its figures (:class:`RobustInfo`:
             samples, inlier counts, score, ...), else None.
+        covariance: with ``covariance=True``, the first-order covariances
+            of the refined solution (:class:`Covariance`: sigma,
+            sigma_estimated, tensor (27, 27), epipoles ``{"e21": (2, 2) or
+            None, "e31": ...}``, cameras (24, 24), points: a (3, 3) or None
+            per point), else None.
     """
 
     def __init__(self, buf: FloatArray, n: int, m: int, residuals: Residuals,
                  refinement: Optional[Refinement],
                  inliers: Optional[Inliers] = None,
-                 robust: Optional[RobustInfo] = None) -> None:
+                 robust: Optional[RobustInfo] = None,
+                 covariance: Optional[Covariance] = None) -> None:
         self._buf = buf
         self._n = n
         self._m = m
@@ -93,6 +100,7 @@ class Result:
         self.refinement = refinement
         self.inliers = inliers
         self.robust = robust
+        self.covariance = covariance
 
     @cached_property
     def tensor(self) -> FloatArray:
@@ -156,6 +164,8 @@ class Result:
         if self.robust is not None:
             s += "; inliers: %d points, %d lines" % (
                 self.robust["inlier_points"], self.robust["inlier_lines"])
+        if self.covariance is not None:
+            s += "; sigma %.4g px" % self.covariance["sigma"]
         return s + ")"
 
 
@@ -169,12 +179,13 @@ def _rms_text(r: RMS) -> str:
 
 
 def collect(h: int, n: int, m: int, refined: bool,
-            robust: bool = False) -> Result:
+            robust: bool = False, covariance: bool = False) -> Result:
     """Every result of a solved handle with n points and m lines, read into
     one preallocated buffer (no per-result allocation, no Python loops).
     refined: whether tft_refine succeeded on it; robust: whether the
     solution comes from tft_solve_robust (then the inliers and the robust
-    figures are read too).
+    figures are read too); covariance: read the covariances too (a loop
+    over the points, one call each).
 
     Buffer layout (doubles): tensor 0, tensor_linear 27, singular values 54,
     cameras 81, e21 117, e31 120, F21 123, F31 132, linear RMS 141-142,
@@ -209,4 +220,5 @@ def collect(h: int, n: int, m: int, refined: bool,
                   {"linear": rms(buf[141], buf[142], n, m), "refined": ref},
                   refine_info(h) if refined else None,
                   inliers(h, n, m) if robust else None,
-                  robust_info(h) if robust else None)
+                  robust_info(h) if robust else None,
+                  covariances(h, n) if covariance else None)

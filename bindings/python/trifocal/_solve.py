@@ -18,6 +18,8 @@ ROBUST_DEFAULTS = {"threshold": DEFAULT_THRESHOLD,
                    "confidence": DEFAULT_CONFIDENCE, "seed": DEFAULT_SEED}
 #: the options that only a robust solve reads
 _ROBUST_OPTIONS = tuple(_options.names_with_prefix("ransac_"))
+#: the options that only the covariances read (noise_sigma)
+_COVARIANCE_OPTIONS = (_options.lookup(cap.TFT_OPT_NOISE_SIGMA).name,)
 
 
 def _robust_only(given: List[str]) -> TypeError:
@@ -27,6 +29,25 @@ def _robust_only(given: List[str]) -> TypeError:
         "ransac=True or leave %s out" % (
             ", ".join(given), "s" if one else "", "it is" if one else
             "they are", "it" if one else "them"))
+
+
+def _covariance_check(covariance: bool, refine: bool,
+                      options: Any) -> None:
+    """covariance=True needs the refinement; the options only the
+    covariances read need covariance=True (else they would be silently
+    ignored)."""
+    if covariance and not refine:
+        raise TypeError(
+            "solve(): covariance=True is the covariance of the refined "
+            "solution: drop refine=False")
+    if not covariance:
+        given = [k for k in options
+                 if k.replace("-", "_") in _COVARIANCE_OPTIONS]
+        if given:
+            raise TypeError(
+                "solve(): %s needs covariance=True (it is read only for the "
+                "covariances); pass covariance=True or leave it out"
+                % ", ".join(given))
 
 
 def _robust_setup(ransac: bool, threshold: Optional[float],
@@ -52,7 +73,7 @@ def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
           *, refine: bool = True, ransac: bool = False,
           threshold: Optional[float] = None,
           confidence: Optional[float] = None, seed: Optional[int] = None,
-          **options: Any) -> Result:
+          covariance: bool = False, **options: Any) -> Result:
     """Solve three-view geometry from point and line correspondences.
 
     Args:
@@ -72,22 +93,32 @@ def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
             (default 0.999).
         seed: with ransac, the sampler's seed (0 <= seed < 2**64, default
             1); the result is deterministic for a given seed.
+        covariance: also compute the first-order covariances of the
+            refined solution into ``Result.covariance`` (tensor, epipoles,
+            cameras, points; with ransac of the inliers' refinement), as
+            ``tft solve --covariance`` does; needs the refinement. sigma is
+            the option ``noise_sigma`` (pixels) when given, else estimated
+            from the refined cost.
         **options: library options by name, from the library's table
             (:func:`trifocal.option_table`), e.g. ``equations_per_point=9``,
             ``camera_method="closed-form"``, ``max_iterations=50``,
-            ``loss="huber"``, and with ransac ``ransac_sampler="six-point"``.
+            ``loss="huber"``, with ransac ``ransac_sampler="six-point"``,
+            and with covariance ``noise_sigma=0.5``.
 
     Returns:
         A :class:`Result` (tensor (3, 3, 3) with ``tensor[i, j, k] =
         T_i^{jk}``, cameras (3, 3, 4), epipoles, fundamental, points3d,
         lines3d, residuals, refinement; with ransac also ``inliers``
-        (``{"points": (n,) bool, "lines": (m,) bool}``) and ``robust``).
+        (``{"points": (n,) bool, "lines": (m,) bool}``) and ``robust``;
+        with covariance also ``covariance``, a :class:`Covariance`).
 
     Raises:
         ValueError: an array of the wrong shape (before calling the library).
         TypeError: a non-numeric array, an unknown option name, an option
-            value that is no number, or threshold, confidence, seed or a
-            ``ransac_*`` option without ``ransac=True``.
+            value that is no number, threshold, confidence, seed or a
+            ``ransac_*`` option without ``ransac=True``, ``noise_sigma``
+            without ``covariance=True``, or ``covariance=True`` with
+            ``refine=False``.
         NonFinite: NaN or Inf in the input (a ValueError, from the library).
         OutOfRange: a coordinate beyond +-1e100 (an InvalidArgument).
         ZeroLength: a segment with coinciding endpoints (a ValueError).
@@ -105,6 +136,7 @@ def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
     pts = rows(points, 6, "points")
     seg = rows(lines, 12, "lines", "m")
     robust = _robust_setup(ransac, threshold, confidence, seed, options)
+    _covariance_check(covariance, refine, options)
     pairs = _options.encode_all(options, "solve(): ") if options else []
     if robust is not None and not refine:  # `tft solve --ransac --no-refine`
         pairs.append((cap.TFT_OPT_MAX_ITERATIONS, 0.0))
@@ -125,7 +157,7 @@ def solve(points: Optional[ArrayInput], lines: Optional[ArrayInput] = None,
         if rc:
             raise _solve_error(rc, h)
         refined = is_refined(h) if robust is not None else bool(refine)
-        return collect(h, n, m, refined, robust is not None)
+        return collect(h, n, m, refined, robust is not None, covariance)
     finally:
         cap.tft_problem_destroy(h)
 
