@@ -93,7 +93,7 @@ function(trifocal_cpp_program name source std)
 endfunction()
 
 foreach(std IN LISTS TRIFOCAL_CPP_STANDARDS)
-  foreach(t header results free errors oom raii robust options)
+  foreach(t header results free errors oom raii robust options covariance)
     trifocal_cpp_program(test_${t}_cxx${std} tests/test_${t}.cpp ${std})
     add_test(NAME cpp_${t}_cxx${std}
              COMMAND test_${t}_cxx${std} ${TRIFOCAL_CPP_DEMO_SCENE})

@@ -10,7 +10,11 @@
  *   trifocal::options()   the library's option table; options by name
  *   free functions        tensor_from_cameras, transfer_point, transfer_line,
  *                         tensor_transform, epipoles_from_tensor,
- *                         fundamental_from_tensor, workspace_size
+ *                         fundamental_from_tensor, workspace_size,
+ *                         covariance_size
+ *   Problem::covariance() the first-order covariances after refine()
+ *                         (a Covariance struct, or one kind at a time) and
+ *                         Problem::transfer_point_cov (guided matching)
  *
  * Error model (exceptions, never a crash):
  *   - a wrong-sized array (checked here, before the C library is called)
@@ -25,6 +29,7 @@
  *     invalid_argument_errors; planar_error, concurrent_error,
  *     coincident_centres_error and no_good_sample_error are
  *     degenerate_errors), so a handler of the older code catches them;
+ *     every other code (also at_infinity_error) is its own family;
  *     see "exceptions" below for the whole tree;
  *   - using a Problem that was moved from or close()d throws
  *     std::logic_error;
@@ -205,7 +210,8 @@ enum class status : int {
     bad_threshold = TFT_ERR_BAD_THRESHOLD,
     bad_confidence = TFT_ERR_BAD_CONFIDENCE,
     no_good_sample = TFT_ERR_NO_GOOD_SAMPLE,
-    out_of_range = TFT_ERR_OUT_OF_RANGE
+    out_of_range = TFT_ERR_OUT_OF_RANGE,
+    at_infinity = TFT_ERR_AT_INFINITY
 };
 
 /* The family of a code (tft_status_base): a code that refines an older
@@ -232,7 +238,8 @@ enum class option : int {
     ransac_sampler = TFT_OPT_RANSAC_SAMPLER,
     ransac_local_rounds = TFT_OPT_RANSAC_LOCAL_ROUNDS,
     epipoles = TFT_OPT_EPIPOLES,
-    point_reweight = TFT_OPT_POINT_REWEIGHT
+    point_reweight = TFT_OPT_POINT_REWEIGHT,
+    noise_sigma = TFT_OPT_NOISE_SIGMA
 };
 
 /* Minimal samples of the robust solve (option::ransac_sampler). */
@@ -304,6 +311,18 @@ enum class rinfo : int {
     required_samples = TFT_RINFO_REQUIRED_SAMPLES
 };
 
+/* What Problem::covariance(kind, index) returns (tft_covariance_kind);
+ * covariance_size(kind) doubles, row-major. */
+enum class covariance_kind : int {
+    tensor = TFT_COV_TENSOR,   /* 27 x 27 of tensor()'s unit tensor, rank 18 */
+    e21 = TFT_COV_E21,         /* 2 x 2 of e21 (x, y), pixels^2 */
+    e31 = TFT_COV_E31,         /* 2 x 2 of e31 */
+    cameras = TFT_COV_CAMERAS, /* 24 x 24 of P2 then P3, rank 18 */
+    point = TFT_COV_POINT,     /* 3 x 3 of point index's (X, Y, Z) */
+    sigma = TFT_COV_SIGMA,     /* 1 value: the sigma used, pixels */
+    sigma_estimated = TFT_COV_SIGMA_ESTIMATED /* 1: sqrt(cost / (N - d)) */
+};
+
 /* What a caller-owned buffer must serve (tft_work_flags), combined with |. */
 enum class work : int {
     solve = TFT_WORK_SOLVE,
@@ -351,6 +370,29 @@ struct Inliers {
     std::vector<bool> lines{};
 };
 
+/* Every first-order covariance of a refined solution (Problem::covariance()),
+ * row-major, for noise of standard deviation sigma on every image
+ * coordinate; the same members as the CLI's "covariance" JSON. An empty
+ * optional where the library says a block is undefined: an epipole or a
+ * point at infinity, a point that is an outlier of the robust solve, the
+ * estimate of sigma without redundancy (N <= d). */
+struct Covariance {
+    double sigma = 0.0;                     /* the sigma used, pixels */
+    std::optional<double> sigma_estimated{}; /* sqrt(cost / (N - d)) */
+    std::array<double, 27 * 27> tensor{};   /* of the unit tensor, rank 18 */
+    std::optional<std::array<double, 4>> e21{}; /* of e21's (x, y), px^2 */
+    std::optional<std::array<double, 4>> e31{};
+    std::array<double, 24 * 24> cameras{};  /* of P2 then P3, rank 18 */
+    std::vector<std::optional<std::array<double, 9>>> points{}; /* per point */
+};
+
+/* A point transferred to view 3 with its covariance
+ * (Problem::transfer_point_cov). */
+struct TransferCov {
+    Vec2 x3{};                      /* pixels */
+    std::array<double, 4> cov3{};   /* 2 x 2, pixels^2 */
+};
+
 /* Every degeneracy indicator of the last solve (see diag). */
 struct Diagnostics {
     double null_gap = 0.0;           /* s26 / s1 (0: tensor not determined) */
@@ -388,7 +430,8 @@ inline const char *strerror(int code) noexcept { return tft_strerror(code); }
  *       no_good_sample_error
  *     nonfinite_error, zero_length_error, too_few_error, coincident_error,
  *     collinear_error, no_convergence_error, out_of_memory_error,
- *     lapack_error, misuse_error, not_solved_error, parse_error
+ *     lapack_error, misuse_error, not_solved_error, parse_error,
+ *     at_infinity_error (no covariance of an epipole or point at infinity)
  */
 
 namespace detail {
@@ -467,6 +510,7 @@ TRIFOCAL_HPP_ERROR_(no_good_sample_error, degenerate_error,
                     TFT_ERR_NO_GOOD_SAMPLE)
 TRIFOCAL_HPP_ERROR_(out_of_range_error, invalid_argument_error,
                     TFT_ERR_OUT_OF_RANGE)
+TRIFOCAL_HPP_ERROR_(at_infinity_error, error, TFT_ERR_AT_INFINITY)
 #undef TRIFOCAL_HPP_ERROR_
 
 namespace detail {
@@ -496,6 +540,7 @@ namespace detail {
     case TFT_ERR_BAD_CONFIDENCE: throw bad_confidence_error(code, m, f, l);
     case TFT_ERR_NO_GOOD_SAMPLE: throw no_good_sample_error(code, m, f, l);
     case TFT_ERR_OUT_OF_RANGE: throw out_of_range_error(code, m, f, l);
+    case TFT_ERR_AT_INFINITY: throw at_infinity_error(code, m, f, l);
     default: break;
     }
     /* A code this header does not know: a later 1.x library may add codes
@@ -662,6 +707,7 @@ struct OptionInfo {
     option_type type = option_type::integer;
     double min = 0.0, max = 0.0; /* max == HUGE_VAL: no upper bound */
     bool min_excluded = false;   /* the range is (min, max] */
+    bool min_or_max = false;     /* min and max are the only values (4, 9) */
     double default_value = 0.0;
     std::string_view help{};               /* one line */
     std::vector<std::string_view> values{}; /* an enum's value names, min.. */
@@ -684,6 +730,7 @@ inline OptionInfo option_info(option key)
     o.name = name;
     o.type = static_cast<option_type>(type);
     o.min_excluded = (flags & TFT_OPTION_MIN_EXCLUDED) != 0;
+    o.min_or_max = (flags & TFT_OPTION_MIN_OR_MAX) != 0;
     const char *help = tft_option_help(k);
     o.help = help ? help : "";
     if (o.type == option_type::enumeration)
@@ -761,6 +808,16 @@ inline std::string_view option_value_name(option key, int value) noexcept
 {
     const char *n = tft_option_value_name(static_cast<int>(key), value);
     return n ? n : "";
+}
+
+/* Number of doubles Problem::covariance(kind, ...) writes (729, 4, 4, 576,
+ * 9, 1, 1; tft_covariance_size). */
+inline std::size_t covariance_size(covariance_kind kind)
+{
+    std::size_t n = 0;
+    detail::check(tft_covariance_size(static_cast<int>(kind), &n),
+                  "tft_covariance_size");
+    return n;
 }
 
 /* ---- the problem handle --------------------------------------------------- */
@@ -940,8 +997,7 @@ public:
     {
         std::size_t line = 0;
         tft_problem *p = live();
-        int rc = tft_add_text(p, text.empty() ? "" : text.data(), text.size(),
-                              &line);
+        int rc = tft_add_text(p, text.data(), text.size(), &line);
         detail::check(rc, "tft_add_text", p, line);
         return *this;
     }
@@ -1056,6 +1112,12 @@ public:
     Problem &set_ransac_local_rounds(int rounds)
     {
         return set_option(option::ransac_local_rounds, rounds);
+    }
+    /* The noise of the covariances, pixels (0: estimated); read when a
+     * covariance is asked, so it may be set after refine(). */
+    Problem &set_noise_sigma(double pixels)
+    {
+        return set_option(option::noise_sigma, pixels);
     }
 
     /* ---- solving ---- */
@@ -1389,6 +1451,86 @@ public:
         return d;
     }
 
+    /* ---- covariances (after refine(), or a solve_robust() that refined) ----
+     * First order, for noise of standard deviation sigma on every image
+     * coordinate: option::noise_sigma, or when it is 0 the estimate from
+     * the refined cost. Not const: the first request after a refinement
+     * forms and keeps the reduced camera system in the handle. */
+
+    /* One kind, covariance_size(kind) doubles (index: the point's for
+     * covariance_kind::point, else 0). not_solved_error without a
+     * refinement of the current solution or for an outlier of the robust
+     * solve, at_infinity_error for an epipole or a point at infinity,
+     * too_few_error when sigma must be estimated without redundancy,
+     * invalid_argument_error for an index out of range. */
+    [[nodiscard]] std::vector<double> covariance(covariance_kind kind,
+                                                 std::size_t index = 0)
+    {
+        std::vector<double> out(covariance_size(kind));
+        covariance(kind, index, out);
+        return out;
+    }
+    /* Into a caller-owned view of exactly covariance_size(kind) doubles. */
+    void covariance(covariance_kind kind, std::size_t index, span<double> out)
+    {
+        tft_problem *p = live();
+        out_size(out, covariance_size(kind), "covariance: out");
+        check(tft_get_covariance(p, static_cast<int>(kind), index, out.data()),
+              "tft_get_covariance");
+    }
+    /* Every covariance at once; the empty optionals are the blocks the
+     * library calls undefined (see Covariance); any other failure throws
+     * (not_solved_error without a refinement, too_few_error when sigma
+     * must be estimated and cannot be). */
+    [[nodiscard]] Covariance covariance()
+    {
+        tft_problem *p = live();
+        Covariance c;
+        cov_block(p, covariance_kind::sigma, 0, &c.sigma, {});
+        double s = 0.0;
+        if (cov_block(p, covariance_kind::sigma_estimated, 0, &s,
+                      {TFT_ERR_TOO_FEW}))
+            c.sigma_estimated = s;
+        cov_block(p, covariance_kind::tensor, 0, c.tensor.data(), {});
+        std::array<double, 4> e{};
+        if (cov_block(p, covariance_kind::e21, 0, e.data(), {TFT_ERR_AT_INFINITY}))
+            c.e21 = e;
+        if (cov_block(p, covariance_kind::e31, 0, e.data(), {TFT_ERR_AT_INFINITY}))
+            c.e31 = e;
+        cov_block(p, covariance_kind::cameras, 0, c.cameras.data(), {});
+        std::size_t n = point_count();
+        c.points.resize(n);
+        std::array<double, 9> x{};
+        for (std::size_t i = 0; i < n; i++)
+            if (cov_block(p, covariance_kind::point, i, x.data(),
+                          {TFT_ERR_AT_INFINITY, TFT_ERR_NOT_SOLVED}))
+                c.points[i] = x;
+        return c;
+    }
+    /* Guided matching (tft_transfer_point_cov): the point x1, x2 (a new
+     * correspondence, pixels) transfer to in view 3 by the refined tensor
+     * (eq. 7) and its 2 x 2 covariance: the tensor's, plus that of the
+     * measured x1, x2 when cov12 (4 x 4 of x1, y1, x2, y2, pixels^2) is
+     * given; an empty cov12: exact points. The search region of x3's own
+     * feature adds its noise (sigma^2 I). degenerate_error when the
+     * transfer is undefined or at infinity; invalid_argument_error for a
+     * cov12 that is not symmetric or has a negative variance. */
+    [[nodiscard]] TransferCov transfer_point_cov(span<const double> x1,
+                                                 span<const double> x2,
+                                                 span<const double> cov12 = {})
+    {
+        tft_problem *p = live();
+        const double *a = detail::exact(x1, 2, "transfer_point_cov: x1");
+        const double *b = detail::exact(x2, 2, "transfer_point_cov: x2");
+        const double *c = cov12.empty()
+                              ? nullptr
+                              : detail::exact(cov12, 16, "transfer_point_cov: cov12");
+        TransferCov t;
+        check(tft_transfer_point_cov(p, a, b, c, t.x3.data(), t.cov3.data()),
+              "tft_transfer_point_cov");
+        return t;
+    }
+
     /* Every result of the current solution in one struct. */
     [[nodiscard]] Result result() const
     {
@@ -1435,6 +1577,21 @@ private:
     static void getter(int rc, const char *function)
     {
         detail::check(rc, function, nullptr);
+    }
+    /* One block of covariance(): true if defined, false for a status of
+     * undefined (the library's "undefined" for this block); throws for
+     * any other. */
+    bool cov_block(tft_problem *p, covariance_kind kind, std::size_t index,
+                   double *out, std::initializer_list<int> undefined)
+    {
+        int rc = tft_get_covariance(p, static_cast<int>(kind), index, out);
+        if (rc == TFT_OK)
+            return true;
+        for (int u : undefined)
+            if (rc == u)
+                return false;
+        check(rc, "tft_get_covariance");
+        return false;
     }
     static void out_size(span<double> s, std::size_t n, const char *what)
     {

@@ -417,6 +417,9 @@ TEST(throw_status_maps_every_code)
                     TFT_ERR_NO_GOOD_SAMPLE);
     CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_OUT_OF_RANGE), tf::out_of_range_error,
                     TFT_ERR_OUT_OF_RANGE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_AT_INFINITY), tf::at_infinity_error,
+                    TFT_ERR_AT_INFINITY);
+    CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_AT_INFINITY), tf::at_infinity_error);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_PLANAR), tf::planar_error);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_DEGENERATE), tf::degenerate_error);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_INVALID_ARGUMENT), tf::invalid_argument_error);
@@ -432,7 +435,7 @@ TEST(throw_status_maps_every_code)
         CHECK(typed);
         last = code;
     }
-    CHECK(last == TFT_ERR_OUT_OF_RANGE); /* the header's last code */
+    CHECK(last == TFT_ERR_AT_INFINITY); /* the header's last code */
     CHECK_TFT_ERROR(tf::throw_status(99), tf::error, 99);
     CHECK_THROWS_EXACT(tf::throw_status(99), tf::error);
     CHECK_THROWS(tf::throw_status(0), std::logic_error);
@@ -486,6 +489,11 @@ TEST(hierarchy_follows_tft_status_base)
     static_assert(std::is_base_of_v<tf::degenerate_error, tf::coincident_centres_error>, "");
     static_assert(!std::is_base_of_v<tf::degenerate_error, tf::out_of_range_error>, "");
     static_assert(!std::is_base_of_v<tf::invalid_argument_error, tf::nonfinite_error>, "");
+    /* its own family (tft_status_base(21) == 21) */
+    CHECK(tft_status_base(TFT_ERR_AT_INFINITY) == TFT_ERR_AT_INFINITY);
+    CHECK(caught_family(TFT_ERR_AT_INFINITY) == TFT_ERR_AT_INFINITY);
+    static_assert(!std::is_base_of_v<tf::degenerate_error, tf::at_infinity_error>, "");
+    static_assert(!std::is_base_of_v<tf::invalid_argument_error, tf::at_infinity_error>, "");
 }
 
 TEST(out_of_range_coordinates)

@@ -28,6 +28,12 @@ static_assert(static_cast<int>(trifocal::work::refine | trifocal::work::robust) 
                   (TFT_WORK_REFINE | TFT_WORK_ROBUST), "");
 static_assert(static_cast<int>(trifocal::status::out_of_range) == TFT_ERR_OUT_OF_RANGE, "");
 static_assert(static_cast<int>(trifocal::option_type::enumeration) == TFT_OPTION_ENUM, "");
+static_assert(static_cast<int>(trifocal::status::at_infinity) == TFT_ERR_AT_INFINITY, "");
+static_assert(static_cast<int>(trifocal::option::noise_sigma) == TFT_OPT_NOISE_SIGMA, "");
+static_assert(static_cast<int>(trifocal::covariance_kind::sigma_estimated) ==
+                  TFT_COV_SIGMA_ESTIMATED, "");
+static_assert(std::is_base_of_v<trifocal::error, trifocal::at_infinity_error>, "");
+static_assert(!std::is_base_of_v<trifocal::degenerate_error, trifocal::at_infinity_error>, "");
 static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::planar_error>, "");
 static_assert(std::is_base_of_v<trifocal::degenerate_error, trifocal::no_good_sample_error>, "");
 static_assert(!std::is_base_of_v<trifocal::degenerate_error, trifocal::bad_threshold_error>, "");

@@ -32,6 +32,7 @@ static const std::pair<tf::option, const char *> binding_options[] = {
     {tf::option::ransac_local_rounds, "ransac_local_rounds"},
     {tf::option::epipoles, "epipoles"},
     {tf::option::point_reweight, "point_reweight"},
+    {tf::option::noise_sigma, "noise_sigma"},
 };
 
 TEST(every_option_is_in_the_table_and_back)
@@ -80,6 +81,34 @@ TEST(defaults_and_ranges_are_the_handles)
     CHECK(damping.type == tf::option_type::real && damping.min_excluded);
     CHECK_TFT_ERROR(p.set_option(tf::option::initial_damping, damping.min),
                     tf::invalid_argument_error, TFT_ERR_INVALID_ARGUMENT);
+}
+
+TEST(min_or_max_options_take_only_their_bounds)
+{
+    /* TFT_OPTION_MIN_OR_MAX: min and max, nothing between */
+    tf::Problem p;
+    std::size_t flagged = 0;
+    for (const tf::OptionInfo &o : tf::options()) {
+        if (!o.min_or_max)
+            continue;
+        flagged++;
+        CHECK(o.type == tf::option_type::integer);
+        CHECK(o.default_value == o.min || o.default_value == o.max);
+        CHECK_NOTHROW(p.set_option(o.key, o.min));
+        CHECK_NOTHROW(p.set_option(o.key, o.max));
+        for (double v = o.min + 1.0; v < o.max; v += 1.0)
+            CHECK_TFT_ERROR(p.set_option(o.key, v), tf::invalid_argument_error,
+                            TFT_ERR_INVALID_ARGUMENT);
+        CHECK(p.get_option(o.key) == o.max);
+    }
+    CHECK(flagged == 1);
+    tf::OptionInfo e = tf::option_info(tf::option::equations_per_point);
+    CHECK(e.min_or_max && e.min == 4.0 && e.max == 9.0);
+    CHECK(!tf::option_info(tf::option::max_iterations).min_or_max);
+    tf::OptionInfo s = tf::option_info(tf::option::noise_sigma);
+    CHECK(s.type == tf::option_type::real && s.min == 0.0 && s.default_value == 0.0);
+    CHECK_NOTHROW(p.set_noise_sigma(0.5));
+    CHECK(p.get_option("noise_sigma") == 0.5);
 }
 
 TEST(enum_values_by_name_are_the_headers)
