@@ -265,6 +265,9 @@ def test_raw_layer_errors_and_null_for_empty():
         assert ei.value.message.endswith("points array")
         cap.tft_add_points(h, None, 0)              # empty: a no-op
         cap.tft_add_lines(h, None, 0)
+        cap.tft_add_text(h, None, 0, None)
+        with pytest.raises(trifocal.NotSolved):     # no features: no mask
+            cap.tft_get_inliers(h, None)
         with pytest.raises(trifocal.InvalidArgument):
             cap.tft_point_count(h, None)
         with pytest.raises(trifocal.InvalidArgument):
@@ -285,6 +288,12 @@ def test_raw_layer_errors_and_null_for_empty():
     finally:
         cap.tft_problem_destroy(h)
     cap.tft_problem_destroy(None)                   # a no-op
+    with trifocal.Problem() as p:                   # the same, one level up
+        p.add_text("")
+        p.add_text(b"# nothing\n")
+        assert p.counts() == (0, 0)
+        with pytest.raises(trifocal.NotSolved):
+            p.inliers()
 
 
 def test_seed_is_a_64_bit_argument():
