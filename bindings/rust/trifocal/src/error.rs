@@ -57,6 +57,10 @@ pub enum Error {
     NoGoodSample(String),
     /// `TFT_ERR_OUT_OF_RANGE`: a coordinate beyond +-1e100 pixels.
     OutOfRange(String),
+    /// `TFT_ERR_AT_INFINITY`: the quantity asked for (an epipole, a 3D
+    /// point) is at infinity, so it has no covariance in pixels or
+    /// coordinates.
+    AtInfinity(String),
     /// A status code this version of the crate does not know.
     Unknown(i32, String),
 }
@@ -88,6 +92,7 @@ impl Error {
             Error::BadConfidence(_) => sys::TFT_ERR_BAD_CONFIDENCE,
             Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
             Error::OutOfRange(_) => sys::TFT_ERR_OUT_OF_RANGE,
+            Error::AtInfinity(_) => sys::TFT_ERR_AT_INFINITY,
             Error::Unknown(code, _) => *code,
         }
     }
@@ -115,6 +120,7 @@ impl Error {
             | Error::BadConfidence(m)
             | Error::NoGoodSample(m)
             | Error::OutOfRange(m)
+            | Error::AtInfinity(m)
             | Error::Unknown(_, m) => m,
         }
     }
@@ -123,7 +129,7 @@ impl Error {
     /// refine earlier ones: `Planar`, `Concurrent`, `CoincidentCentres` and
     /// `NoGoodSample` belong to `TFT_ERR_DEGENERATE`; `BadThreshold`,
     /// `BadConfidence` and `OutOfRange` to `TFT_ERR_INVALID_ARGUMENT`;
-    /// every other code is its own family. The library decides, so a code
+    /// every other code (also `AtInfinity`) is its own family. The library decides, so a code
     /// newer than this crate gets its family too.
     pub fn base_code(&self) -> i32 {
         // SAFETY: a pure function of its argument.
@@ -168,6 +174,7 @@ impl Error {
             sys::TFT_ERR_BAD_CONFIDENCE => Error::BadConfidence(m),
             sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
             sys::TFT_ERR_OUT_OF_RANGE => Error::OutOfRange(m),
+            sys::TFT_ERR_AT_INFINITY => Error::AtInfinity(m),
             other => Error::Unknown(other, m),
         }
     }

@@ -32,6 +32,12 @@
 //! handle cannot be used. `Problem` is `Send`, not `Sync`: one handle per
 //! thread.
 //!
+//! After a refinement, [`Problem::covariance`] and [`Problem::covariances`]
+//! give the first-order covariances of the estimate (tensor, epipoles,
+//! cameras, points; [`Error::AtInfinity`] for an epipole or a point at
+//! infinity) and [`Problem::transfer_point_cov`] a transferred point with
+//! its covariance.
+//!
 //! Options are typed ([`Setting`]) or named as in the library's own table
 //! ([`Problem::set_option_by_name`], [`option_table`]): names, ranges,
 //! defaults and help all come from the library.
@@ -52,11 +58,12 @@ pub use free::{
     tensor_transform, transfer_line, transfer_point, version, version_number,
 };
 pub use options::{
-    CameraMethod, Diagnostic, EpipoleMethod, Loss, OptionKey, ResidualKind, Sampler, Setting,
-    Termination, Work,
+    CameraMethod, CovarianceKind, Diagnostic, EpipoleMethod, Loss, OptionKey, ResidualKind,
+    Sampler, Setting, Termination, Work,
 };
 pub use problem::{
-    workspace_size, Diagnostics, Inliers, Problem, RefineInfo, Residuals, RobustInfo, Solution,
+    workspace_size, Covariance, Diagnostics, Inliers, Problem, RefineInfo, Residuals, RobustInfo,
+    Solution,
 };
 pub use table::{option_table, OptionInfo, OptionType};
 pub use trifocal_sys as sys;

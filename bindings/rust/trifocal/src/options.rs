@@ -26,6 +26,7 @@ pub enum OptionKey {
     RansacLocalRounds = sys::TFT_OPT_RANSAC_LOCAL_ROUNDS,
     Epipoles = sys::TFT_OPT_EPIPOLES,
     PointReweight = sys::TFT_OPT_POINT_REWEIGHT,
+    NoiseSigma = sys::TFT_OPT_NOISE_SIGMA,
 }
 
 impl OptionKey {
@@ -50,6 +51,7 @@ impl OptionKey {
             RansacLocalRounds,
             Epipoles,
             PointReweight,
+            NoiseSigma,
         ];
         all.into_iter().find(|k| *k as i32 == key)
     }
@@ -199,6 +201,10 @@ pub enum Setting {
     /// Passes of the re-weighting of each point equation towards a
     /// geometric distance; 0 = off.
     PointReweight(u32),
+    /// Noise of every image coordinate for the covariances, pixels; 0 =
+    /// estimated from the refined cost. Read when a covariance is asked,
+    /// so it may be set after the refinement.
+    NoiseSigma(f64),
 }
 
 impl Setting {
@@ -221,6 +227,7 @@ impl Setting {
             Setting::RansacLocalRounds(_) => OptionKey::RansacLocalRounds,
             Setting::Epipoles(_) => OptionKey::Epipoles,
             Setting::PointReweight(_) => OptionKey::PointReweight,
+            Setting::NoiseSigma(_) => OptionKey::NoiseSigma,
         }
     }
 
@@ -242,7 +249,8 @@ impl Setting {
             | Setting::ParameterTolerance(v)
             | Setting::GradientTolerance(v)
             | Setting::InitialDamping(v)
-            | Setting::LossScale(v) => v,
+            | Setting::LossScale(v)
+            | Setting::NoiseSigma(v) => v,
         }
     }
 }
@@ -251,6 +259,41 @@ impl fmt::Display for Setting {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let info = self.key().info();
         write!(f, "{}={}", info.name, info.value_text(self.value()))
+    }
+}
+
+/// What [`crate::Problem::covariance`] returns (`tft_covariance_kind`):
+/// [`CovarianceKind::size`] doubles, row-major.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum CovarianceKind {
+    /// 27 x 27 of the unit tensor (rank 18).
+    Tensor = sys::TFT_COV_TENSOR,
+    /// 2 x 2 of e21's (x, y), pixels^2.
+    E21 = sys::TFT_COV_E21,
+    /// 2 x 2 of e31's (x, y), pixels^2.
+    E31 = sys::TFT_COV_E31,
+    /// 24 x 24 of P2 then P3 (rank 18; the refinement's gauge).
+    Cameras = sys::TFT_COV_CAMERAS,
+    /// 3 x 3 of a point's (X, Y, Z).
+    Point = sys::TFT_COV_POINT,
+    /// 1 value: the sigma used, pixels.
+    Sigma = sys::TFT_COV_SIGMA,
+    /// 1 value: the estimate sqrt(cost / (N - d)), pixels.
+    SigmaEstimated = sys::TFT_COV_SIGMA_ESTIMATED,
+}
+
+impl CovarianceKind {
+    /// The number of doubles of this kind (`tft_covariance_size`).
+    pub fn size(self) -> usize {
+        let mut n = 0usize;
+        // SAFETY: a valid out pointer; every variant is a known kind.
+        let rc = unsafe { sys::tft_covariance_size(self as i32, &mut n) };
+        if rc == sys::TFT_OK {
+            n
+        } else {
+            0
+        }
     }
 }
 

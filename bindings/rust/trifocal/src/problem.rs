@@ -5,7 +5,9 @@ use std::ptr::{self, NonNull};
 use trifocal_sys as sys;
 
 use crate::error::{strerror, Error, Result};
-use crate::options::{Diagnostic, OptionKey, ResidualKind, Setting, Termination, Work};
+use crate::options::{
+    CovarianceKind, Diagnostic, OptionKey, ResidualKind, Setting, Termination, Work,
+};
 use crate::table::{unknown_option, OptionInfo};
 
 /// RMS residuals in pixels (Section 7 of the paper).
@@ -71,6 +73,31 @@ pub struct Diagnostics {
     pub homography_23: f64,
     pub line_concurrency: f64,
     pub image_collinearity: f64,
+}
+
+/// Every first-order covariance of a refined solution
+/// ([`Problem::covariances`]), row-major, for noise of standard deviation
+/// `sigma` on every image coordinate: the members of the CLI's
+/// `"covariance"` JSON (`tft solve --covariance`). `None` where the library
+/// says a block is undefined: an epipole or a point at infinity, a point
+/// that is an outlier of the robust solve, the estimate of sigma without
+/// redundancy (N <= d).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Covariance {
+    /// The sigma used, pixels (`Setting::NoiseSigma`, else the estimate).
+    pub sigma: f64,
+    /// sqrt(cost / (N - d)), pixels.
+    pub sigma_estimated: Option<f64>,
+    /// 27 x 27 of the unit tensor (rank 18).
+    pub tensor: [f64; 729],
+    /// 2 x 2 of e21's (x, y), pixels^2.
+    pub e21: Option<[f64; 4]>,
+    /// 2 x 2 of e31's (x, y), pixels^2.
+    pub e31: Option<[f64; 4]>,
+    /// 24 x 24 of P2 then P3 (rank 18; the refinement's gauge).
+    pub cameras: [f64; 576],
+    /// 3 x 3 of each point's (X, Y, Z).
+    pub points: Vec<Option<[f64; 9]>>,
 }
 
 /// A snapshot of every result of a problem (the refined solution after
@@ -406,14 +433,10 @@ impl Problem {
     pub fn add_text(&mut self, text: impl AsRef<[u8]>) -> Result<()> {
         let bytes = text.as_ref();
         let mut line = 0usize;
-        // SAFETY: bytes.len() readable bytes; &mut line is a valid out pointer.
+        // SAFETY: bytes.len() readable bytes (NULL for none); &mut line is
+        // a valid out pointer.
         let rc = unsafe {
-            sys::tft_add_text(
-                self.mut_ptr(),
-                bytes.as_ptr().cast(),
-                bytes.len(),
-                &mut line,
-            )
+            sys::tft_add_text(self.mut_ptr(), in_ptr(bytes).cast(), bytes.len(), &mut line)
         };
         let suffix = if line > 0 {
             format!(" (line {line})")
@@ -537,6 +560,145 @@ impl Problem {
         let rc = unsafe { sys::tft_solve_robust(self.mut_ptr(), threshold_px, confidence, seed) };
         self.check(rc)?;
         self.solution()
+    }
+
+    // ---- covariances (after refine, or a solve_robust that refined) ------
+    //
+    // First order, for noise of standard deviation sigma on every image
+    // coordinate: `Setting::NoiseSigma`, or when it is 0 the estimate from
+    // the refined cost. `&mut self`: the first request after a refinement
+    // forms and keeps the reduced camera system in the handle.
+
+    /// One covariance, [`CovarianceKind::size`] doubles (`index`: the
+    /// point's for [`CovarianceKind::Point`], else 0). Errors: `NotSolved`
+    /// without a refinement of the current solution or for an outlier of
+    /// the robust solve, `AtInfinity` for an epipole or a point at
+    /// infinity, `TooFew` when sigma must be estimated without redundancy,
+    /// `InvalidArgument` for an index out of range.
+    pub fn covariance(&mut self, kind: CovarianceKind, index: usize) -> Result<Vec<f64>> {
+        let mut out = vec![0.0; kind.size()];
+        self.covariance_into(kind, index, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`covariance`](Problem::covariance) into a caller-owned slice of
+    /// exactly [`CovarianceKind::size`] doubles (`InvalidArgument`
+    /// otherwise).
+    pub fn covariance_into(
+        &mut self,
+        kind: CovarianceKind,
+        index: usize,
+        out: &mut [f64],
+    ) -> Result<()> {
+        if out.len() != kind.size() {
+            return Err(Error::invalid(format_args!(
+                "covariance of {kind:?} is {} doubles, the slice holds {}",
+                kind.size(),
+                out.len()
+            )));
+        }
+        // SAFETY: live handle; out holds the kind's size of doubles.
+        let rc = unsafe {
+            sys::tft_get_covariance(self.mut_ptr(), kind as c_int, index, out.as_mut_ptr())
+        };
+        self.check(rc)
+    }
+
+    /// Every covariance at once; `None` for the blocks the library calls
+    /// undefined (see [`Covariance`]), any other failure an error
+    /// (`NotSolved` without a refinement, `TooFew` when sigma must be
+    /// estimated and cannot be).
+    pub fn covariances(&mut self) -> Result<Covariance> {
+        use CovarianceKind as K;
+        let at_infinity = [sys::TFT_ERR_AT_INFINITY];
+        let mut sigma = [0.0];
+        self.cov_block(K::Sigma, 0, &mut sigma, &[])?;
+        let mut est = [0.0];
+        let sigma_estimated = self
+            .cov_block(K::SigmaEstimated, 0, &mut est, &[sys::TFT_ERR_TOO_FEW])?
+            .then_some(est[0]);
+        let mut tensor = [0.0; 729];
+        self.cov_block(K::Tensor, 0, &mut tensor, &[])?;
+        let mut e = [0.0; 4];
+        let e21 = self
+            .cov_block(K::E21, 0, &mut e, &at_infinity)?
+            .then_some(e);
+        let e31 = self
+            .cov_block(K::E31, 0, &mut e, &at_infinity)?
+            .then_some(e);
+        let mut cameras = [0.0; 576];
+        self.cov_block(K::Cameras, 0, &mut cameras, &[])?;
+        let undefined = [sys::TFT_ERR_AT_INFINITY, sys::TFT_ERR_NOT_SOLVED];
+        let mut points = Vec::with_capacity(self.point_count());
+        let mut x = [0.0; 9];
+        for i in 0..self.point_count() {
+            points.push(
+                self.cov_block(K::Point, i, &mut x, &undefined)?
+                    .then_some(x),
+            );
+        }
+        Ok(Covariance {
+            sigma: sigma[0],
+            sigma_estimated,
+            tensor,
+            e21,
+            e31,
+            cameras,
+            points,
+        })
+    }
+
+    /// One block of `covariances`: Ok(true) if defined, Ok(false) for a
+    /// status of `undefined`, the error for any other.
+    fn cov_block(
+        &mut self,
+        kind: CovarianceKind,
+        index: usize,
+        out: &mut [f64],
+        undefined: &[c_int],
+    ) -> Result<bool> {
+        debug_assert_eq!(out.len(), kind.size());
+        // SAFETY: live handle; out holds the kind's size of doubles.
+        let rc = unsafe {
+            sys::tft_get_covariance(self.mut_ptr(), kind as c_int, index, out.as_mut_ptr())
+        };
+        if undefined.contains(&rc) {
+            return Ok(false);
+        }
+        self.check(rc).map(|()| true)
+    }
+
+    /// Guided matching (`tft_transfer_point_cov`): the point `x1`, `x2`
+    /// (a new correspondence, pixels) transfer to in view 3 by the refined
+    /// tensor (eq. 7) and its 2 x 2 covariance (row-major): the tensor's,
+    /// plus that of the measured x1, x2 when `cov12` (4 x 4 of x1, y1, x2,
+    /// y2, pixels^2) is given. The region to search for x3's own feature
+    /// adds that feature's noise (sigma^2 I). Errors: `NotSolved` without
+    /// a refinement, `Degenerate` when the transfer is undefined or at
+    /// infinity, `InvalidArgument` for a `cov12` that is not symmetric or
+    /// has a negative variance, `NonFinite` for NaN/Inf.
+    pub fn transfer_point_cov(
+        &mut self,
+        x1: &[f64; 2],
+        x2: &[f64; 2],
+        cov12: Option<&[f64; 16]>,
+    ) -> Result<([f64; 2], [f64; 4])> {
+        let (mut x3, mut cov3) = ([0.0; 2], [0.0; 4]);
+        let c = cov12.map_or(ptr::null(), |c| c.as_ptr());
+        // SAFETY: live handle; 2, 2, 16 (or NULL) readable, 2 and 4
+        // writable doubles.
+        let rc = unsafe {
+            sys::tft_transfer_point_cov(
+                self.mut_ptr(),
+                x1.as_ptr(),
+                x2.as_ptr(),
+                c,
+                x3.as_mut_ptr(),
+                cov3.as_mut_ptr(),
+            )
+        };
+        self.check(rc)?;
+        Ok((x3, cov3))
     }
 
     /// The figures of the last robust solve (`Error::NotSolved` without one).

@@ -31,6 +31,9 @@ pub struct OptionInfo {
     pub min: f64,
     /// Whether `min` itself is excluded (the range is `(min, max]`).
     pub min_excluded: bool,
+    /// Whether `min` and `max` are the only values, not the range between
+    /// them (`equations_per_point`: 4 or 9).
+    pub min_or_max: bool,
     /// `f64::INFINITY`: no upper bound.
     pub max: f64,
     pub default: f64,
@@ -79,6 +82,7 @@ impl OptionInfo {
             },
             min,
             min_excluded: flags & sys::TFT_OPTION_MIN_EXCLUDED != 0,
+            min_or_max: flags & sys::TFT_OPTION_MIN_OR_MAX != 0,
             max,
             default,
             help,

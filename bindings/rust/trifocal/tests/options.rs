@@ -9,7 +9,7 @@ use trifocal::{
 #[test]
 fn every_key_has_a_row_and_the_defaults_are_a_new_problems() {
     let table = option_table();
-    assert_eq!(table.len(), 16, "{table:#?}");
+    assert_eq!(table.len(), 17, "{table:#?}");
     let p = Problem::new().unwrap();
     for (i, info) in table.iter().enumerate() {
         assert_eq!(info.key, i as i32 + 1, "keys are 1 .. count in order");
@@ -71,6 +71,7 @@ fn by_name_agrees_with_typed_settings() {
         Setting::RansacLocalRounds(0),
         Setting::Epipoles(EpipoleMethod::Paper),
         Setting::PointReweight(3),
+        Setting::NoiseSigma(0.75),
     ];
     assert_eq!(settings.len(), option_table().len(), "one of each");
     for s in settings {
@@ -91,6 +92,37 @@ fn by_name_agrees_with_typed_settings() {
     );
     assert_eq!(Setting::MaxIterations(7).to_string(), "max_iterations=7");
     assert_eq!(Setting::LossScale(0.5).to_string(), "loss_scale=0.5");
+}
+
+/// TFT_OPTION_MIN_OR_MAX: the option takes its min and its max, nothing
+/// between (equations_per_point: 4 or 9).
+#[test]
+fn min_or_max_options_take_only_their_bounds() {
+    let table = option_table();
+    let flagged: Vec<&OptionInfo> = table.iter().filter(|o| o.min_or_max).collect();
+    assert_eq!(flagged.len(), 1, "{flagged:#?}");
+    let info = flagged[0];
+    assert_eq!(
+        (info.name, info.min, info.max),
+        ("equations_per_point", 4.0, 9.0)
+    );
+    assert!(info.default == info.min || info.default == info.max);
+    let mut p = Problem::new().unwrap();
+    for v in [info.min, info.max] {
+        p.set_option_raw(info.key, v).unwrap();
+        assert_eq!(p.option_raw(info.key).unwrap(), v);
+    }
+    for v in (info.min as i32 + 1)..(info.max as i32) {
+        let e = p.set_option_raw(info.key, f64::from(v)).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument(_)), "{v}: {e:?}");
+    }
+    assert_eq!(p.option_raw(info.key).unwrap(), info.max);
+    let sigma = OptionKey::NoiseSigma.info();
+    assert!(!sigma.min_or_max && sigma.kind == OptionType::Real);
+    assert_eq!(
+        (sigma.name, sigma.min, sigma.default),
+        ("noise_sigma", 0.0, 0.0)
+    );
 }
 
 #[test]
