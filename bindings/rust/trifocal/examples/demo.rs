@@ -24,6 +24,7 @@ fn list_options(out: &mut dyn Write) -> std::io::Result<()> {
     for o in option_table() {
         let values = match o.kind {
             OptionType::Enum => o.value_names().join("|"),
+            _ if o.min_or_max => format!("{} or {}", o.min, o.max),
             _ => format!(
                 "{}{}, {}]",
                 if o.min_excluded { "(" } else { "[" },
