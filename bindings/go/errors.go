@@ -38,6 +38,8 @@ const (
 	StatusBadConfidence     Status = C.TFT_ERR_BAD_CONFIDENCE     // robust confidence outside (0, 1)
 	StatusNoGoodSample      Status = C.TFT_ERR_NO_GOOD_SAMPLE     // no robust model reached enough inliers
 	StatusOutOfRange        Status = C.TFT_ERR_OUT_OF_RANGE       // a coordinate beyond +-1e100 pixels
+	// Its own family: no covariance of an epipole or a 3D point at infinity.
+	StatusAtInfinity Status = C.TFT_ERR_AT_INFINITY // the quantity asked for is at infinity
 )
 
 var statusNames = map[Status]string{
@@ -52,6 +54,7 @@ var statusNames = map[Status]string{
 	StatusCoincidentCentres: "TFT_ERR_COINCIDENT_CENTRES",
 	StatusBadThreshold:      "TFT_ERR_BAD_THRESHOLD", StatusBadConfidence: "TFT_ERR_BAD_CONFIDENCE",
 	StatusNoGoodSample: "TFT_ERR_NO_GOOD_SAMPLE", StatusOutOfRange: "TFT_ERR_OUT_OF_RANGE",
+	StatusAtInfinity: "TFT_ERR_AT_INFINITY",
 }
 
 // Base is the family of the code (tft_status_base): the older code it
@@ -83,7 +86,8 @@ func (s Status) Text() string {
 // family matches the codes that refine it (Status.Base, tft_status_base):
 // ErrDegenerate matches ErrPlanar, ErrConcurrent, ErrCoincidentCentres and
 // ErrNoGoodSample; ErrInvalidArgument matches ErrBadThreshold,
-// ErrBadConfidence and ErrOutOfRange. errors.As gives the fields.
+// ErrBadConfidence and ErrOutOfRange; every other code (also ErrAtInfinity)
+// is its own family. errors.As gives the fields.
 type Error struct {
 	Code    Status
 	Message string
@@ -149,6 +153,7 @@ var (
 	ErrBadConfidence     = sentinel(StatusBadConfidence)
 	ErrNoGoodSample      = sentinel(StatusNoGoodSample)
 	ErrOutOfRange        = sentinel(StatusOutOfRange)
+	ErrAtInfinity        = sentinel(StatusAtInfinity)
 
 	// ErrClosed is returned by every method of a Problem after Close. Its
 	// Code is StatusMisuse (errors.Is(err, ErrMisuse) holds too); the

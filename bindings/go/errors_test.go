@@ -50,7 +50,7 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		trifocal.ErrLapack, trifocal.ErrMisuse, trifocal.ErrNotSolved, trifocal.ErrParse,
 		trifocal.ErrPlanar, trifocal.ErrConcurrent, trifocal.ErrCoincidentCentres,
 		trifocal.ErrBadThreshold, trifocal.ErrBadConfidence, trifocal.ErrNoGoodSample,
-		trifocal.ErrOutOfRange,
+		trifocal.ErrOutOfRange, trifocal.ErrAtInfinity,
 	}
 	// the codes that refine an older one also match its sentinel (and
 	// nothing else): the families of tft_status_base
@@ -417,6 +417,7 @@ func TestBadOptions(t *testing.T) {
 		{trifocal.OptRansacLocalRounds, 101},
 		{trifocal.OptEpipoles, 2},
 		{trifocal.OptPointReweight, 101},
+		{trifocal.OptNoiseSigma, -1},
 		{trifocal.Option(999), 1},
 		{trifocal.Option(0), 1},
 	} {
@@ -442,7 +443,7 @@ func TestBadOptions(t *testing.T) {
 		trifocal.OptMaxIterations: 500, trifocal.OptLoss: trifocal.LossNone, trifocal.OptLossScale: 1,
 		trifocal.OptRansacMaxSamples: 100000, trifocal.OptRansacSampler: trifocal.SamplerAuto,
 		trifocal.OptRansacLocalRounds: 4, trifocal.OptEpipoles: trifocal.EpipolesAlgebraic,
-		trifocal.OptPointReweight: 0,
+		trifocal.OptPointReweight: 0, trifocal.OptNoiseSigma: 0,
 	}
 	for k, want := range defaults {
 		if v, err := p.GetOption(k); err != nil || v != want {
@@ -469,6 +470,7 @@ func TestBadOptions(t *testing.T) {
 		{trifocal.OptRansacLocalRounds, 0},
 		{trifocal.OptEpipoles, trifocal.EpipolesPaper},
 		{trifocal.OptPointReweight, 3},
+		{trifocal.OptNoiseSigma, 0.5},
 	} {
 		must(t, p.SetOption(c.key, c.v))
 		if v, err := p.GetOption(c.key); err != nil || v != c.v {
@@ -595,6 +597,9 @@ func TestUseAfterClose(t *testing.T) {
 		"Inliers":          func() error { _, _, e := p.Inliers(); return e },
 		"Diagnostic":       func() error { _, e := p.Diagnostic(trifocal.DiagNullGap); return e },
 		"Diagnostics":      func() error { _, e := p.Diagnostics(); return e },
+		"Covariance":       func() error { _, e := p.Covariance(trifocal.CovTensor, 0); return e },
+		"Covariances":      func() error { _, e := p.Covariances(); return e },
+		"TransferPointCov": func() error { _, _, e := p.TransferPointCov([2]float64{}, [2]float64{}, nil); return e },
 	}
 	for name, f := range calls {
 		err := f()

@@ -69,6 +69,10 @@ const (
 	// OptPointReweight: iterations of a re-weighting of each point equation
 	// towards a geometric distance (0 = off).
 	OptPointReweight Option = C.TFT_OPT_POINT_REWEIGHT
+	// OptNoiseSigma: the noise of every image coordinate for the
+	// covariances, pixels; 0 (default) = estimated from the refined cost.
+	// Read when a covariance is asked, so it may be set after Refine.
+	OptNoiseSigma Option = C.TFT_OPT_NOISE_SIGMA
 )
 
 // String is the option's name in the library's table
@@ -138,9 +142,12 @@ type OptionInfo struct {
 	Min     float64 // the range; Max is +Inf when there is no upper bound
 	Max     float64
 	MinOpen bool // the range is (Min, Max]
-	Default float64
-	Help    string   // one line
-	Values  []string // an enum option's value names, for Min .. Max
+	// MinOrMax: Min and Max are the only values, not the range between
+	// them (OptEquationsPerPoint: 4 or 9).
+	MinOrMax bool
+	Default  float64
+	Help     string   // one line
+	Values   []string // an enum option's value names, for Min .. Max
 }
 
 // OptionCount is the number of option keys: they are 1 .. OptionCount().
@@ -170,7 +177,8 @@ func (o Option) Info() (OptionInfo, error) {
 	info := OptionInfo{
 		Key: o, Name: C.GoString(name), Type: OptionType(typ),
 		Min: float64(lo), Max: float64(hi), MinOpen: flags&C.TFT_OPTION_MIN_EXCLUDED != 0,
-		Default: float64(def),
+		MinOrMax: flags&C.TFT_OPTION_MIN_OR_MAX != 0,
+		Default:  float64(def),
 	}
 	if h := C.tft_option_help(C.int(o)); h != nil {
 		info.Help = C.GoString(h)
@@ -236,6 +244,30 @@ func (o Option) ValueName(v int) string {
 		return C.GoString(n)
 	}
 	return ""
+}
+
+// CovarianceKind selects what Problem.Covariance returns
+// (tft_covariance_kind): Size() float64s, row-major.
+type CovarianceKind int
+
+const (
+	CovTensor         CovarianceKind = C.TFT_COV_TENSOR          // 27 x 27 of the unit tensor, rank 18
+	CovE21            CovarianceKind = C.TFT_COV_E21             // 2 x 2 of e21 (x, y), pixels^2
+	CovE31            CovarianceKind = C.TFT_COV_E31             // 2 x 2 of e31
+	CovCameras        CovarianceKind = C.TFT_COV_CAMERAS         // 24 x 24 of P2 then P3, rank 18
+	CovPoint          CovarianceKind = C.TFT_COV_POINT           // 3 x 3 of a point's (X, Y, Z)
+	CovSigma          CovarianceKind = C.TFT_COV_SIGMA           // 1 value: the sigma used, pixels
+	CovSigmaEstimated CovarianceKind = C.TFT_COV_SIGMA_ESTIMATED // 1 value: sqrt(cost / (N - d))
+)
+
+// Size is the number of float64s of the kind (tft_covariance_size), 0 for
+// a kind the library does not know.
+func (k CovarianceKind) Size() int {
+	var n C.size_t
+	if C.tft_covariance_size(C.int(k), &n) != C.TFT_OK {
+		return 0
+	}
+	return int(n)
 }
 
 // ResidualKind selects the residuals read by Problem.Residuals.

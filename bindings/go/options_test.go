@@ -4,6 +4,7 @@ import (
 	"bytes"
 	"encoding/json"
 	"errors"
+	"fmt"
 	"math"
 	"os"
 	"os/exec"
@@ -35,6 +36,7 @@ var bindingOptions = []struct {
 	{trifocal.OptRansacLocalRounds, "ransac_local_rounds"},
 	{trifocal.OptEpipoles, "epipoles"},
 	{trifocal.OptPointReweight, "point_reweight"},
+	{trifocal.OptNoiseSigma, "noise_sigma"},
 }
 
 // TestOptionTableAgrees: the library's own table (tft_option_count,
@@ -145,6 +147,40 @@ func TestOptionDefaultsAndRanges(t *testing.T) {
 	}
 	_, err := p.GetOptionByName("bogus")
 	wantErr(t, "GetOptionByName bogus", err, trifocal.ErrInvalidArgument)
+}
+
+// TestMinOrMaxOptions: an option flagged TFT_OPTION_MIN_OR_MAX takes its
+// Min and its Max and nothing between (OptEquationsPerPoint: 4 or 9).
+func TestMinOrMaxOptions(t *testing.T) {
+	p := newProblem(t)
+	var flagged []string
+	for _, info := range trifocal.Options() {
+		if !info.MinOrMax {
+			continue
+		}
+		flagged = append(flagged, info.Name)
+		if info.Default != info.Min && info.Default != info.Max {
+			t.Errorf("%s: default %v is neither %v nor %v", info.Name, info.Default, info.Min, info.Max)
+		}
+		for _, v := range []float64{info.Min, info.Max} {
+			must(t, p.SetOption(info.Key, v))
+		}
+		for v := info.Min + 1; v < info.Max; v++ {
+			wantErr(t, fmt.Sprintf("%s = %v", info.Name, v), p.SetOption(info.Key, v), trifocal.ErrInvalidArgument)
+		}
+		if v, _ := p.GetOption(info.Key); v != info.Max {
+			t.Errorf("%s: %v after the refused values", info.Name, v)
+		}
+	}
+	if len(flagged) != 1 || flagged[0] != "equations_per_point" {
+		t.Errorf("min-or-max options: %v", flagged)
+	}
+	if info, _ := trifocal.OptEquationsPerPoint.Info(); info.Min != 4 || info.Max != 9 {
+		t.Errorf("equations_per_point: %v", info)
+	}
+	if info, _ := trifocal.OptNoiseSigma.Info(); info.MinOrMax || info.Type != trifocal.OptionReal || info.Default != 0 {
+		t.Errorf("noise_sigma: %+v", info)
+	}
 }
 
 // TestOptionsByName: SetOptionByName takes numbers and value names and

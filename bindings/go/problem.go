@@ -344,10 +344,7 @@ func (p *Problem) AddTextBytes(text []byte) error {
 
 func (p *Problem) addText(op string, ptr *byte, n int) error {
 	return p.do(op, func(h *C.tft_problem) error {
-		if n == 0 {
-			return nil // nothing to add (the library refuses a NULL text even of length 0)
-		}
-		var line C.size_t
+		var line C.size_t // ptr is nil for an empty text: the library takes that
 		rc := C.tft_add_text(h, (*C.char)(unsafe.Pointer(ptr)), C.size_t(n), &line)
 		if rc == C.TFT_OK {
 			return nil
