@@ -507,9 +507,11 @@ TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
 /* ---- robust estimation ----------------------------------------------------
  * RANSAC over minimal samples (7 points, 13 lines or any mix with
  * 2 * lines + 4 * points >= 26, or 6 points with the 6-point solver), scored
- * by MSAC on a geometric error per correspondence in pixels, adaptive
- * stopping at the given confidence, local optimisation on the inliers, then
- * the linear pipeline and tft_refine() on the final inliers. threshold_px
+ * by MSAC on a geometric error per correspondence in pixels (models of
+ * samples that fail a sequential probability ratio test on a first-order
+ * error are rejected early), adaptive stopping at the given confidence,
+ * local optimisation on the inliers, then the linear pipeline and
+ * tft_refine() on the final inliers. threshold_px
  * is the inlier bound on a correspondence's RMS reprojection error.
  * Deterministic for a given seed. Afterwards the getters report the
  * solution of the inliers (structure and residuals of every correspondence
@@ -530,7 +532,7 @@ TFT_API int tft_get_inliers(const tft_problem *p, unsigned char *mask);
 typedef enum tft_robust_info {
     TFT_RINFO_SAMPLES = 1,            /* samples drawn */
     TFT_RINFO_DEGENERATE_SAMPLES = 2, /* samples that gave no model */
-    TFT_RINFO_MODELS = 3,             /* models scored */
+    TFT_RINFO_MODELS = 3,             /* models scored or rejected early */
     TFT_RINFO_INLIER_POINTS = 4,
     TFT_RINFO_INLIER_LINES = 5,
     TFT_RINFO_SCORE = 6,              /* MSAC score of the best model */

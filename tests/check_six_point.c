@@ -10,6 +10,7 @@
  * of a half sphere, random focal length and roll).
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "suites.h"
 #include "tgeom.h"
@@ -362,6 +363,36 @@ START_TEST(test_statistics)
 }
 END_TEST
 
+/* The quick variant (RANSAC's: no second basis for squeezed frames) on
+ * the same scenes, held to the full solver's bounds: the truth to 1e-9 in
+ * >= 99.5 % (measured 3996 of 4000), to 1e-6 in all, every solution
+ * fitting the data to 1e-6 px in >= 99.9 %. */
+START_TEST(test_quick_statistics)
+{
+    int exact = 0, fit = 0, sols = 0;
+    for (int k = 0; k < STAT_SCENES; k++) {
+        six_scene sc;
+        double P[3][24], T[3][27], Tt[27], d;
+        int n = -1;
+        scene_for(k, &sc);
+        true_tensor(&sc, Tt);
+        ck_assert_int_eq(tfti_six_point_quick(sc.xy, P, T, &n), TFT_OK);
+        ck_assert_msg(n == 1 || n == 3, "scene %d: %d solutions", k, n);
+        closest(T, n, Tt, &d);
+        ck_assert_msg(d <= 1e-6, "scene %d: tensor %g from the truth", k, d);
+        exact += d <= 1e-9;
+        for (int s = 0; s < n; s++, sols++) {
+            assert_conventions(P[s], T[s]);
+            fit += reproject(P[s], sc.xy) <= 1e-6;
+        }
+    }
+    printf("six_point_quick: truth to 1e-9 in %d of %d scenes; %d of %d "
+           "solutions fit to 1e-6 px\n", exact, STAT_SCENES, fit, sols);
+    ck_assert_int_ge(exact, STAT_SCENES - STAT_SCENES / 200);
+    ck_assert_int_ge(fit, sols - sols / 1000);
+}
+END_TEST
+
 /* A minimal problem fits any generic data: with 1 px noise every solution
  * still reprojects the six points exactly. */
 START_TEST(test_noisy_fit)
@@ -533,6 +564,7 @@ Suite *six_point_suite(void)
     tcase_add_test(tc, test_cubic_singular_pencil);
     tcase_add_loop_test(tc, test_exact, 0, 64);
     tcase_add_test(tc, test_statistics);
+    tcase_add_test(tc, test_quick_statistics);
     tcase_add_loop_test(tc, test_noisy_fit, 0, 16);
     tcase_add_loop_test(tc, test_order, 0, 16);
     tcase_add_loop_test(tc, test_three_collinear, 0, 8);

@@ -18,7 +18,8 @@ int main(void)
         robust_suite, workspace_suite,
         six_point_suite,
         degeneracy_suite,
-        algebraic_suite, options_suite, messages_suite};
+        algebraic_suite, options_suite, messages_suite,
+        first_order_suite, sprt_suite};
     size_t i, n = sizeof suites / sizeof suites[0];
     SRunner *sr;
     int failed;

@@ -210,9 +210,10 @@ static int pixel_camera(const six_view V[3], const six_frame *fr,
     return TFT_OK;
 }
 
-/* The solutions of one basis, with what the frame test needs. */
+/* The solutions of one basis, with what the frame test needs (skipped
+ * when quick). */
 typedef struct six_set {
-    int count;
+    int count, quick;
     double P[3][24], T[3][27];
     double Y[3][24], C[3][12]; /* the six points and centres, basis frame */
     double quality; /* min(image score, frame spread) over the solutions */
@@ -248,6 +249,10 @@ static int one_solution(const six_view V[3], const six_frame *fr,
     tfti_tensor_of_cameras_I(P, P + 12, T);
     if (!unit_sign(T, 27))
         return TFT_ERR_DEGENERATE;
+    if (set->quick) {
+        set->count++;
+        return TFT_OK;
+    }
     structure(fr->b, fr->e, X6, set->Y[set->count]);
     tfti_six_centres(c, set->C[set->count]);
     set->quality = min2(set->quality,
@@ -325,7 +330,7 @@ static int solve_sets(const six_view V[3], six_set *set, six_set *alt)
     }
     if (set->count == 0)
         return TFT_ERR_DEGENERATE;
-    if (set->quality >= QUALITY_GOOD ||
+    if (set->quick || set->quality >= QUALITY_GOOD ||
         (b = predicted_best(set, bases, score, &q)) < 0)
         return TFT_OK;
     if (solve_basis(V, bases[b], score[b], alt) == TFT_OK && alt->count > 0 &&
@@ -334,8 +339,8 @@ static int solve_sets(const six_view V[3], six_set *set, six_set *alt)
     return TFT_OK;
 }
 
-int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
-                   int *count)
+static int six_point(const double xy[36], double P[3][24], double T[3][27],
+                     int *count, int quick)
 {
     six_view V[3];
     six_set set, alt;
@@ -348,6 +353,7 @@ int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
     for (int v = 0; v < 3; v++)
         if (normalise(xy, v, &V[v]))
             return TFT_ERR_DEGENERATE;
+    set.quick = alt.quick = quick;
     if ((rc = solve_sets(V, &set, &alt)) != TFT_OK)
         return rc;
     for (int s = 0; s < set.count; s++) {
@@ -356,4 +362,16 @@ int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
     }
     *count = set.count;
     return TFT_OK;
+}
+
+int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
+                   int *count)
+{
+    return six_point(xy, P, T, count, 0);
+}
+
+int tfti_six_point_quick(const double xy[36], double P[3][24],
+                         double T[3][27], int *count)
+{
+    return six_point(xy, P, T, count, 1);
 }

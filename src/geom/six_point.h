@@ -39,6 +39,13 @@
  * are not degenerate: another basis solves them. */
 int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
                    int *count);
+/* The same without the frame test: the first basis by image score that
+ * gives a solution is kept even when its frame squeezes the scene (on the
+ * tests' 4000 exact scenes the truth to 1e-9 in 3996 of them, to 1e-6 in
+ * all). A quarter cheaper: for RANSAC hypotheses, which the local
+ * optimisation refines. */
+int tfti_six_point_quick(const double xy[36], double P[3][24],
+                         double T[3][27], int *count);
 
 /* ---- the dual problem, basis frame (six_point_dual.c) ----
  * A zero-diagonal F is held as f[6] = (F01, F02, F10, F12, F20, F21).

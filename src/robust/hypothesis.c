@@ -1,6 +1,7 @@
-/* hypothesis.c - models from subsets of the correspondences: a minimal or
- * inlier sample is solved by the library's own linear pipeline on a
- * sub-problem that copies the chosen correspondences. */
+/* hypothesis.c - models from subsets of the correspondences: an inlier
+ * set is solved by the library's own linear pipeline on a sub-problem
+ * that copies the chosen correspondences; a 6-point sample by the
+ * 6-point solver (minimal linear samples: minimal.c). */
 #include <string.h>
 #include "robust/robust.h"
 #include "geom/six_point.h"
@@ -24,30 +25,12 @@ void tfti_sub_problem(tfti_ransac *r, size_t n_pts, size_t n_lines,
     sub->in.m = n_lines;
 }
 
-/* Minimal samples are solved exactly by any equation choice: take the
- * cheapest (4 rows per point, no re-weighting, Proposition 2 epipoles). */
-static void fast_settings(tfti_linear_opts *o)
-{
-    o->eq_per_point = 4;
-    o->line_reweight = 0;
-    o->point_reweight = 0;
-    o->epipole_method = TFT_EPIPOLES_PAPER;
-    o->camera_method = TFT_CAMERAS_RECOMPUTE;
-}
-
-int tfti_sub_model(tfti_job *sub, int fast, double P[36])
-{
-    if (fast)
-        fast_settings(&sub->lin);
-    return tfti_job_model(sub, P);
-}
-
 int tfti_six_point_models(tfti_ransac *r, double P[3][36], int *count)
 {
     double xy[36], PP[3][24], T[3][27];
     for (int i = 0; i < 6; i++)
         memcpy(xy + 6 * i, r->j->in.pts + 6 * r->idx[i], 6 * sizeof(double));
-    int rc = tfti_six_point(xy, PP, T, count);
+    int rc = tfti_six_point_quick(xy, PP, T, count);
     if (rc)
         return rc;
     for (int s = 0; s < *count; s++) {

@@ -1,10 +1,12 @@
 /* ransac.c - the sampling loop: minimal samples, MSAC scores, adaptive
  * stopping (Fischler & Bolles 1981; Hartley & Zisserman Algorithm 4.5),
+ * early rejection of the samples' models by the sequential test (sprt.c),
  * and local optimisation (Chum, Matas & Kittler 2003): every sample model
- * that is the best sample model so far is re-estimated from its inliers
- * while the score improves. The trigger compares sample models with
- * sample models, so that a clean but loose minimal model still gets
- * optimised after a contaminated sample's optimised model set the best. */
+ * that is the best sample model so far (and passed the test) is
+ * re-estimated from its inliers while the score improves. The trigger
+ * compares sample models with sample models, so that a clean but loose
+ * minimal model still gets optimised after a contaminated sample's
+ * optimised model set the best. */
 #include <math.h>
 #include <string.h>
 #include "robust/robust.h"
@@ -23,19 +25,44 @@
  * minimal model fits its sample exactly and a few others by chance. */
 #define TFTI_INLIER_FLOOR 0.3
 
+/* The sequential test assumes a good model fits (at its threshold) this
+ * share of the inlier fraction of the best model so far, or of the floor
+ * while no model is supported: a loose minimal model of a clean sample
+ * fits fewer than the optimised best. */
+#define TFTI_SPRT_EPS_SHARE 0.4
+
 static int enough_for_final(long points, long lines)
 {
     return 4 * points + 2 * lines >= 26;
 }
 
-/* Score P, a model of a sample of make-up mix (into r->err2); keep it if
+static void update_eps(tfti_ransac *r)
+{
+    double f = (double)(r->best_in_pts + r->best_in_lines) /
+               (double)(r->n + r->m);
+    if (!r->supported || f < TFTI_INLIER_FLOOR)
+        f = TFTI_INLIER_FLOOR;
+    tfti_sprt_set_eps(&r->sprt, TFTI_SPRT_EPS_SHARE * f);
+}
+
+/* Score P, a model of a sample of make-up mix (into r->err2; by the
+ * sequential test when sampled, which may reject it: HUGE_VAL); keep it if
  * it beats the best. */
-static double consider(tfti_ransac *r, const double P[36], tfti_mix mix)
+static double consider(tfti_ransac *r, const double P[36], tfti_mix mix,
+                       int sampled)
 {
     double s;
     size_t a, b, na, nb;
+    tfti_model md;
+    int was = r->supported;
     r->sum.models++;
-    tfti_score(r, P, 0, &s, &a, &b);
+    tfti_model_of(r, P, &md);
+    if (!sampled) {
+        tfti_score_model(r, &md, 0, &s, &a, &b);
+    } else if (!tfti_sprt_verify(r, &md, mix, &s, &a, &b)) {
+        r->sum.rejected++;
+        return HUGE_VAL;
+    }
     if (!r->supported)
         r->supported = enough_for_final((long)a - mix.points,
                                         (long)b - mix.lines);
@@ -45,17 +72,35 @@ static double consider(tfti_ransac *r, const double P[36], tfti_mix mix)
         r->best_in_lines = b;
         memcpy(r->best_P, P, sizeof r->best_P);
         tfti_inliers_of(r, r->mask, &na, &nb);
+        update_eps(r);
+    } else if (r->supported != was) {
+        update_eps(r);
     }
     return s;
+}
+
+/* Every inlier of mask is one of the best model's (r->mask). */
+static int within_best(const tfti_ransac *r, const unsigned char *mask)
+{
+    for (size_t i = 0; i < r->n + r->m; i++)
+        if (mask[i] && !r->mask[i])
+            return 0;
+    return 1;
 }
 
 /* Local optimisation from the model just scored (r->err2): re-estimate
  * from its inliers with the caller's settings while the score falls. The
  * first round takes inliers at twice the threshold, since a minimal
- * sample's model fits even clean data loosely. */
+ * sample's model fits even clean data loosely. The rounds end early when
+ * a round's inliers are the last round's (the same model again) or, after
+ * a round that set no new best, all among the best model's: the trigger
+ * is converging to the best model again, a solve per round for nothing
+ * (at 30 % outliers a third of the time of the robust solve). */
 static int local_optimise(tfti_ransac *r, double score, tfti_mix mix)
 {
-    unsigned char *scratch = r->mask + r->n + r->m;
+    size_t k_all = r->n + r->m;
+    unsigned char *scratch = r->mask + k_all, *last = r->mask + 3 * k_all;
+    int was_best = 1;
     for (int k = 0; k < r->opt->local_rounds; k++) {
         tfti_job sub;
         double P[36], thr2 = r->thr2;
@@ -64,17 +109,21 @@ static int local_optimise(tfti_ransac *r, double score, tfti_mix mix)
             r->thr2 *= 4.0;
         tfti_inliers_of(r, scratch, &a, &b);
         r->thr2 = thr2;
-        if (4 * a + 2 * b < 26)
-            return TFT_OK;
+        if (4 * a + 2 * b < 26 || (k > 0 && !memcmp(scratch, last, k_all)))
+            return TFT_OK; /* too few, or the last round's model again */
+        if (k > 0 && !was_best && within_best(r, scratch))
+            return TFT_OK; /* heading for the best model again */
+        memcpy(last, scratch, k_all);
         tfti_sub_problem(r, a, b, 1, &sub);
-        int rc = tfti_sub_model(&sub, 0, P);
+        int rc = tfti_job_model(&sub, P);
         if (rc == TFT_ERR_NOMEM)
             return rc;
         if (rc)
             return TFT_OK;
-        double s = consider(r, P, mix);
+        double best = r->best_score, s = consider(r, P, mix, 0);
         if (!(s < score))
             return TFT_OK;
+        was_best = s < best;
         score = s;
     }
     return TFT_OK;
@@ -88,9 +137,7 @@ static int sample_models(tfti_ransac *r, tfti_mix mix, double P[3][36])
     if (r->sampler == TFT_SAMPLER_SIX_POINT) {
         rc = tfti_six_point_models(r, P, &count);
     } else {
-        tfti_job sub;
-        tfti_sub_problem(r, (size_t)mix.points, (size_t)mix.lines, 1, &sub);
-        rc = tfti_sub_model(&sub, 1, P[0]);
+        rc = tfti_minimal_model(r, mix, P[0]);
         count = 1;
     }
     if (rc == TFT_ERR_NOMEM)
@@ -100,18 +147,15 @@ static int sample_models(tfti_ransac *r, tfti_mix mix, double P[3][36])
 
 /* Samples needed for the confidence (the adaptive bound of the best
  * model, or the floor's while no model supports a final solve). */
-static long required(const tfti_ransac *r, tfti_mix mix, double prob, long cap)
+static long required(tfti_ransac *r, tfti_mix mix, double prob, long cap)
 {
-    if (!(r->best_score < HUGE_VAL))
-        return cap;
-    if (r->supported)
-        return tfti_samples_needed(r->confidence, prob, cap);
-    return tfti_samples_needed(r->confidence,
-                               pow(TFTI_INLIER_FLOOR, mix.points + mix.lines),
-                               cap);
+    if (!r->supported)
+        prob = pow(TFTI_INLIER_FLOOR, mix.points + mix.lines);
+    return tfti_sprt_required(&r->sprt, r->confidence, prob, cap);
 }
 
-/* "no model reaches 7 inliers ... at threshold T px: the best has ...". */
+/* "no model reaches 7 inliers ... at threshold T px: the best has ..."
+ * (or "the sequential test rejected every model ..."). */
 static int no_model(const tfti_ransac *r)
 {
     char what[TFTI_MSG_SIZE];
@@ -119,11 +163,16 @@ static int no_model(const tfti_ransac *r)
                               "inliers beyond its sample (or 4 per point + "
                               "2 per line >= 26) at threshold ");
     at = tfti_text_g(what, sizeof what, at, sqrt(r->thr2));
-    at = tfti_text_put(what, sizeof what, at, " px: the best has ");
-    at = tfti_text_uint(what, sizeof what, at, r->best_in_pts);
-    at = tfti_text_put(what, sizeof what, at, " points and ");
-    at = tfti_text_uint(what, sizeof what, at, r->best_in_lines);
-    at = tfti_text_put(what, sizeof what, at, " lines after ");
+    if (r->best_score < HUGE_VAL) {
+        at = tfti_text_put(what, sizeof what, at, " px: the best has ");
+        at = tfti_text_uint(what, sizeof what, at, r->best_in_pts);
+        at = tfti_text_put(what, sizeof what, at, " points and ");
+        at = tfti_text_uint(what, sizeof what, at, r->best_in_lines);
+        at = tfti_text_put(what, sizeof what, at, " lines after ");
+    } else {
+        at = tfti_text_put(what, sizeof what, at, " px: the sequential test "
+                           "rejected every model after ");
+    }
     at = tfti_text_uint(what, sizeof what, at, (size_t)r->sum.samples);
     tfti_text_put(what, sizeof what, at, " samples");
     return tfti_fail(r->j->c->msg, TFT_ERR_NO_GOOD_SAMPLE, what);
@@ -134,6 +183,7 @@ int tfti_ransac_run(tfti_ransac *r)
     long cap = r->opt->max_samples;
     double best_sample = HUGE_VAL; /* of the samples' own models */
     r->best_score = HUGE_VAL;
+    update_eps(r);
     for (long k = 0; k < cap; k++) {
         tfti_mix mix;
         double prob, P[3][36];
@@ -145,12 +195,13 @@ int tfti_ransac_run(tfti_ransac *r)
             break;
         tfti_sample_draw(r, mix);
         r->sum.samples++;
+        tfti_sprt_count_sample(&r->sprt);
         int count = sample_models(r, mix, P);
         if (count < 0)
             return tfti_fail(r->j->c->msg, TFT_ERR_NOMEM, "robust sample");
         r->sum.degenerate += count == 0;
         for (int s = 0; s < count; s++) {
-            double score = consider(r, P[s], mix);
+            double score = consider(r, P[s], mix, 1);
             if (!(score < best_sample))
                 continue; /* LO only from the best sample model so far */
             best_sample = score;
@@ -159,7 +210,7 @@ int tfti_ransac_run(tfti_ransac *r)
                                  "local optimisation");
         }
     }
-    if (!(r->best_score < HUGE_VAL))
+    if (r->sum.models == 0)
         return tfti_fail(r->j->c->msg, TFT_ERR_NO_GOOD_SAMPLE,
                          "every sample was degenerate");
     if (!r->supported)

@@ -8,10 +8,13 @@
 static const tfti_mix mixes[] = {{7, 0}, {6, 1}, {5, 3}, {4, 5},
                                  {3, 7}, {2, 9}, {1, 11}, {0, 13}};
 
-/* Inlier fractions of the best model so far (1/2 before the first). */
+/* Inlier fractions of the best model so far, 1/2 while no model is
+ * supported beyond its sample: an unsupported best (a few chance fits,
+ * maybe none of a kind) would rule out every make-up with that kind and
+ * leave only the samples least likely to be clean. */
 static void fractions(const tfti_ransac *r, double *wp, double *wl)
 {
-    int any = r->best_score < HUGE_VAL;
+    int any = r->supported;
     *wp = any && r->n ? (double)r->best_in_pts / (double)r->n : 0.5;
     *wl = any && r->m ? (double)r->best_in_lines / (double)r->m : 0.5;
 }

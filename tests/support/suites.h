@@ -34,5 +34,7 @@ Suite *degeneracy_suite(void);
 Suite *algebraic_suite(void);
 Suite *options_suite(void);
 Suite *messages_suite(void);
+Suite *first_order_suite(void);
+Suite *sprt_suite(void);
 
 #endif
