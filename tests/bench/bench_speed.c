@@ -16,7 +16,10 @@
  *
  * Every figure is the median over repeated in-process runs (CLOCK_MONOTONIC;
  * each timed run of a fast call repeats it until >= 20 ms have passed).
- * Usage: bench_speed [--quick] [--big] [--only solve|paper0|robust|refine].
+ * --cpu times the process's CPU instead (CLOCK_PROCESS_CPUTIME_ID): on a
+ * machine shared with other jobs it leaves out the time spent waiting
+ * for a core. Usage: bench_speed [--quick] [--big] [--cpu]
+ * [--only solve|paper0|robust|refine].
  * Run with OPENBLAS_NUM_THREADS=1 (one thread, as the tables say).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -59,10 +62,12 @@ static double refine_iterations(const tft_problem *p)
 }
 #define MIN_BATCH_S 0.02
 
+static clockid_t bench_clock = CLOCK_MONOTONIC; /* --cpu: the process's */
+
 static double now_s(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(bench_clock, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -267,15 +272,18 @@ int main(int argc, char **argv)
             quick = 1;
         else if (!strcmp(argv[i], "--big"))
             big = 1;
+        else if (!strcmp(argv[i], "--cpu"))
+            bench_clock = CLOCK_PROCESS_CPUTIME_ID;
         else if (!strcmp(argv[i], "--only") && i + 1 < argc)
             only = argv[++i];
         else {
-            fprintf(stderr, "usage: bench_speed [--quick] [--big] "
+            fprintf(stderr, "usage: bench_speed [--quick] [--big] [--cpu] "
                             "[--only solve|paper0|robust|refine]\n");
             return 2;
         }
     }
-    printf("libtrifocal %s\n\n", tft_version());
+    printf("libtrifocal %s%s\n\n", tft_version(),
+           bench_clock == CLOCK_MONOTONIC ? "" : " (CPU time of the process)");
     if (!only || !strcmp(only, "solve"))
         bench_solve(quick);
     if (!only || !strcmp(only, "paper0"))
