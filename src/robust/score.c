@@ -4,7 +4,8 @@
  * final pipeline's (points triangulated, lines intersected with the
  * model's cameras) wherever it can matter: a first-order error
  * (geom/first_order.c, a few 3x3 products) is computed first, and above
- * r->far2, a multiple of every threshold the loop uses, it stands for the
+ * r->far2, a multiple of every threshold an exact error is compared with
+ * (the sequential test decides on first-order errors), it stands for the
  * exact one. Both agree to first order, and the exact error is never below
  * the optimal one that the first-order error approximates, so only
  * correspondences far outside every threshold skip triangulation. */

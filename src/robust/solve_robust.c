@@ -10,8 +10,11 @@
  * from a contaminated sample's (which fit 0.35 % of the data there). */
 #define TFTI_TEST_FACTOR 9.0
 /* First-order errors above this multiple of the largest squared threshold
- * the loop uses are taken for exact (first-order and exact errors agree
- * within a few per cent below it: tests/check_first_order.c). */
+ * an exact error is compared with (4x thr^2, local optimisation's first
+ * round; the test decides on first-order errors alone) are taken for
+ * exact: the two agree within a few per cent below it
+ * (tests/check_first_order.c), and the exact error is never below the
+ * optimal one. */
 #define TFTI_FIRST_ORDER_FAR 4.0
 
 /* TFT_SAMPLER_AUTO: the 6-point solver when points make up at least half
@@ -123,7 +126,7 @@ int tfti_ransac_init(tfti_ransac *r, tfti_job *j, const tfti_robust_options *o,
     r->m = j->in.m;
     r->thr2 = threshold * threshold;
     r->test2 = TFTI_TEST_FACTOR * r->thr2;
-    r->far2 = TFTI_FIRST_ORDER_FAR * r->test2;
+    r->far2 = TFTI_FIRST_ORDER_FAR * 4.0 * r->thr2;
     r->confidence = confidence;
     tfti_rng_seed(&r->rng, seed);
     tfti_rng_seed(&r->test_rng, tfti_rng_next(&r->rng)); /* a fresh stream */
