@@ -35,7 +35,7 @@ static void form_b(const double R[27 * 27], const double a4[3],
         basis_tensor(a4, b4, U, c, tc);
         for (int r = 0; r < 27; r++) {
             double acc = 0.0;
-            for (int k = r; k < 27; k++) /* R is upper triangular */
+            for (int k = 0; k < 27; k++) /* R need not be triangular */
                 acc += R[r + 27 * k] * tc[k];
             B[r + 27 * c] = acc;
         }

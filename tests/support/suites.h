@@ -40,5 +40,7 @@ Suite *covariance_suite(void);
 Suite *covariance_api_suite(void);
 Suite *covariance_mc_suite(void);
 Suite *files_suite(void);
+Suite *first_order_suite(void);
+Suite *sprt_suite(void);
 
 #endif
