@@ -36,11 +36,15 @@ static void store_feature(const tfti_input *in, tfti_lm_normal *nrm,
            (size_t)k * sizeof(double));
 }
 
-/* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24. */
-static void project_cameras(tfti_lm_normal *nrm, const double *U24,
+/* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24; the terms fill U24's upper
+ * triangle only. */
+static void project_cameras(tfti_lm_normal *nrm, double *U24,
                             const double *g24)
 {
     double T[24 * 18];
+    for (int a = 0; a < 24; a++)
+        for (int c = 0; c < a; c++)
+            U24[24 * a + c] = U24[24 * c + a];
     for (int a = 0; a < 24; a++)
         for (int c = 0; c < 18; c++) {
             double acc = 0.0;

@@ -41,6 +41,8 @@ struct tfti_lm_normal {
     double U[18 * 18], gc[18];
     double *W, *V, *g;  /* packed: points first (k = 3), then lines (4) */
     double *Vi;         /* damped inverses of V (solve workspace) */
+    double *D;          /* damping diagonal (18 + 3n + 4m), or NULL:
+                           max(diag, 1e-12) of U and V */
 };
 
 /* Everything constant during one refinement. */
@@ -59,7 +61,11 @@ struct tfti_lm_problem {
     tfti_lm_options opt;
     tfti_lm_step_fn solve_step;
     void *step_ctx;  /* for solve_step */
+    int refit;       /* steps of each feature's re-fit after a step (0:
+                        the joint step alone); TFTI_LM_REFIT by default */
 };
+
+#define TFTI_LM_REFIT 5
 
 /* Offsets of feature i's blocks in the packed arrays. */
 size_t tfti_lm_w_offset(const tfti_input *in, size_t feature);
@@ -91,6 +97,9 @@ typedef struct tfti_lm_block {
 void tfti_lm_accumulate(tfti_lm_block *b, int cam, const double jc[12],
                         const double *jc18, const double *jf, double r,
                         double w);
+/* Its feature part only: g, V and, with jc18 non-NULL, W. */
+void tfti_lm_accumulate_feature(tfti_lm_block *b, const double *jc18,
+                                const double *jf, double r, double w);
 /* Y (3 x 18) = rows 4r..4r+3 of camera cam's Bc block applied to X. */
 void tfti_lm_project_rows(const double *Bc, int cam, const double X[4],
                           double Y[3 * 18]);
@@ -104,6 +113,34 @@ double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
  * 18 camera coordinates, then 3 per point and 4 per line. */
 int tfti_lm_solve_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
                        double lambda, double *step);
+/* The same with damping lambda on the cameras and lambda_f on the
+ * features. */
+int tfti_lm_solve_damped(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
+                         double lambda, double lambda_f, double *step);
+/* |d|_D = sqrt(sum D_i d_i^2) over the count entries of d (nrm->D). */
+double tfti_lm_scaled_norm(const tfti_lm_normal *n, const double *d,
+                           size_t count);
+/* The trust-region step: |step|_D <= radius, lambda searched from *lambda
+ * (in: the previous one; out: the one used), or first from Gauss-Newton
+ * when gn_first; *solves counts the damped solves. TFT_ERR_DEGENERATE when
+ * no lambda gives a solvable system. */
+int tfti_lm_trust_step(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
+                       double radius, int gn_first, double *lambda,
+                       double *step, int *solves);
+/* The reduced camera system with damping lambda_f on the features (the
+ * damped inverses kept in nrm->Vi): S = U - sum W Vi W^T (18 x 18,
+ * column-major, lower triangle), b = -gc + sum W Vi g. */
+int tfti_lm_reduce(const tfti_lm_problem *lp, const tfti_lm_normal *nrm,
+                   double lambda_f, double S[18 * 18], double b[18]);
+/* The feature parts of step from its 18 camera coordinates:
+ * d_i = -Vi (g_i + W_i^T dc). */
+void tfti_lm_back_substitute(const tfti_lm_problem *lp,
+                             const tfti_lm_normal *nrm, double *step);
+void tfti_lm_move_point(const double X[4], const double d[3], double out[4]);
+void tfti_lm_move_line(const double L[8], const double d[4], double out[8]);
+/* Re-fit every point and line of s to s's cameras (at most iters damped
+ * Gauss-Newton steps each); returns the cost. */
+double tfti_lm_refit(const tfti_lm_problem *lp, tfti_lm_state *s, int iters);
 /* s_new = s (+) step (retractions keep every constraint). */
 void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
                    const tfti_lm_normal *nrm, const double *step,

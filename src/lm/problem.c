@@ -1,4 +1,5 @@
 /* problem.c - what stays constant during one refinement. */
+#include <stdlib.h>
 #include <string.h>
 #include "lm/lm.h"
 
@@ -11,6 +12,9 @@ void tfti_lm_problem_init(tfti_lm_problem *lp, const tfti_ctx *c,
     lp->in = in;
     lp->f = f;
     lp->opt = *o;
+    lp->refit = TFTI_LM_REFIT;
+    if (getenv("TFT_LM_REFIT")) /* DEV */
+        lp->refit = atoi(getenv("TFT_LM_REFIT"));
     for (int v = 0; v < 3; v++)
         lp->scale[v] = f->N[v][0]; /* normalised units per pixel */
 }

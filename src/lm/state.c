@@ -71,11 +71,12 @@ void tfti_lm_state_workspace(tfti_wsum *w, size_t n, size_t m)
     tfti_wsum_features(w, 0, n, 0, m, 8);
 }
 
-/* lm.c's work: the step, W, V, g, Vi and the trial state, all allocated
- * before any is freed. */
+/* lm.c's work: the step, the damping diagonal D, W, V, g, Vi and the
+ * trial state, all allocated before any is freed. */
 void tfti_lm_run_workspace(tfti_wsum *w, size_t n, size_t m)
 {
     tfti_wsum_features(w, 18, n, 3, m, 4); /* step */
+    tfti_wsum_features(w, 18, n, 3, m, 4); /* D */
     tfti_wsum_features(w, 0, n, 54, m, 72); /* W */
     tfti_wsum_features(w, 0, n, 9, m, 16);  /* V */
     tfti_wsum_features(w, 0, n, 3, m, 4);   /* g */

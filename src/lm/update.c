@@ -25,7 +25,7 @@ static void move_cameras(const double Bc[24 * 18], const double *dc,
     tfti_scale(out->P[2], 12, 1.0 / tfti_norm(out->P[2], 12));
 }
 
-static void move_point(const double X[4], const double d[3], double out[4])
+void tfti_lm_move_point(const double X[4], const double d[3], double out[4])
 {
     double B[12];
     tfti_point_tangent(X, B);
@@ -36,7 +36,7 @@ static void move_point(const double X[4], const double d[3], double out[4])
 }
 
 /* A + N alpha, B + N beta, then Gram-Schmidt back to an orthonormal pair. */
-static void move_line(const double L[8], const double d[4], double out[8])
+void tfti_lm_move_line(const double L[8], const double d[4], double out[8])
 {
     double N[8];
     tfti_line_complement(L, N);
@@ -61,7 +61,7 @@ void tfti_lm_apply(const tfti_lm_problem *lp, const tfti_lm_state *s,
     const double *d = step + 18;
     move_cameras(nrm->Bc, step, s, out);
     for (size_t i = 0; i < in->n; i++, d += 3)
-        move_point(s->X + 4 * i, d, out->X + 4 * i);
+        tfti_lm_move_point(s->X + 4 * i, d, out->X + 4 * i);
     for (size_t i = 0; i < in->m; i++, d += 4)
-        move_line(s->L + 8 * i, d, out->L + 8 * i);
+        tfti_lm_move_line(s->L + 8 * i, d, out->L + 8 * i);
 }

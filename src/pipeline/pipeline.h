@@ -83,6 +83,17 @@ int tfti_job_refine(tfti_job *j);
 int tfti_refine_setup(const tfti_job *j, const tfti_frames *f,
                       tfti_lm_problem *lp, tfti_lm_state *s);
 
+/* ---- starts.c: the other starts of a refinement that struggled ---- */
+/* Whether a problem of n points and m lines may restart (few features, or
+ * lines dominating), and whether the descent summarised by sum should. */
+int tfti_starts_possible(size_t n, size_t m);
+int tfti_starts_wanted(const tfti_job *j, const tfti_lm_summary *sum);
+/* Descents from the other starts; s and sum become the lowest minimum's
+ * (counts summed over all descents). TFT_ERR_NOMEM is the only failure. */
+int tfti_refine_starts(const tfti_job *j, const tfti_frames *f,
+                       const tfti_lm_problem *lp, tfti_lm_state *s,
+                       tfti_lm_summary *sum);
+
 /* ---- set_solution.c: a start from the caller ---- */
 int tfti_job_set_cameras(tfti_job *j, const double P[36]);
 /* X (n x 4) or L (m x 8, two points per line), homogeneous, in the frame

@@ -69,6 +69,9 @@ int tfti_job_refine(tfti_job *j)
     rc = tfti_refine_setup(j, &f, &lp, &s);
     if (!rc && (rc = tfti_lm_run(&lp, &s, &sum)) != TFT_OK)
         rc = tfti_fail(j->c->msg, rc, "Levenberg-Marquardt step");
+    if (!rc && tfti_starts_wanted(j, &sum) &&
+        (rc = tfti_refine_starts(j, &f, &lp, &s, &sum)) != TFT_OK)
+        rc = tfti_fail(j->c->msg, rc, "refinement from other starts");
     if (!rc) { /* a failed run leaves the previous solution and report */
         store_state(j, &f, &s);
         j->res.summary = sum;

@@ -33,9 +33,17 @@ void tfti_results_workspace(tfti_wsum *w, size_t n, size_t m)
     tfti_wsum_features(w, 0, n, 0, m, 1);
 }
 
-/* refine.c: the state, then the LM loop's work. */
+/* refine.c: the state, then the LM loop's work; where other starts are
+ * possible (starts.c) a second state, and on it either a linear solve's
+ * temporaries or the LM loop's work. */
 void tfti_refine_workspace(tfti_wsum *w, size_t n, size_t m)
 {
+    tfti_wsum run = {0, 0}, solve = {0, 0};
     tfti_lm_state_workspace(w, n, m);
-    tfti_lm_run_workspace(w, n, m);
+    tfti_lm_run_workspace(&run, n, m);
+    if (tfti_starts_possible(n, m)) {
+        tfti_lm_state_workspace(w, n, m);
+        tfti_solve_workspace(&solve, n, m);
+    }
+    tfti_wsum_add_max(w, &run, &solve);
 }

@@ -3,12 +3,14 @@
  * and of a dense normal-equation baseline.
  *
  *   bench_refine [--runs R] [--size N M] [--quick] [--dense-big]
- *                [--export DIR] [--refine-only] [--no-dense]
+ *                [--export DIR] [--refine-only] [--no-dense] [--paper]
  *
  * For each size (100 points + 20 lines, 1000 + 200, 10000 + 2000, or the
  * one --size asks for; --quick drops the largest): a random scene
  * (tfs_scene_random, seeded by its size) with N(0, 1 px^2) noise on every
- * image coordinate, tft_solve, then tft_refine from that linear start. The
+ * image coordinate, tft_solve (default options, or with --paper the
+ * paper's linear method: 9 equations per point, Proposition 2's epipoles),
+ * then tft_refine from that linear start. The
  * refinement is timed alone: before every timed run the problem is solved
  * again (untimed), so every run starts from the same state. Printed: best
  * and median wall time and best process CPU time of one refine over R runs
@@ -119,6 +121,8 @@ static uint64_t seed_of(bench_size s)
     return 7100u + 31u * (uint64_t)s.n + 977u * (uint64_t)s.m;
 }
 
+static int paper_start; /* --paper: the paper's linear method as start */
+
 static tft_problem *make_problem(bench_size sz)
 {
     tfs_scene sc;
@@ -130,6 +134,9 @@ static tft_problem *make_problem(bench_size sz)
     }
     tfs_scene_add_noise(&sc, NOISE_PX, seed_of(sz) + 1u);
     int rc = tft_problem_create(&p);
+    if (!rc && paper_start)
+        rc = tft_set_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9) ||
+             tft_set_option(p, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER);
     if (!rc)
         rc = tft_add_points(p, sc.pts, sz.n);
     if (!rc && sz.m)
@@ -667,7 +674,7 @@ static void usage(void)
 {
     fprintf(stderr, "usage: bench_refine [--runs R] [--size N M] [--quick] "
                     "[--dense-big] [--export DIR] [--refine-only] "
-                    "[--no-dense]\n");
+                    "[--no-dense] [--paper]\n");
 }
 
 int main(int argc, char **argv)
@@ -692,6 +699,8 @@ int main(int argc, char **argv)
             refine_only = 1;
         } else if (!strcmp(argv[i], "--dense-big")) {
             dense_big = 1;
+        } else if (!strcmp(argv[i], "--paper")) {
+            paper_start = 1;
         } else if (!strcmp(argv[i], "--export") && i + 1 < argc) {
             export_dir = argv[++i];
         } else {
@@ -707,8 +716,9 @@ int main(int argc, char **argv)
     if (!th || strcmp(th, "1"))
         fprintf(stderr, "bench_refine: set OPENBLAS_NUM_THREADS=1 for a "
                         "one-thread comparison\n");
-    printf("bench_refine: %d runs per size, noise %.1f px, libtrifocal %s\n",
-           runs, NOISE_PX, tft_version());
+    printf("bench_refine: %d runs per size, noise %.1f px, %s start, "
+           "libtrifocal %s\n", runs, NOISE_PX,
+           paper_start ? "paper-mode" : "default", tft_version());
     row rows[3];
     for (int i = 0; i < nsizes; i++) {
         if (run_size(sizes[i], runs, dense_big, export_dir, &rows[i]))

@@ -231,6 +231,8 @@ tft_solve = _fn("tft_solve", c_int, [_P], _H)
 tft_refine = _fn("tft_refine", c_int, [_P], _H)
 tft_get_refine_info = _fn("tft_get_refine_info", c_int,
                           [_P, c_int, POINTER(c_double)], _H)
+tft_get_refine_count = _fn("tft_get_refine_count", c_int,
+                           [_P, c_int, POINTER(c_int)], _H)
 tft_set_cameras = _fn("tft_set_cameras", c_int, [_P, _P], _H)
 tft_set_points_h = _fn("tft_set_points_h", c_int, [_P, _P], _H)
 tft_set_lines_h = _fn("tft_set_lines_h", c_int, [_P, _P], _H)
@@ -263,6 +265,8 @@ tft_solve_robust = _fn("tft_solve_robust", c_int,
 tft_get_inliers = _fn("tft_get_inliers", c_int, [_P, _P], _H)
 tft_get_robust_info = _fn("tft_get_robust_info", c_int,
                           [_P, c_int, POINTER(c_double)], _H)
+tft_get_robust_count = _fn("tft_get_robust_count", c_int,
+                           [_P, c_int, POINTER(c_int)], _H)
 
 # ---- caller-owned memory -----------------------------------------------------
 
@@ -291,13 +295,15 @@ FUNCTIONS = (
     "tft_problem_clear", "tft_errmsg", "tft_add_point", "tft_add_points",
     "tft_add_line", "tft_add_lines", "tft_add_line_points", "tft_add_text",
     "tft_point_count", "tft_line_count", "tft_set_option", "tft_get_option",
-    "tft_solve", "tft_refine", "tft_get_refine_info", "tft_set_cameras",
+    "tft_solve", "tft_refine", "tft_get_refine_info", "tft_get_refine_count",
+    "tft_set_cameras",
     "tft_set_points_h", "tft_set_lines_h", "tft_get_tensor",
     "tft_get_tensor_linear", "tft_get_singular_values", "tft_get_cameras",
     "tft_get_epipoles", "tft_get_fundamental", "tft_get_points",
     "tft_get_points_h", "tft_get_lines", "tft_get_lines_h",
     "tft_get_residuals", "tft_get_feature_residuals", "tft_get_diagnostic",
     "tft_solve_robust", "tft_get_inliers", "tft_get_robust_info",
+    "tft_get_robust_count",
     "tft_workspace_size", "tft_problem_create_in",
     "tft_tensor_from_cameras", "tft_transfer_point", "tft_transfer_line",
     "tft_tensor_transform", "tft_epipoles_from_tensor",

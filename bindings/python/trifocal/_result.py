@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from ctypes import byref, c_double
+from ctypes import byref, c_double, c_int
 from functools import cached_property
 from typing import Dict, Optional
 
@@ -229,22 +229,30 @@ class Result:
 
 def refine_info(h: int) -> Refinement:
     """The refinement summary of a live, refined handle."""
-    v = c_double()
+    v, k = c_double(), c_int()
     out: Dict[str, object] = {}
     for name, key, conv in _INFO:
-        cap.tft_get_refine_info(h, key, byref(v))
-        out[name] = conv(v.value) if conv else TERMINATIONS.get(
-            int(v.value), str(int(v.value)))
+        if conv is float:
+            cap.tft_get_refine_info(h, key, byref(v))
+            out[name] = v.value
+            continue
+        cap.tft_get_refine_count(h, key, byref(k))
+        out[name] = k.value if conv else TERMINATIONS.get(k.value,
+                                                          str(k.value))
     return out  # type: ignore[return-value]
 
 
 def robust_info(h: int) -> RobustInfo:
     """The figures of the last robust solve of a live handle."""
-    v = c_double()
+    v, k = c_double(), c_int()
     out: Dict[str, object] = {}
     for name, key, conv in _RINFO:
-        cap.tft_get_robust_info(h, key, byref(v))
-        out[name] = conv(v.value)
+        if conv is float:
+            cap.tft_get_robust_info(h, key, byref(v))
+            out[name] = v.value
+        else:
+            cap.tft_get_robust_count(h, key, byref(k))
+            out[name] = k.value
     return out  # type: ignore[return-value]
 
 
@@ -314,9 +322,8 @@ def collect(h: int, n: int, m: int, refined: bool,
 
 def is_robust(h: int) -> bool:
     """Whether the handle's current solution comes from tft_solve_robust."""
-    v = c_double()
     try:
-        cap.tft_get_robust_info(h, cap.TFT_RINFO_SAMPLES, byref(v))
+        cap.tft_get_robust_count(h, cap.TFT_RINFO_SAMPLES, byref(c_int()))
     except NotSolved:
         return False
     return True
@@ -324,9 +331,8 @@ def is_robust(h: int) -> bool:
 
 def is_refined(h: int) -> bool:
     """Whether the handle's current solution comes from tft_refine."""
-    v = c_double()
     try:
-        cap.tft_get_refine_info(h, cap.TFT_INFO_ITERATIONS, byref(v))
+        cap.tft_get_refine_count(h, cap.TFT_INFO_ITERATIONS, byref(c_int()))
     except NotSolved:
         return False
     return True

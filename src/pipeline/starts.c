@@ -1,0 +1,133 @@
+/*
+ * starts.c - the other starts of the refinement. Where the cost has many
+ * local minima - few correspondences, or lines dominating (a line adds 6
+ * residuals for 4 unknowns) - a descent that struggles (more than
+ * TFTI_HARD_ITERATIONS iterations) often ends in a poor one, and another
+ * start often reaches a lower one. Such a refinement also descends
+ *   - from the same start without the structure re-fit (the joint step
+ *     alone takes another path),
+ *   - from the linear solutions of the cheap variants of the linear
+ *     method: with the Section 4 re-weighting of the line equations (when
+ *     there are lines), and with the other of the two methods (the
+ *     paper's 9 equations per point and Proposition 2's epipoles, or the
+ *     default 4 equations and the algebraic epipoles), re-weighted too,
+ * and keeps the lowest minimum. Measured in examples/experiments/minima
+ * (README.md there: the candidates and their figures).
+ */
+#include <string.h>
+#include "pipeline/pipeline.h"
+
+#define TFTI_HARD_ITERATIONS 10
+#define TFTI_SMALL_FEATURES 100 /* below: every problem may restart */
+#define TFTI_LINE_REWEIGHT 3    /* passes of the re-weighted starts */
+
+int tfti_starts_possible(size_t n, size_t m)
+{
+    /* residuals 6 (n + m) against 1.6 unknowns (18 + 3 n + 4 m) */
+    double res = 6.0 * ((double)n + (double)m);
+    double unk = 18.0 + 3.0 * (double)n + 4.0 * (double)m;
+    return n + m < TFTI_SMALL_FEATURES || res < 1.6 * unk;
+}
+
+int tfti_starts_wanted(const tfti_job *j, const tfti_lm_summary *sum)
+{
+    return sum->iterations > TFTI_HARD_ITERATIONS &&
+           tfti_starts_possible(j->in.n, j->in.m);
+}
+
+/* The linear options of start k (1: re-weighted, 2: the other method,
+ * 3: both), 0 when it has none. */
+static int variant(const tfti_job *j, int k, tfti_linear_opts *o)
+{
+    int lines = j->in.m > 0 && j->lin.line_reweight == 0;
+    *o = j->lin;
+    if (k >= 2) { /* the other linear method */
+        int paper = o->eq_per_point == 9 &&
+                    o->epipole_method == TFT_EPIPOLES_PAPER;
+        o->eq_per_point = paper ? 4 : 9;
+        o->epipole_method = paper ? TFT_EPIPOLES_ALGEBRAIC
+                                  : TFT_EPIPOLES_PAPER;
+    }
+    if (k == 1 || k == 3)
+        o->line_reweight = TFTI_LINE_REWEIGHT;
+    return k == 2 || lines;
+}
+
+/* The LM state of the linear solution with options o (quiet: failures
+ * are not described, the caller's message stays). */
+static int linear_start(const tfti_job *j, const tfti_frames *f,
+                        const tfti_linear_opts *o, tfti_lm_state *s)
+{
+    tfti_ctx quiet = *j->c;
+    tfti_job alt = *j;
+    tfti_views vw;
+    double t[27], Pn[3][12];
+    quiet.msg = NULL;
+    alt.c = &quiet;
+    alt.lin = *o;
+    int rc = tfti_estimate(&alt, f, t, Pn);
+    if (rc)
+        return rc;
+    tfti_views_of(f, Pn, &vw);
+    memcpy(s->P, Pn, sizeof s->P);
+    for (int v = 1; v < 3; v++)
+        tfti_scale(s->P[v], 12, 1.0 / tfti_norm(s->P[v], 12));
+    for (size_t i = 0; i < j->in.n && !rc; i++)
+        rc = tfti_triangulate(&j->in, f, &vw, i, o->tri_iters, s->X + 4 * i);
+    for (size_t i = 0; i < j->in.m && !rc; i++) {
+        double L[8];
+        rc = tfti_line3d(&j->in, f, &vw, i, L);
+        if (!rc && !tfti_line_basis(L, s->L + 8 * i))
+            rc = TFT_ERR_DEGENERATE;
+    }
+    return rc;
+}
+
+/* One more descent from start k into a; 1 if it found a lower minimum. */
+static int descend(const tfti_job *j, const tfti_frames *f,
+                   const tfti_lm_problem *lp, int k, tfti_lm_state *a,
+                   tfti_lm_summary *best, int *rc)
+{
+    tfti_lm_problem q = *lp;
+    tfti_linear_opts o;
+    tfti_lm_summary sum;
+    if (k == 0) {
+        q.refit = 0;
+        *rc = tfti_refine_setup(j, f, &q, a) ? TFT_ERR_DEGENERATE : TFT_OK;
+        q.refit = 0; /* tfti_refine_setup reset it */
+    } else if (!variant(j, k, &o)) {
+        return 0;
+    } else {
+        *rc = linear_start(j, f, &o, a);
+    }
+    if (*rc == TFT_OK)
+        *rc = tfti_lm_run(&q, a, &sum);
+    if (*rc != TFT_ERR_NOMEM && *rc != TFT_OK)
+        *rc = TFT_OK; /* that start has no solution: not an error */
+    else if (*rc == TFT_OK) {
+        best->iterations += sum.iterations;
+        best->successful += sum.successful;
+        best->unsuccessful += sum.unsuccessful;
+        best->f_evals += sum.f_evals;
+        best->j_evals += sum.j_evals;
+        if (sum.final_cost < best->final_cost) {
+            best->final_cost = sum.final_cost;
+            best->termination = sum.termination;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int tfti_refine_starts(const tfti_job *j, const tfti_frames *f,
+                       const tfti_lm_problem *lp, tfti_lm_state *s,
+                       tfti_lm_summary *sum)
+{
+    tfti_lm_state a;
+    int rc = tfti_lm_state_alloc(j->c, &j->in, &a);
+    for (int k = 0; k <= 3 && rc == TFT_OK; k++)
+        if (descend(j, f, lp, k, &a, sum, &rc))
+            tfti_lm_state_copy(&j->in, &a, s);
+    tfti_lm_state_free(j->c, &j->in, &a);
+    return rc;
+}
