@@ -32,6 +32,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 
+# Large-file support for every program (CLI, tests, examples): on 32-bit
+# targets (armhf) off_t, ino_t and the file calls (stat, readdir, fopen,
+# fseeko ...) become their 64-bit forms; without it readdir fails with
+# EOVERFLOW where a directory offset or an inode number needs more than
+# 32 bits (ext4 directories read through qemu-user, XFS, NFS) and stat
+# does so on a file over 2 GiB. No effect on 64-bit targets, nor on the
+# core, which does no I/O and has no off_t in its API.
+add_compile_definitions(_FILE_OFFSET_BITS=64)
+
 set(TFT_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
 if(TFT_WERROR)
   list(APPEND TFT_WARN -Werror)
@@ -45,6 +54,17 @@ if(TFT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+
+# The ctest time limits (TIMEOUT) are for native runs. Under an emulator
+# (a cross build's CMAKE_CROSSCOMPILING_EMULATOR: qemu-user runs the
+# tests 20 to 30 times slower) they are multiplied by this factor.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(TFT_TIMEOUT_FACTOR_DEFAULT 5)
+else()
+  set(TFT_TIMEOUT_FACTOR_DEFAULT 1)
+endif()
+set(TFT_TEST_TIMEOUT_FACTOR ${TFT_TIMEOUT_FACTOR_DEFAULT} CACHE STRING
+    "Multiplier of the ctest time limits (5 under an emulator, else 1)")
 
 enable_testing()
 add_subdirectory(src)
@@ -63,15 +83,20 @@ endif()
 add_subdirectory(examples)
 
 # ---- install: header, both libraries, pkg-config, CMake package ----
+# Components (the Debian packages of cmake/packaging.cmake): runtime (the
+# versioned library and its SONAME link), dev (everything a build against
+# the library reads), cli (src/cli/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
-install(FILES include/trifocal.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/trifocal.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT dev)
 install(TARGETS trifocal trifocal_static EXPORT trifocalTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+                COMPONENT runtime NAMELINK_COMPONENT dev
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT trifocalTargets NAMESPACE trifocal::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal COMPONENT dev)
 configure_package_config_file(cmake/trifocalConfig.cmake.in
         ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
         INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
@@ -79,7 +104,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersi
         COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/trifocalConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/trifocal COMPONENT dev)
 # The .pc file finds its prefix from its own folder, so an install with
 # --prefix P (decided after configuring) is found too.
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
@@ -99,4 +124,26 @@ else()
 endif()
 configure_file(cmake/trifocal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+
+# The API reference (Doxygen, docs/Doxyfile.in): `cmake --build B --target
+# docs` writes B/docs/c/html; any Doxygen warning fails it.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(TFT_DOCS_DIR "${CMAKE_CURRENT_BINARY_DIR}/docs/c")
+  configure_file(docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TFT_DOCS_DIR}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile include/trifocal.h
+            docs/reference.md docs/ABI.md
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Doxygen reference of include/trifocal.h"
+    VERBATIM)
+endif()
+
+# Packages (.deb set, .tar.gz) when this is the top-level project, not a
+# subproject (the Python wheel's build).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  include(cmake/packaging.cmake)
+endif()

@@ -6,11 +6,11 @@ against the same library call sequence made from C and from raw ctypes.
 
 Three timings of the same synthetic scene (seeded) in one process:
 
-  C        bench/bench_solve.c, compiled here with cc as a shared object
-           against the library (include/ from the source tree; the library
-           is --lib, else the one trifocal loaded) and called once per batch
-           through ctypes: the loop and the clocks run in C, with
-           caller-owned arrays;
+  C        bench_solve.c (next to this file), compiled here with cc as a
+           shared object against the library (include/ from the source
+           tree; the library is --lib, else the one trifocal loaded) and
+           called once per batch through ctypes: the loop and the clocks
+           run in C, with caller-owned arrays;
   ctypes   the same sequence through bare ctypes (no error checks, no
            conversions, preallocated buffers);
   solve    trifocal.solve(points, lines, refine=False): arrays in, a Result
@@ -46,13 +46,15 @@ import subprocess
 import sys
 import tempfile
 import time
-from ctypes import byref, c_double, c_int, c_size_t, c_void_p
+from ctypes import byref, c_double, c_size_t, c_void_p
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
 import trifocal  # noqa: E402
+from trifocal._capi import ctype  # noqa: E402
+from trifocal._generated import PROTOTYPES  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 _wall = time.perf_counter
@@ -96,49 +98,42 @@ class RawSequence:
 
     def __init__(self, path, pts, segs):
         lib = ctypes.CDLL(path)
-        P = c_void_p
-        sig = {
-            "tft_problem_create": [P], "tft_problem_destroy": [P],
-            "tft_add_points": [P, P, c_size_t],
-            "tft_add_lines": [P, P, c_size_t],
-            "tft_solve": [P], "tft_get_tensor": [P, P],
-            "tft_get_tensor_linear": [P, P],
-            "tft_get_singular_values": [P, P],
-            "tft_get_cameras": [P, P], "tft_get_epipoles": [P, P, P],
-            "tft_get_fundamental": [P, P, P],
-            "tft_get_residuals": [P, c_int, P, P],
-            "tft_get_points": [P, P, P], "tft_get_lines": [P, P],
-            "tft_get_feature_residuals": [P, P, P],
-        }
-        for name, args in sig.items():
+        for name in ("tft_problem_create", "tft_problem_destroy",
+                     "tft_add_points", "tft_add_lines", "tft_solve",
+                     "tft_get_tensor", "tft_get_tensor_linear",
+                     "tft_get_singular_values", "tft_get_cameras",
+                     "tft_get_epipoles", "tft_get_fundamental",
+                     "tft_get_residuals", "tft_get_points", "tft_get_lines",
+                     "tft_get_feature_residuals"):
+            ret, params = PROTOTYPES[name]      # the generated prototypes
             f = getattr(lib, name)
-            f.argtypes = args
-            f.restype = None if name == "tft_problem_destroy" else c_int
+            f.argtypes = [ctype(t) for t in params]
+            f.restype = ctype(ret)
         self.lib = lib
         self.n, self.m = len(pts), len(segs)
         self.pts = np.ascontiguousarray(pts, dtype=np.float64)
         self.segs = np.ascontiguousarray(segs, dtype=np.float64)
         self.out = np.empty(145 + 5 * self.n + 7 * self.m + 1)
-        self.fin = np.empty(self.n + 1, dtype=np.intc)
+        self.fin = np.empty(self.n + 1, dtype=np.uint8)
 
     def run(self, iterations):
         L = self.lib
         n, m = self.n, self.m
-        xp, sp = self.pts.ctypes.data, self.segs.ctypes.data
+        xp = self.pts.ctypes.data if n else None
+        sp = self.segs.ctypes.data if m else None
         a = self.out.ctypes.data
-        fin = self.fin.ctypes.data
-        o_pts, o_lin = a + 8 * 145, a + 8 * (145 + 3 * n)
-        o_pres = o_lin + 8 * 6 * m
-        o_lres = o_pres + 8 * n
+        fin = self.fin.ctypes.data if n else None
+        o_pts = a + 8 * 145 if n else None
+        o_lin = a + 8 * (145 + 3 * n) if m else None
+        o_pres = a + 8 * (145 + 3 * n + 6 * m) if n else None
+        o_lres = a + 8 * (145 + 4 * n + 6 * m) if m else None
         h = c_void_p()
         c0, t0 = _cpu(), _wall()
         for _ in range(iterations):
             rc = L.tft_problem_create(byref(h))
             p = h.value
-            if n:
-                rc |= L.tft_add_points(p, xp, n)
-            if m:
-                rc |= L.tft_add_lines(p, sp, m)
+            rc |= L.tft_add_points(p, xp, n)
+            rc |= L.tft_add_lines(p, sp, m)
             rc |= L.tft_solve(p)
             rc |= L.tft_get_tensor(p, a)
             rc |= L.tft_get_tensor_linear(p, a + 216)
@@ -147,10 +142,8 @@ class RawSequence:
             rc |= L.tft_get_epipoles(p, a + 936, a + 960)
             rc |= L.tft_get_fundamental(p, a + 984, a + 1056)
             rc |= L.tft_get_residuals(p, 0, a + 1128, a + 1136)
-            if n:
-                rc |= L.tft_get_points(p, o_pts, fin)
-            if m:
-                rc |= L.tft_get_lines(p, o_lin)
+            rc |= L.tft_get_points(p, o_pts, fin)
+            rc |= L.tft_get_lines(p, o_lin)
             rc |= L.tft_get_feature_residuals(p, o_pres, o_lres)
             L.tft_problem_destroy(p)
             if rc:
@@ -181,7 +174,7 @@ class SolveSequence:
 
 
 class CSequence:
-    """bench/bench_solve.c built as a shared object and called once per
+    """bench_solve.c built as a shared object and called once per
     batch: the loop over calls and the clocks run in C, in this process."""
 
     def __init__(self, cc, include, libpath, workdir, pts, segs):
@@ -189,7 +182,7 @@ class CSequence:
         libdir = os.path.dirname(os.path.abspath(libpath))
         cmd = [cc, "-std=c99", "-O2", "-Wall", "-Wextra", "-Werror",
                "-shared", "-fPIC", "-DBENCH_NO_MAIN", "-I", include,
-               os.path.join(HERE, "bench", "bench_solve.c"), "-o", so,
+               os.path.join(HERE, "bench_solve.c"), "-o", so,
                os.path.abspath(libpath), "-Wl,-rpath," + libdir]
         subprocess.run(cmd, check=True)
         self.cmd = " ".join(cmd)
@@ -231,9 +224,11 @@ def run_only(args, libpath, pts, segs):
     return 0
 
 
-def count_instructions(args, names, calls=100):
+def count_instructions(args, names):
     """Instructions per call of each side: callgrind totals of runs with
-    1 and 1 + calls calls, differenced (start-up cancels out)."""
+    1 and 1 + args.calls calls, differenced (start-up cancels out, so a
+    few calls give the same figure as many)."""
+    calls = args.calls
     if shutil.which("valgrind") is None:
         print("instruction counts skipped: no valgrind")
         return None
@@ -270,8 +265,8 @@ def main(argv=None):
     ap.add_argument("--batches", type=int, default=0,
                     help="batches per side (default: about 10 s in all)")
     ap.add_argument("--cc", default=os.environ.get("CC", "cc"))
-    ap.add_argument("--include", default=os.path.join(HERE, "..", "..",
-                                                      "include"))
+    ap.add_argument("--include", default=os.path.join(
+        HERE, "..", "..", "..", "include"))
     ap.add_argument("--lib", default=None,
                     help="library file (default: the one trifocal loaded)")
     ap.add_argument("--no-c", action="store_true",
@@ -280,6 +275,9 @@ def main(argv=None):
                     help="also count instructions per call of each side "
                          "under valgrind (callgrind): deterministic, immune "
                          "to load on the machine")
+    ap.add_argument("--calls", type=int, default=100,
+                    help="calls per side counted under callgrind "
+                         "(default 100)")
     ap.add_argument("--only", choices=["C", "ctypes", "solve"],
                     help=argparse.SUPPRESS)
     ap.add_argument("--check", type=float, default=None, metavar="FRACTION",
@@ -356,7 +354,12 @@ def main(argv=None):
               "%+6.2f%% (paired medians)" % (ref, 100 * pc, dc, 100 * pw))
     counts = None
     if args.instructions:
-        counts = count_instructions(args, [n for n, _ in sides])
+        # a check needs its two sides only (each count is two runs of
+        # Python under valgrind: the slow part of this program)
+        names = [n for n, _ in sides]
+        if args.check is not None:
+            names = ["C" if csq else "ctypes", "solve"]
+        counts = count_instructions(args, names)
         if counts:
             print("instructions per call (callgrind): " + ", ".join(
                 "%s %d" % kv for kv in counts.items()))
