@@ -13,7 +13,7 @@ int main(void)
         synth_suite, tensor_suite, solve_suite, noise_suite,
         invariance_suite, errors_suite, alloc_suite, parse_suite,
         vectors_suite, line_points_suite, refine_suite, refine_api_suite,
-        refine_start_suite, refine_stats_suite, refine_jac_suite,
+        refine_start_suite, refine_stats_suite, refine_jac_suite, lm_trust_suite,
         refine_robust_suite, refine_alloc_suite, infinity_suite,
         robust_suite, workspace_suite,
         six_point_suite,

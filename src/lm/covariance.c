@@ -123,16 +123,21 @@ void tfti_lm_cov_add(const tfti_lm_problem *lp, const tfti_lm_state *s,
         a->residuals += in->lines[i - in->n].count[v];
 }
 
-/* S = Bc^T U24 Bc - R, full (symmetric), a column of U24 Bc at a time. */
+/* S = Bc^T U24 Bc - R, full (symmetric), a column of U24 Bc at a time;
+ * the terms fill U24's upper triangle only (point_terms.c). */
 static void reduced(const tfti_lm_cov_sum *a, const double *Bc,
                     double S[18 * 18])
 {
+    double U[24 * 24];
+    for (int r = 0; r < 24; r++)
+        for (int k = 0; k < 24; k++)
+            U[24 * r + k] = k >= r ? a->U24[24 * r + k] : a->U24[24 * k + r];
     for (int c = 0; c < 18; c++) {
         double t[24];
         for (int r = 0; r < 24; r++) {
             double acc = 0.0;
             for (int k = 0; k < 24; k++)
-                acc += a->U24[24 * r + k] * Bc[k + 24 * c];
+                acc += U[24 * r + k] * Bc[k + 24 * c];
             t[r] = acc;
         }
         for (int r = c; r < 18; r++) {

@@ -1,5 +1,4 @@
 /* problem.c - what stays constant during one refinement. */
-#include <stdlib.h>
 #include <string.h>
 #include "lm/lm.h"
 
@@ -13,8 +12,6 @@ void tfti_lm_problem_init(tfti_lm_problem *lp, const tfti_ctx *c,
     lp->f = f;
     lp->opt = *o;
     lp->refit = TFTI_LM_REFIT;
-    if (getenv("TFT_LM_REFIT")) /* DEV */
-        lp->refit = atoi(getenv("TFT_LM_REFIT"));
     for (int v = 0; v < 3; v++)
         lp->scale[v] = f->N[v][0]; /* normalised units per pixel */
 }

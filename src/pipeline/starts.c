@@ -12,7 +12,7 @@
  *     paper's 9 equations per point and Proposition 2's epipoles, or the
  *     default 4 equations and the algebraic epipoles), re-weighted too,
  * and keeps the lowest minimum. Measured in examples/experiments/minima
- * (README.md there: the candidates and their figures).
+ * (results.md there: the candidates and their figures).
  */
 #include <string.h>
 #include "pipeline/pipeline.h"
@@ -20,6 +20,15 @@
 #define TFTI_HARD_ITERATIONS 10
 #define TFTI_SMALL_FEATURES 100 /* below: every problem may restart */
 #define TFTI_LINE_REWEIGHT 3    /* passes of the re-weighted starts */
+/* Another start replaces the first minimum only when lower by more than
+ * this share: its cameras are in another projective frame, worth taking
+ * for a lower minimum, not for rounding (the covariance's finite
+ * differences need the same frame). */
+#define TFTI_START_GAIN 1e-6
+/* Iterations of each other descent: measured on the line-dominated
+ * families, a cap of 150 keeps every lower minimum found with 500 and
+ * halves the iterations; 50 loses some. */
+#define TFTI_START_ITERATIONS 150
 
 int tfti_starts_possible(size_t n, size_t m)
 {
@@ -65,7 +74,7 @@ static int linear_start(const tfti_job *j, const tfti_frames *f,
     quiet.msg = NULL;
     alt.c = &quiet;
     alt.lin = *o;
-    int rc = tfti_estimate(&alt, f, t, Pn);
+    int rc = tfti_estimate(&alt, f, t, Pn, NULL, NULL);
     if (rc)
         return rc;
     tfti_views_of(f, Pn, &vw);
@@ -100,6 +109,8 @@ static int descend(const tfti_job *j, const tfti_frames *f,
     } else {
         *rc = linear_start(j, f, &o, a);
     }
+    if (q.opt.max_iterations > TFTI_START_ITERATIONS)
+        q.opt.max_iterations = TFTI_START_ITERATIONS;
     if (*rc == TFT_OK)
         *rc = tfti_lm_run(&q, a, &sum);
     if (*rc != TFT_ERR_NOMEM && *rc != TFT_OK)
@@ -110,7 +121,7 @@ static int descend(const tfti_job *j, const tfti_frames *f,
         best->unsuccessful += sum.unsuccessful;
         best->f_evals += sum.f_evals;
         best->j_evals += sum.j_evals;
-        if (sum.final_cost < best->final_cost) {
+        if (sum.final_cost < (1.0 - TFTI_START_GAIN) * best->final_cost) {
             best->final_cost = sum.final_cost;
             best->termination = sum.termination;
             return 1;

@@ -24,6 +24,7 @@ Suite *refine_api_suite(void);
 Suite *refine_start_suite(void);
 Suite *refine_stats_suite(void);
 Suite *refine_jac_suite(void);
+Suite *lm_trust_suite(void);
 Suite *refine_robust_suite(void);
 Suite *refine_alloc_suite(void);
 Suite *infinity_suite(void);
