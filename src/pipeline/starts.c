@@ -25,10 +25,10 @@
  * for a lower minimum, not for rounding (the covariance's finite
  * differences need the same frame). */
 #define TFTI_START_GAIN 1e-6
-/* Iterations of each other descent: measured on the line-dominated
- * families, a cap of 150 keeps every lower minimum found with 500 and
- * halves the iterations; 50 loses some. */
-#define TFTI_START_ITERATIONS 150
+/* Iterations of each other descent: measured on the study's 385 cases,
+ * caps of 100 and 150 keep every lower minimum found with 500 and cut
+ * the iterations by 40 % and more; 50 loses some. */
+#define TFTI_START_ITERATIONS 100
 
 int tfti_starts_possible(size_t n, size_t m)
 {
