@@ -365,7 +365,8 @@ typedef enum tft_option {
     /** Gauss-Newton iterations of each point's own triangulation refinement
      * (cameras fixed); 0 = linear triangulation only. Default 20. */
     TFT_OPT_TRIANGULATION_ITERATIONS = 4,
-    /** Refinement (tft_refine): iteration limit (default 500). */
+    /** Refinement (tft_refine): iteration limit of a descent (default
+     * 500). */
     TFT_OPT_MAX_ITERATIONS = 5,
     /** Stop when the cost decreases by less than this fraction (1e-12). */
     TFT_OPT_FUNCTION_TOLERANCE = 6,
@@ -569,8 +570,17 @@ TFT_API int tft_solve(tft_problem *p);
  * measured line endpoint to the reprojected line (pixels^2), with P1 =
  * [I | 0] and the remaining gauge fixed. The normal equations are solved by
  * a Schur complement on the 18 camera parameters, so an iteration costs
- * O(points + lines). Starts from the last tft_solve() or from
- * tft_set_cameras(). Afterwards every getter returns the refined solution;
+ * O(points + lines); the damping follows a trust region (its radius
+ * moves with each step's gain ratio) and each 3D line is re-fitted to
+ * the new cameras before a step. Starts from the last tft_solve() or from
+ * tft_set_cameras(). Where the cost has many local minima (fewer than 100
+ * correspondences, or lines dominating) and the descent needed more than
+ * 10 iterations, it also descends from the cheap linear variants (at most
+ * 100 iterations each) and keeps a minimum lower by more than 1e-6 of the
+ * cost: the cameras then come in that start's projective frame. The
+ * counts of tft_get_refine_count add up every descent (so may exceed
+ * TFT_OPT_MAX_ITERATIONS, which bounds each); the termination is the kept
+ * descent's. Afterwards every getter returns the refined solution;
  * the linear residuals stay readable (TFT_RESIDUALS_LINEAR). Reaching the
  * iteration limit is not an error:
  * tft_get_refine_count(TFT_INFO_TERMINATION) tells.
@@ -595,7 +605,7 @@ typedef enum tft_termination {
 /** Figures of the last refinement (tft_get_refine_info,
  * tft_get_refine_count). */
 typedef enum tft_info {
-    TFT_INFO_ITERATIONS = 1,         /**< iterations done */
+    TFT_INFO_ITERATIONS = 1,         /**< iterations, every descent */
     TFT_INFO_SUCCESSFUL_STEPS = 2,   /**< steps that lowered the cost */
     TFT_INFO_UNSUCCESSFUL_STEPS = 3, /**< steps refused */
     TFT_INFO_INITIAL_COST = 4, /**< sum of squared residuals, pixels^2 */

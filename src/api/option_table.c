@@ -35,7 +35,7 @@ static const tfti_option_def defs[] = {
      "Gauss-Newton steps of each point's own triangulation (0: linear)"},
     {TFT_OPT_MAX_ITERATIONS, "max_iterations", INT, 0, 0, 1000000, 500,
      AT(job.lm.max_iterations), NULL,
-     "iteration limit of the refinement"},
+     "iteration limit of each descent of the refinement"},
     {TFT_OPT_FUNCTION_TOLERANCE, "function_tolerance", REAL, 0, 0, HUGE_VAL,
      1e-12, AT(job.lm.ftol), NULL,
      "refinement stops when a step lowers the cost by less than this "
