@@ -675,7 +675,8 @@ TFT_API int tft_set_points_h(tft_problem *p, const double *X);
  * @retval TFT_ERR_NOT_SOLVED without a solution
  * @retval TFT_ERR_NONFINITE an entry is NaN or Inf
  * @retval TFT_ERR_INVALID_ARGUMENT p is NULL, L is NULL while there are
- *         lines, or a point is zero or overflows
+ *         lines, a point is zero or overflows, or a line's two points
+ *         coincide (are proportional)
  * @retval TFT_ERR_MISUSE p is not a live handle */
 TFT_API int tft_set_lines_h(tft_problem *p, const double *L);
 

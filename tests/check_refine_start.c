@@ -176,7 +176,8 @@ START_TEST(test_caller_structure)
 }
 END_TEST
 
-/* Bad structure: NULL, NaN, a zero vector; nothing changes. */
+/* Bad structure: NULL, NaN, a zero vector, a line of one point; nothing
+ * changes. */
 START_TEST(test_bad_structure)
 {
     tfs_scene s;
@@ -199,6 +200,11 @@ START_TEST(test_bad_structure)
     memset(L + 8 * 4 + 4, 0, 4 * sizeof(double));
     ck_assert_int_eq(tft_set_points_h(p, X), TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_set_lines_h(p, L), TFT_ERR_INVALID_ARGUMENT);
+    memcpy(L, s.L, sizeof L); /* line 3's second point = -2 x its first */
+    for (int k = 0; k < 4; k++)
+        L[8 * 3 + 4 + k] = -2.0 * L[8 * 3 + k];
+    ck_assert_int_eq(tft_set_lines_h(p, L), TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_ptr_nonnull(strstr(tft_errmsg(p), "two points coincide"));
     ck_assert_double_eq(tr_rms_cost(p, TFT_RESIDUALS_LINEAR), c0);
     tft_problem_destroy(p);
     tfs_scene_free(&s);

@@ -73,7 +73,13 @@ static void point_near(const double A[4], const double B[4],
     null2(m1, m2, ab);
     for (int c = 0; c < 4; c++)
         X[c] = ab[0] * A[c] + ab[1] * B[c];
-    tfti_scale(X, 4, 1.0 / tfti_norm(X, 4));
+    double n = tfti_norm(X, 4);
+    if (!(n > 0.0) || !isfinite(n)) { /* A, B nearly one point: A */
+        for (int c = 0; c < 4; c++)
+            X[c] = A[c];
+        n = tfti_norm(X, 4);
+    }
+    tfti_scale(X, 4, 1.0 / n);
 }
 
 void tfti_line_points_near(const double e[4], const double A[4],

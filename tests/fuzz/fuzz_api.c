@@ -39,18 +39,28 @@ static void counts(const fz_ctx *c, size_t *n, size_t *m)
     FZ_REQUIRE(tft_line_count(c->p, m) == TFT_OK);
 }
 
+/* A key from -1 to one past the table's last: unknown keys too. */
+static int option_key(fz_ctx *c)
+{
+    return (int)fz_count(&c->s, (size_t)tft_option_count() + 2) - 1;
+}
+
 /* A rejected value leaves the option as it was; an accepted one reads
  * back unchanged. Non-finite values are TFT_ERR_NONFINITE. */
 static void op_option(fz_ctx *c)
 {
-    int key = (int)fz_count(&c->s, 19) - 1; /* -1..18: unknown keys too */
+    int key = option_key(c);
     double v = fz_f64(&c->s), old = 0.0, now = 0.0;
     int had = tft_get_option(c->p, key, &old) == TFT_OK;
     int rc = tft_set_option(c->p, key, v);
     fz_check_call(c->p, rc);
     FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_INVALID_ARGUMENT ||
                rc == TFT_ERR_NONFINITE);
-    FZ_REQUIRE(isfinite(v) == (rc != TFT_ERR_NONFINITE));
+    /* the key is checked first, then finiteness */
+    if (had)
+        FZ_REQUIRE(isfinite(v) == (rc != TFT_ERR_NONFINITE));
+    else
+        FZ_REQUIRE(rc == TFT_ERR_INVALID_ARGUMENT);
     if (rc == TFT_OK)
         FZ_REQUIRE(tft_get_option(c->p, key, &now) == TFT_OK && now == v);
     else if (had)
@@ -59,7 +69,7 @@ static void op_option(fz_ctx *c)
 
 static void op_get_option(fz_ctx *c)
 {
-    int key = (int)fz_count(&c->s, 19) - 1;
+    int key = option_key(c);
     double v = 0.0;
     int rc = tft_get_option(c->p, key, &v);
     fz_check_call(c->p, rc);
@@ -152,9 +162,9 @@ static void op_set_structure(fz_ctx *c, int points)
     fz_check_call(c->p, rc);
     FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_INVALID_ARGUMENT ||
                rc == TFT_ERR_NONFINITE || rc == TFT_ERR_NOT_SOLVED);
-    if (!arg)
+    if (!arg && count > 0)
         FZ_REQUIRE(rc == TFT_ERR_INVALID_ARGUMENT);
-    else
+    else /* NULL is accepted for no rows */
         FZ_REQUIRE((rc == TFT_ERR_NOT_SOLVED) == (c->st.solved == FZ_NO));
     if (have)
         FZ_REQUIRE(rc == TFT_OK);

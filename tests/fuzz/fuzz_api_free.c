@@ -100,15 +100,14 @@ void fz_op_nulls(fz_ctx *c)
 {
     tft_problem *p = c->p, *q = p;
     double x[36] = {0}, y[27] = {0};
-    const double *pts[3] = {x, x, NULL};
-    size_t n[3] = {2, 2, 2}, line = 7;
+    size_t n[3] = {2, 2, 2}, short_view[3] = {1, 2, 2}, line = 7;
     x[2] = x[3] = y[0] = 1.0; /* so that only the missing pointer is bad */
     FZ_INVALID(tft_add_point(p, NULL));
-    FZ_INVALID(tft_add_points(p, x, 0));
+    FZ_INVALID(tft_add_points(p, NULL, 3));
     FZ_INVALID(tft_add_lines(p, NULL, 3));
     FZ_INVALID(tft_add_line_points(p, NULL, n));
-    FZ_INVALID(tft_add_line_points(p, pts, NULL));
-    FZ_INVALID(tft_add_line_points(p, pts, n));
+    FZ_INVALID(tft_add_line_points(p, x, NULL));
+    FZ_INVALID(tft_add_line_points(p, x, short_view));
     FZ_INVALID(tft_add_text(p, NULL, 4, &line));
     FZ_INVALID(tft_set_cameras(p, NULL));
     FZ_INVALID(tft_get_option(p, TFT_OPT_LOSS, NULL));

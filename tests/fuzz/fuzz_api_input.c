@@ -37,6 +37,28 @@ static void after_input(fz_ctx *c, const before *b, int rc, size_t dn,
     }
 }
 
+/* Every value within the library's coordinate range (+-1e100, finite). */
+static int in_range(const double *x, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!(fabs(x[i]) <= 1e100))
+            return 0;
+    return 1;
+}
+
+/* The code of the first of k rows of width values that is not finite
+ * (NONFINITE) or out of range (OUT_OF_RANGE); TFT_OK if none is. */
+static int first_bad_row(const double *x, size_t k, size_t width)
+{
+    for (size_t i = 0; i < k; i++) {
+        if (!fz_all_finite(x + width * i, width))
+            return TFT_ERR_NONFINITE;
+        if (!in_range(x + width * i, width))
+            return TFT_ERR_OUT_OF_RANGE;
+    }
+    return TFT_OK;
+}
+
 static void op_points(fz_ctx *c, int one)
 {
     double xy[6 * FZ_MAX_FEATURES];
@@ -45,10 +67,10 @@ static void op_points(fz_ctx *c, int one)
     fz_fill(&c->s, xy, 6 * k);
     int rc = one ? tft_add_point(c->p, xy) : tft_add_points(c->p, xy, k);
     after_input(c, &b, rc, k, 0);
-    if (k == 0)
-        FZ_REQUIRE(rc == TFT_ERR_INVALID_ARGUMENT);
-    else if (!fz_all_finite(xy, 6 * k))
-        FZ_REQUIRE(rc == TFT_ERR_NONFINITE);
+    if (k == 0) /* an empty array adds nothing */
+        FZ_REQUIRE(rc == TFT_OK);
+    else if (first_bad_row(xy, k, 6) != TFT_OK)
+        FZ_REQUIRE(rc == first_bad_row(xy, k, 6));
     else
         FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_NOMEM);
 }
@@ -71,10 +93,11 @@ static void op_lines(fz_ctx *c, int one)
     int rc = one ? tft_add_line(c->p, seg) : tft_add_lines(c->p, seg, k);
     int finite = fz_all_finite(seg, 12 * k);
     after_input(c, &b, rc, 0, k);
-    if (k == 0)
-        FZ_REQUIRE(rc == TFT_ERR_INVALID_ARGUMENT);
-    else if (!finite)
-        FZ_REQUIRE(rc == TFT_ERR_NONFINITE || rc == TFT_ERR_ZERO_LENGTH);
+    if (k == 0) /* an empty array adds nothing */
+        FZ_REQUIRE(rc == TFT_OK);
+    else if (!finite || !in_range(seg, 12 * k)) /* the first bad line's */
+        FZ_REQUIRE(rc == TFT_ERR_NONFINITE || rc == TFT_ERR_OUT_OF_RANGE ||
+                   rc == TFT_ERR_ZERO_LENGTH);
     else if (has_point_segment(seg, k))
         FZ_REQUIRE(rc == TFT_ERR_ZERO_LENGTH);
     else
@@ -84,20 +107,19 @@ static void op_lines(fz_ctx *c, int one)
 
 static void op_line_points(fz_ctx *c)
 {
-    double buf[3][2 * FZ_MAX_LINE_POINTS];
-    const double *pts[3];
-    size_t n[3];
+    double buf[3 * 2 * FZ_MAX_LINE_POINTS]; /* the views end to end */
+    size_t n[3], used = 0;
     before b = snapshot(c);
     for (int v = 0; v < 3; v++) {
         n[v] = fz_count(&c->s, FZ_MAX_LINE_POINTS);
-        fz_fill(&c->s, buf[v], 2 * n[v]);
-        pts[v] = n[v] ? buf[v] : NULL;
+        fz_fill(&c->s, buf + used, 2 * n[v]);
+        used += 2 * n[v];
     }
-    int rc = tft_add_line_points(c->p, pts, n);
+    int rc = tft_add_line_points(c->p, buf, n);
     after_input(c, &b, rc, 0, 1);
     FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_INVALID_ARGUMENT ||
                rc == TFT_ERR_NONFINITE || rc == TFT_ERR_ZERO_LENGTH ||
-               rc == TFT_ERR_NOMEM);
+               rc == TFT_ERR_OUT_OF_RANGE || rc == TFT_ERR_NOMEM);
     if (n[0] < 2)
         FZ_REQUIRE(rc == TFT_ERR_INVALID_ARGUMENT);
 }
@@ -116,7 +138,7 @@ static void op_text(fz_ctx *c)
     after_input(c, &b, rc, np, nl);
     FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_PARSE ||
                rc == TFT_ERR_NONFINITE || rc == TFT_ERR_ZERO_LENGTH ||
-               rc == TFT_ERR_NOMEM);
+               rc == TFT_ERR_OUT_OF_RANGE || rc == TFT_ERR_NOMEM);
     if (rc == TFT_OK)
         FZ_REQUIRE(line == 0);
     else if (rc != TFT_ERR_NOMEM)

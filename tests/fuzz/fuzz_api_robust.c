@@ -11,8 +11,8 @@
  * is capped so one input stays fast. */
 void fz_op_robust(fz_ctx *c)
 {
-    double thr = fz_f64(&c->s), conf = fz_f64(&c->s), old = 0.0, v = 0.0;
-    unsigned long long seed = fz_u8(&c->s);
+    double thr = fz_f64(&c->s), conf = fz_f64(&c->s), old = 0.0;
+    uint64_t seed = fz_u8(&c->s);
     long refused = c->a.refused;
     size_t n, m;
     FZ_REQUIRE(tft_point_count(c->p, &n) == TFT_OK);
@@ -44,10 +44,11 @@ void fz_op_robust(fz_ctx *c)
             *(i < n ? &in_p : &in_l) += mask[i];
         }
         FZ_REQUIRE(4 * in_p + 2 * in_l >= 26);
-        FZ_REQUIRE(tft_get_robust_info(c->p, TFT_RINFO_INLIER_POINTS, &v) ==
-                       TFT_OK && v == (double)in_p);
-        FZ_REQUIRE(tft_get_robust_info(c->p, TFT_RINFO_INLIER_LINES, &v) ==
-                       TFT_OK && v == (double)in_l);
+        size_t count;
+        FZ_REQUIRE(tft_get_robust_count(c->p, TFT_RINFO_INLIER_POINTS,
+                                        &count) == TFT_OK && count == in_p);
+        FZ_REQUIRE(tft_get_robust_count(c->p, TFT_RINFO_INLIER_LINES,
+                                        &count) == TFT_OK && count == in_l);
         free(mask);
     }
     c->st.solved = c->st.has_linear = rc == TFT_OK ? FZ_YES : FZ_NO;

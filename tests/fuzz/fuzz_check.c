@@ -6,7 +6,6 @@
 #include <string.h>
 #include "fuzz_common.h"
 
-#define FZ_LAST_STATUS TFT_ERR_NO_GOOD_SAMPLE
 #define FZ_UNIT_TOL 1e-9
 
 void fz_fail(const char *file, int line, const char *what)
@@ -18,7 +17,8 @@ void fz_fail(const char *file, int line, const char *what)
 void fz_check_call(const tft_problem *p, int rc)
 {
     const char *msg = tft_errmsg(p);
-    FZ_REQUIRE(rc >= TFT_OK && rc <= FZ_LAST_STATUS);
+    /* a code the library knows (its text is not the unknown code's) */
+    FZ_REQUIRE(rc >= TFT_OK);
     FZ_REQUIRE(strcmp(tft_strerror(rc), tft_strerror(-1)) != 0);
     FZ_REQUIRE(msg != NULL);
     FZ_REQUIRE(memchr(msg, '\0', 4096) != NULL);
@@ -113,20 +113,30 @@ static void bufs_free(bufs *b)
     free(b->lres);
 }
 
+/* A NULL output of zero length is accepted (OK, or NOT_SOLVED before a
+ * solve); of nonzero length it is INVALID_ARGUMENT. */
+static int null_ok(int rc, size_t len)
+{
+    return len ? rc == TFT_ERR_INVALID_ARGUMENT
+               : rc == TFT_OK || rc == TFT_ERR_NOT_SOLVED;
+}
+
 /* Missing output pointers are INVALID_ARGUMENT whatever the state. */
 static void check_null_outputs(const tft_problem *p)
 {
     double a[27], b[27];
+    size_t n = 0, m = 0;
+    FZ_REQUIRE(tft_point_count(p, &n) == TFT_OK &&
+               tft_line_count(p, &m) == TFT_OK);
     FZ_REQUIRE(tft_get_tensor(p, NULL) == TFT_ERR_INVALID_ARGUMENT);
     FZ_REQUIRE(tft_get_cameras(p, NULL) == TFT_ERR_INVALID_ARGUMENT);
     FZ_REQUIRE(tft_get_epipoles(p, a, NULL) == TFT_ERR_INVALID_ARGUMENT ||
                tft_get_epipoles(p, a, NULL) == TFT_ERR_NOT_SOLVED);
     FZ_REQUIRE(tft_get_fundamental(p, NULL, b) == TFT_ERR_INVALID_ARGUMENT);
-    FZ_REQUIRE(tft_get_points(p, NULL, NULL) == TFT_ERR_INVALID_ARGUMENT);
-    FZ_REQUIRE(tft_get_lines_h(p, NULL) == TFT_ERR_INVALID_ARGUMENT);
-    FZ_REQUIRE(tft_get_feature_residuals(p, NULL, NULL) ==
-               TFT_ERR_INVALID_ARGUMENT);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_ITERATIONS, NULL) ==
+    FZ_REQUIRE(null_ok(tft_get_points(p, NULL, NULL), n));
+    FZ_REQUIRE(null_ok(tft_get_lines_h(p, NULL), m));
+    FZ_REQUIRE(null_ok(tft_get_feature_residuals(p, NULL, NULL), n + m));
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_ITERATIONS, NULL) ==
                TFT_ERR_INVALID_ARGUMENT);
     FZ_REQUIRE(tft_point_count(p, NULL) == TFT_ERR_INVALID_ARGUMENT);
 }
@@ -148,7 +158,7 @@ static void check_unsolved(const tft_problem *p, bufs *b)
     FZ_REQUIRE(tft_get_residuals(p, TFT_RESIDUALS_LINEAR, &r1, &r2) == nsol);
     FZ_REQUIRE(tft_get_residuals(p, TFT_RESIDUALS_REFINED, &r1, &r2) == nsol);
     FZ_REQUIRE(tft_get_feature_residuals(p, b->pres, b->lres) == nsol);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_ITERATIONS, &r1) == nsol);
+    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_FINAL_COST, &r1) == nsol);
 }
 
 /* Cameras P1 = [I | 0], unit P2 and P3, whose tensor is T. */
@@ -235,19 +245,25 @@ static void check_residuals(const tft_problem *p, bufs *b, int refined)
 
 static void check_refine_info(const tft_problem *p)
 {
-    double it, ok, bad, c0, c1, term, fe, je;
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_ITERATIONS, &it) == TFT_OK);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_SUCCESSFUL_STEPS, &ok) == 0);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_UNSUCCESSFUL_STEPS, &bad) == 0);
+    int it, ok, bad, term, fe, je;
+    double c0, c1, x;
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_ITERATIONS, &it) == TFT_OK);
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_SUCCESSFUL_STEPS, &ok) == 0);
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_UNSUCCESSFUL_STEPS, &bad) ==
+               TFT_OK);
     FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_INITIAL_COST, &c0) == TFT_OK);
     FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_FINAL_COST, &c1) == TFT_OK);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_TERMINATION, &term) == TFT_OK);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_COST_EVALUATIONS, &fe) == 0);
-    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_JACOBIAN_EVALUATIONS, &je) ==
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_TERMINATION, &term) ==
                TFT_OK);
-    FZ_REQUIRE(tft_get_refine_info(p, 0, &it) == TFT_ERR_INVALID_ARGUMENT);
-    FZ_REQUIRE(it >= 0.0 && it <= FZ_MAX_LM_ITERATIONS && ok >= 0.0 &&
-               bad >= 0.0 && fe >= 0.0 && je >= 0.0);
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_COST_EVALUATIONS, &fe) == 0);
+    FZ_REQUIRE(tft_get_refine_count(p, TFT_INFO_JACOBIAN_EVALUATIONS, &je) ==
+               TFT_OK);
+    FZ_REQUIRE(tft_get_refine_count(p, 0, &it) == TFT_ERR_INVALID_ARGUMENT);
+    FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_ITERATIONS, &x) ==
+               TFT_ERR_INVALID_ARGUMENT); /* a count, not a cost */
+    /* the counts add up every descent: the first and up to four others */
+    FZ_REQUIRE(it >= 0 && it <= 5 * FZ_MAX_LM_ITERATIONS && ok >= 0 &&
+               bad >= 0 && fe >= 0 && je >= 0);
     FZ_REQUIRE(term == TFT_TERM_CONVERGENCE ||
                term == TFT_TERM_NO_CONVERGENCE || term == TFT_TERM_FAILURE);
     FZ_REQUIRE(fz_is_rms(c0) && fz_is_rms(c1));
@@ -267,9 +283,11 @@ static void check_diagnostics(const tft_problem *p)
     FZ_REQUIRE(tft_get_diagnostic(p, 0, &v) == TFT_ERR_INVALID_ARGUMENT ||
                tft_get_diagnostic(p, 0, &v) == TFT_ERR_NOT_SOLVED);
     for (int k = TFT_RINFO_SAMPLES; k <= TFT_RINFO_REQUIRED_SAMPLES; k++) {
-        int rc = tft_get_robust_info(p, k, &v);
+        size_t count;
+        int rc = k == TFT_RINFO_SCORE ? tft_get_robust_info(p, k, &v)
+                                      : tft_get_robust_count(p, k, &count);
         FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_NOT_SOLVED);
-        FZ_REQUIRE(rc != TFT_OK || v >= 0.0);
+        FZ_REQUIRE(rc != TFT_OK || k != TFT_RINFO_SCORE || v >= 0.0);
     }
 }
 
@@ -302,7 +320,7 @@ void fz_check_results(const tft_problem *p, fz_state *st)
     if (refined)
         check_refine_info(p);
     else
-        FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_ITERATIONS, &r1) ==
+        FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_FINAL_COST, &r1) ==
                    TFT_ERR_NOT_SOLVED);
     check_diagnostics(p);
     bufs_free(&b);

@@ -35,7 +35,7 @@ static void check_failed_parse(const tft_problem *p, int rc, size_t err_line,
 {
     size_t n = 1, m = 1;
     FZ_REQUIRE(rc == TFT_ERR_PARSE || rc == TFT_ERR_NONFINITE ||
-               rc == TFT_ERR_ZERO_LENGTH);
+               rc == TFT_ERR_ZERO_LENGTH || rc == TFT_ERR_OUT_OF_RANGE);
     FZ_REQUIRE(tft_point_count(p, &n) == TFT_OK && n == 0);
     FZ_REQUIRE(tft_line_count(p, &m) == TFT_OK && m == 0);
     FZ_REQUIRE(err_line >= 1 && err_line <= fz_count_lines(text, size));
