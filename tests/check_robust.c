@@ -205,6 +205,14 @@ START_TEST(test_bad_input)
                      TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &cnt), TFT_OK);
     ck_assert_uint_ge(cnt, 1);
+    /* bad arguments lose nothing: the robust result and its mask stay */
+    ck_assert_int_eq(tft_solve_robust(p, NAN, 0.99, 1), TFT_ERR_BAD_THRESHOLD);
+    ck_assert_int_eq(tft_solve_robust(p, 2.0, 1.0, 1),
+                     TFT_ERR_BAD_CONFIDENCE);
+    ck_assert_int_eq(tft_get_inliers(p, mask), TFT_OK);
+    size_t cnt2 = 0;
+    ck_assert_int_eq(tft_get_robust_count(p, TFT_RINFO_SAMPLES, &cnt2), TFT_OK);
+    ck_assert_uint_eq(cnt2, cnt);
     ck_assert_int_eq(tft_set_option(p, TFT_OPT_RANSAC_SAMPLER, 3),
                      TFT_ERR_INVALID_ARGUMENT);
     ck_assert_int_eq(tft_set_option(p, TFT_OPT_RANSAC_MAX_SAMPLES, 0),

@@ -13,6 +13,9 @@ int tft_solve_robust(tft_problem *p, double threshold_px, double confidence,
     if (rc)
         return rc;
     p->msg.text[0] = '\0';
+    rc = tfti_robust_check(&p->job, &p->ransac, threshold_px, confidence);
+    if (rc) /* bad arguments lose nothing */
+        return rc;
     tfti_robust_forget(p);
     k = p->job.in.n + p->job.in.m;
     if (!(mask = tfti_alloc(&p->ctx, k)) && k > 0)

@@ -82,12 +82,34 @@ static void point_near(const double A[4], const double B[4],
     tfti_scale(X, 4, 1.0 / n);
 }
 
+int tfti_points_distinct(const double A[4], const double B[4],
+                         double min_sine)
+{
+    double p2 = 0.0, na = tfti_norm(A, 4), nb = tfti_norm(B, 4);
+    for (int i = 0; i < 4; i++)
+        for (int j = i + 1; j < 4; j++) {
+            double pij = (A[i] / na) * (B[j] / nb) - (A[j] / na) * (B[i] / nb);
+            p2 += pij * pij;
+        }
+    return na > 0.0 && nb > 0.0 && sqrt(p2) > min_sine;
+}
+
+/* Where both endpoints have the same nearest point (a segment across the
+ * line's image, or a line through camera 1), the pair itself is given:
+ * the two points reported are always distinct. */
+#define TFTI_REPORTED_MIN_SINE 1e-12
+
 void tfti_line_points_near(const double e[4], const double A[4],
                            const double B[4], double X[8])
 {
     double pa[3] = {e[0], e[1], 1.0}, pb[3] = {e[2], e[3], 1.0};
     point_near(A, B, pa, X);
     point_near(A, B, pb, X + 4);
+    if (!tfti_points_distinct(X, X + 4, TFTI_REPORTED_MIN_SINE))
+        for (int c = 0; c < 4; c++) {
+            X[c] = A[c] / tfti_norm(A, 4);
+            X[4 + c] = B[c] / tfti_norm(B, 4);
+        }
     for (int k = 0; k < 2; k++)
         if (X[4 * k + 3] < 0.0)
             tfti_scale(X + 4 * k, 4, -1.0);

@@ -21,12 +21,18 @@ int tfti_triangulate(const tfti_input *in, const tfti_frames *f,
 int tfti_line3d(const tfti_input *in, const tfti_frames *f,
                 const tfti_views *vw, size_t i, double X[8]);
 
+/* 1 when the homogeneous points A, B are distinct points of space: the
+ * sine of their angle, from the Pluecker coordinates A_i B_j - A_j B_i,
+ * is above min_sine (1e-15 is rounding of equal points). */
+int tfti_points_distinct(const double A[4], const double B[4],
+                         double min_sine);
 /* The points of the line span(A, B) that project nearest the endpoints e
  * (x y x y, same frame, P1 = [I | 0]) in view 1, unit norm, last
  * coordinate >= 0: how tft_get_lines reports a line. Inside, lines are
  * kept as the pair they were found as: when the line is nearly a ray of
  * camera 1 these two points nearly coincide and would lose the line's
- * direction to rounding. */
+ * direction to rounding. Where they coincide (sine below 1e-12) the pair
+ * itself is reported, so the two points are always distinct. */
 void tfti_line_points_near(const double e[4], const double A[4],
                            const double B[4], double X[8]);
 

@@ -85,20 +85,12 @@ static int point_in(const double Hinv[16], const double X[4], double out[4])
     return 1;
 }
 
-/* The two unit points A, B of a line are distinct points of space (not
- * proportional): |A x B|^2 = 1 - (A . B)^2 for unit vectors. */
-static int distinct_points(const double A[4], const double B[4])
-{
-    double d = A[0] * B[0] + A[1] * B[1] + A[2] * B[2] + A[3] * B[3];
-    return 1.0 - d * d > 1e-14; /* an angle above 1e-7: above rounding */
-}
-
 /* Line i of the caller's L, in the frame: two distinct points. */
 static int line_ok(const tfti_job *j, const double L[8])
 {
     double A[4], B[4];
     return point_in(j->frame_inv, L, A) && point_in(j->frame_inv, L + 4, B) &&
-           distinct_points(A, B);
+           tfti_points_distinct(A, B, 1e-15);
 }
 
 /* in: count rows of per doubles (not NULL). All of it is checked before

@@ -29,6 +29,11 @@ typedef struct tfti_robust_summary {
     double score;
 } tfti_robust_summary;
 
+/* The arguments of a robust solve (threshold, confidence, enough
+ * correspondences for the sampler): TFT_ERR_BAD_THRESHOLD,
+ * TFT_ERR_BAD_CONFIDENCE, TFT_ERR_TOO_FEW, with the message set. */
+int tfti_robust_check(const tfti_job *j, const tfti_robust_options *o,
+                      double threshold, double confidence);
 /* RANSAC/MSAC on j's correspondences (solve_robust.c). On success j holds
  * the inliers' solution for every correspondence, mask (n + m bytes,
  * points first) the inliers; sum gets the figures (on failure too: the

@@ -166,8 +166,8 @@ void tfti_robust_workspace(tfti_wsum *w, size_t n, size_t m)
     tfti_results_workspace(w, n, m);
 }
 
-static int check_input(const tfti_job *j, const tfti_robust_options *o,
-                       double threshold, double confidence)
+int tfti_robust_check(const tfti_job *j, const tfti_robust_options *o,
+                      double threshold, double confidence)
 {
     tfti_msg *m = j->c->msg;
     if (!isfinite(threshold) || !(threshold > 0.0))
@@ -188,14 +188,14 @@ int tfti_robust_solve(tfti_job *j, const tfti_robust_options *o,
                       unsigned char *mask, tfti_robust_summary *sum)
 {
     tfti_ransac r;
-    int rc;
+    int rc = tfti_robust_check(j, o, threshold, confidence);
+    if (rc != TFT_OK) /* bad input loses nothing */
+        return rc;
     tfti_results_free(j);
     memset(&j->diag, 0, sizeof j->diag); /* the inliers' solve measures */
     for (int i = 0; i < 16; i++)
         j->frame_inv[i] = i % 5 == 0 ? 1.0 : 0.0;
     memset(sum, 0, sizeof *sum);
-    if ((rc = check_input(j, o, threshold, confidence)) != TFT_OK)
-        return rc;
     rc = tfti_ransac_init(&r, j, o, threshold, confidence, seed);
     r.out = mask;
     if (!rc && !(rc = tfti_ransac_run(&r)))

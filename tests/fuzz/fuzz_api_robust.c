@@ -51,8 +51,11 @@ void fz_op_robust(fz_ctx *c)
                                         &count) == TFT_OK && count == in_l);
         free(mask);
     }
-    c->st.solved = c->st.has_linear = rc == TFT_OK ? FZ_YES : FZ_NO;
-    c->st.refined = rc == TFT_OK ? FZ_UNKNOWN : FZ_NO;
+    if (rc != TFT_ERR_BAD_THRESHOLD && rc != TFT_ERR_BAD_CONFIDENCE &&
+        rc != TFT_ERR_TOO_FEW) { /* bad arguments leave the results */
+        c->st.solved = c->st.has_linear = rc == TFT_OK ? FZ_YES : FZ_NO;
+        c->st.refined = rc == TFT_OK ? FZ_UNKNOWN : FZ_NO;
+    }
     if (old > 16.0)
         FZ_REQUIRE(tft_set_option(c->p, TFT_OPT_RANSAC_MAX_SAMPLES, old) == 0);
 }
