@@ -18,6 +18,11 @@
 #include "tscene.h"
 
 #define TOL 1e-9
+/* The valid tensor and its F's come out of the iterative minimisation over
+ * the epipoles, which stops on a relative decrease of 1e-12 of |A t|^2:
+ * two equivalent scenes agree to that stopping point, not to rounding
+ * (under valgrind's floating point, 1.8e-9 was seen). */
+#define TOL_VALID 1e-8
 
 /* Copy of s with view v's points and endpoints mapped by H[v]. */
 static void map_scene(const tfs_scene *s, const double H[3][9],
@@ -80,7 +85,7 @@ static void assert_fundamental_equivariant(const tft_problem *a,
                 HiT[3 * r + c] = Hi[v + 1][3 * c + r];
         tg_matmul(HiT, Fa[v], 3, 3, 3, G);
         tg_matmul(G, Hi[0], 3, 3, 3, Ft);
-        ck_assert_msg(tg_diff_projective(Ft, Fb[v], 9) <= TOL, "F%d1: %g",
+        ck_assert_msg(tg_diff_projective(Ft, Fb[v], 9) <= TOL_VALID, "F%d1: %g",
                       v + 2, tg_diff_projective(Ft, Fb[v], 9));
     }
 }
@@ -93,7 +98,7 @@ static void assert_equivariant(const tft_problem *a, const tft_problem *b,
     ck_assert_int_eq(tft_get_tensor(a, Ta), TFT_OK);
     ck_assert_int_eq(tft_get_tensor(b, Tb), TFT_OK);
     ck_assert_int_eq(tft_tensor_transform(Ta, H[0], H[1], H[2], Tt), TFT_OK);
-    ck_assert_msg(tg_max_abs_diff(Tt, Tb, 27) <= TOL, "tensor: %g",
+    ck_assert_msg(tg_max_abs_diff(Tt, Tb, 27) <= TOL_VALID, "tensor: %g",
                   tg_max_abs_diff(Tt, Tb, 27));
     assert_linear_equivariant(a, b, H);
     assert_fundamental_equivariant(a, b, H);
