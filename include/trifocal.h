@@ -501,7 +501,11 @@ typedef enum tft_diagnostic {
 } tft_diagnostic;
 
 /* One diagnostic of the last tft_solve(). TFT_ERR_NOT_SOLVED before one,
- * TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value. */
+ * TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value. The
+ * indicators a solve with a clear null space did not need are measured on
+ * the first call (one pass over the data, 7 KB through the handle's
+ * allocator, within tft_workspace_size): TFT_ERR_NOMEM when that fails,
+ * with nothing changed. */
 TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
 
 /* ---- robust estimation ----------------------------------------------------

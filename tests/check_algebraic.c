@@ -53,7 +53,7 @@ static void algebraic_errors(const tfs_scene *s, int eq, int mode,
     ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
                                         mode, &sys, t, sv), TFT_OK);
     ck_assert_int_eq(tfti_epipoles(t, a4, b4), TFT_OK);
-    ck_assert_int_eq(tfti_algebraic_epipoles(&p->ctx, &sys, a4, b4, err),
+    ck_assert_int_eq(tfti_algebraic_epipoles_err(&p->ctx, &sys, a4, b4, err),
                      TFT_OK);
     ck_assert_double_le(fabs(tg_norm(a4, 3) - 1.0), 1e-12);
     ck_assert_double_le(fabs(tg_norm(b4, 3) - 1.0), 1e-12);

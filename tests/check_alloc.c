@@ -1,7 +1,8 @@
 /*
  * check_alloc.c - allocation through the handle's hook only, and clean
  * failure: refuse the k-th request for k = 0, 1, 2, ... over create, every
- * kind of input and solve, until a run needs no refusal. Each failure must
+ * kind of input, solve and a diagnostic measured on demand, until a run
+ * needs no refusal. Each failure must
  * be TFT_ERR_NOMEM, leave the handle usable, and free everything.
  */
 #include <stdio.h>
@@ -77,6 +78,23 @@ static void solve_or_recover(tft_problem *p, talloc *t)
     ts_solve(p);
 }
 
+/* A diagnostic the solve did not measure (its null space was clear):
+ * tft_get_diagnostic allocates its sums; a NOMEM failure changes nothing,
+ * and the retry gives the value. */
+static void diagnostic_or_recover(tft_problem *p, talloc *t)
+{
+    double v = -1.0, w = -2.0;
+    int rc = tft_get_diagnostic(p, TFT_DIAG_HOMOGRAPHY_12, &v);
+    if (rc != TFT_OK) {
+        ck_assert_msg(rc == TFT_ERR_NOMEM, "diagnostic: %d", rc);
+        ck_assert(v == -1.0);
+        t->fail_at = -1;
+    }
+    ck_assert_int_eq(tft_get_diagnostic(p, TFT_DIAG_HOMOGRAPHY_12, &w),
+                     TFT_OK);
+    ck_assert(w > 0.0 && (rc != TFT_OK || v == w));
+}
+
 /* One run with request k refused; returns 1 when nothing was refused. */
 static int run_once(const tfs_scene *s, long k, int method)
 {
@@ -92,8 +110,10 @@ static int run_once(const tfs_scene *s, long k, int method)
     } else {
         ck_assert_int_eq(tft_set_option(p, TFT_OPT_CAMERA_METHOD, method),
                          TFT_OK);
-        if (add_everything(p, s) == TFT_OK)
+        if (add_everything(p, s) == TFT_OK) {
             solve_or_recover(p, &t);
+            diagnostic_or_recover(p, &t);
+        }
         tft_problem_destroy(p);
     }
     ck_assert_msg(t.live == 0 && t.blocks == 0,

@@ -1,6 +1,7 @@
 /*
  * check_workspace.c - caller-owned memory: tft_workspace_size bytes suffice
- * for create + any mix of input calls + solve + refine under every option
+ * for create + any mix of input calls + solve + refine + the diagnostics
+ * under every option
  * setting, and give results bit-identical to a heap handle; one byte less
  * than the measured peak fails cleanly with TFT_ERR_NOMEM; bad buffers
  * and arguments are refused; a buffer can be reused after destroy; the
@@ -149,7 +150,7 @@ typedef struct outcome {
 static void collect(const tft_problem *p, size_t n, size_t m, outcome *o)
 {
     double *v;
-    o->nv = 27 + 27 + 36 + 4 * n + 8 * m + n + m + 4;
+    o->nv = 27 + 27 + 36 + 4 * n + 8 * m + n + m + 4 + 7;
     o->v = v = calloc(o->nv, sizeof(double));
     ck_assert_ptr_nonnull(v);
     if (o->rc[1] != TFT_OK)
@@ -171,6 +172,9 @@ static void collect(const tft_problem *p, size_t n, size_t m, outcome *o)
     if (o->rc[2] == TFT_OK)
         ck_assert_int_eq(tft_get_refine_info(p, TFT_INFO_FINAL_COST, v + 2),
                          TFT_OK);
+    v += 4;
+    for (int k = TFT_DIAG_NULL_GAP; k <= TFT_DIAG_IMAGE_COLLINEARITY; k++)
+        ck_assert_int_eq(tft_get_diagnostic(p, k, v++), TFT_OK);
 }
 
 /* Options, mixed input, solve, refine on p; a failed step stops. */

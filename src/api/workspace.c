@@ -5,7 +5,8 @@
  * (counted as the arena stores a block: 16-byte header + bytes rounded up
  * to 16); this file only says how the phases stack:
  *
- *     overhead + input + max(solve, results [+ refine]) [+ robust]
+ *     overhead + input + max(solve, results + max([refine], diagnostic))
+ *     [+ robust]
  *
  *  overhead  the handle's slot and the arena state (mem/arena.c);
  *  input     every capacity the input arrays pass through (input.c), also
@@ -15,6 +16,8 @@
  *  results   the per-feature result arrays (pipeline/results.c);
  *  refine    the LM's state and work, on top of the results (TFT_WORK_
  *            REFINE, pipeline/workspace.c);
+ *  diagnostic the indicators tft_get_diagnostic measures on demand, on top
+ *            of the results (never while refining);
  *  robust    the sampler's buffers and a second set of results (robust/),
  *            plus the inlier mask (here); the robust pipeline ends with a
  *            refinement, so TFT_WORK_ROBUST implies REFINE.
@@ -32,6 +35,7 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
                        size_t *bytes)
 {
     tfti_wsum total = {0, 0}, solve = {0, 0}, after = {0, 0}, robust = {0, 0};
+    tfti_wsum refine = {0, 0}, diag = {0, 0};
     if (!bytes)
         return TFT_ERR_INVALID_ARGUMENT;
     *bytes = 0;
@@ -42,7 +46,9 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
     tfti_solve_workspace(&solve, n_points, n_lines);
     tfti_results_workspace(&after, n_points, n_lines);
     if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST))
-        tfti_refine_workspace(&after, n_points, n_lines);
+        tfti_refine_workspace(&refine, n_points, n_lines);
+    tfti_diagnostic_workspace(&diag);
+    tfti_wsum_add_max(&after, &refine, &diag);
     tfti_wsum_add_max(&total, &solve, &after);
     if (flags & TFT_WORK_ROBUST) {
         tfti_robust_workspace(&robust, n_points, n_lines);

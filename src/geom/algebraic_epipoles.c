@@ -239,7 +239,7 @@ static int minimise_from(alg_ctx *c, const double e0[6], double e[6])
 }
 
 int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
-                            double a4[3], double b4[3], double err[2])
+                            double a4[3], double b4[3])
 {
     alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
     double e0[6], e[6];
@@ -259,9 +259,30 @@ int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
         return rc;
     memcpy(a4, e, 3 * sizeof(double));
     memcpy(b4, e + 3, 3 * sizeof(double));
-    if (err && (rc = exact_error(&c, e0, &err[0])) == TFT_OK)
+    return TFT_OK;
+}
+
+/* Apart from the pipeline's entry: its recomputations deepen the stack,
+ * and only the tests and experiments ask for them. */
+int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
+                                double a4[3], double b4[3], double err[2])
+{
+    alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
+    double e0[6], e[6];
+    for (int i = 0; i < 3; i++) {
+        e0[i] = a4[i];
+        e0[3 + i] = b4[i];
+    }
+    tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
+    tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
+    int rc = tfti_algebraic_epipoles(ctx, s, a4, b4);
+    if (rc)
+        return rc;
+    memcpy(e, a4, 3 * sizeof(double));
+    memcpy(e + 3, b4, 3 * sizeof(double));
+    if ((rc = exact_error(&c, e0, &err[0])) == TFT_OK)
         rc = exact_error(&c, e, &err[1]);
-    return err ? rc : TFT_OK;
+    return rc;
 }
 
 void tfti_algebraic_epipoles_workspace(tfti_wsum *w)

@@ -35,10 +35,13 @@ int tfti_recompute_small(const double R[27 * 27], const double a4[3],
 /* Hartley & Zisserman Algorithm 16.2: a4, b4 (Proposition 2's on entry)
  * replaced by the epipoles minimising the algebraic error |A t| of the
  * tensor t recomputed from them (Section 5.2) over the system s. The
- * error never increases; err (may be NULL) gets |A t| of the pipeline's
- * tensor before and after (two more recomputations: for tests). */
+ * error never increases. TFT_OK, or TFT_ERR_NOMEM. The _err variant also
+ * gives err, |A t| of the pipeline's tensor before and after (two more
+ * recomputations: for tests), and their codes. */
 int tfti_algebraic_epipoles(const tfti_ctx *c, const tfti_sys *s,
-                            double a4[3], double b4[3], double err[2]);
+                            double a4[3], double b4[3]);
+int tfti_algebraic_epipoles_err(const tfti_ctx *c, const tfti_sys *s,
+                                double a4[3], double b4[3], double err[2]);
 /* Bytes tfti_algebraic_epipoles holds (freed before its recomputations). */
 void tfti_algebraic_epipoles_workspace(tfti_wsum *w);
 int tfti_cameras_closed_form(const double t[27], const double a4[3],

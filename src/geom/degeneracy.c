@@ -202,7 +202,7 @@ int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
                           const tfti_frames *f, const double t[27],
                           const double sv[27], tfti_diag *d)
 {
-    int rc = tfti_diag_measure(in, f, t, sv, needs_fits(sv), d);
+    int rc = tfti_diag_measure(c, in, f, t, sv, needs_fits(sv), d);
     if (rc)
         return tfti_fail(c->msg, rc, "degeneracy indicators");
     verdict r = judge(d, in->n, in->m);
@@ -215,11 +215,12 @@ int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
 {
     verdict r = {TFT_OK, 0, 0.0};
     double t[27], sv[27];
+    int m = TFT_OK;
     memcpy(t, d->t, sizeof t);
     memcpy(sv, d->sv, sizeof sv);
     if (rc == TFT_ERR_DEGENERATE && d->valid && !d->complete &&
-        tfti_diag_measure(in, f, t, sv, 1, d) != TFT_OK)
-        return tfti_fail(c->msg, TFT_ERR_LAPACK, "degeneracy indicators");
+        (m = tfti_diag_measure(c, in, f, t, sv, 1, d)) != TFT_OK)
+        return tfti_fail(c->msg, m, "degeneracy indicators");
     if (rc == TFT_ERR_DEGENERATE && d->valid)
         r = cause(d, in->n, in->m, noise_tol(d));
     if (r.code == TFT_OK)

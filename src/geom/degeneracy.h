@@ -80,10 +80,13 @@ double tfti_sampson_sq(const double F[9], const double xa[2],
 
 /* degeneracy_measure.c: the indicators of d from the normalised frames f,
  * the normalised linear tensor t and the singular values sv: all of them
- * (full), or the singular values, collinearity and noise only. */
-int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
-                      const double t[27], const double sv[27], int full,
-                      tfti_diag *d);
+ * (full), or the singular values, collinearity and noise only. Its sums
+ * are allocated through c: TFT_ERR_NOMEM, TFT_ERR_LAPACK. */
+int tfti_diag_measure(const tfti_ctx *c, const tfti_input *in,
+                      const tfti_frames *f, const double t[27],
+                      const double sv[27], int full, tfti_diag *d);
+/* Bytes tfti_diag_measure holds (one block, freed before it returns). */
+void tfti_diag_measure_workspace(tfti_wsum *w);
 
 /* degeneracy.c: measure into d, then TFT_OK if the tensor is determined,
  * or fail with the code of the cause (COLLINEAR, PLANAR,

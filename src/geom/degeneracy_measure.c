@@ -260,27 +260,46 @@ static int solve_fits(const tfti_frames *f, fits *w)
     return TFT_OK;
 }
 
-int tfti_diag_measure(const tfti_input *in, const tfti_frames *f,
-                      const double t[27], const double sv[27], int full,
-                      tfti_diag *d)
+/* The two passes (see the top) with the sums in w, zeroed. */
+static int measure(const tfti_input *in, const tfti_frames *f,
+                   const double t[27], const double sv[27], fits *w,
+                   tfti_diag *d)
 {
-    fits w;
-    memset(&w, 0, sizeof w);
-    w.full = full;
-    w.stride = in->n > 2048 ? in->n / 1024 : 1;
-    d->valid = 0;
-    first_pass(in, f, &w);
-    if (full && solve_fits(f, &w) != TFT_OK)
+    w->stride = in->n > 2048 ? in->n / 1024 : 1;
+    first_pass(in, f, w);
+    if (w->full && solve_fits(f, w) != TFT_OK)
         return TFT_ERR_LAPACK;
     for (int v = 0; v < 3; v++)
-        tfti_tls_normal(w.S[v], w.n[v]);
-    w.epipolar = in->n >= 8 && epipolar_pair(f, t, w.F);
+        tfti_tls_normal(w->S[v], w->n[v]);
+    w->epipolar = in->n >= 8 && epipolar_pair(f, t, w->F);
     for (size_t i = 0; i < in->n; i++)
-        point_second(in, f, t, i, &w);
+        point_second(in, f, t, i, w);
     for (size_t i = 0; i < in->m; i++)
-        line_second(in, f, t, i, &w);
-    store(in, f, &w, sv, d);
+        line_second(in, f, t, i, w);
+    store(in, f, w, sv, d);
     memcpy(d->t, t, sizeof d->t);
     memcpy(d->sv, sv, sizeof d->sv);
     return TFT_OK;
+}
+
+/* The sums (7 KB, most of it the median's histogram) are allocated: the
+ * frame stays within the 4 KiB bound of .ci/footprint.sh. */
+int tfti_diag_measure(const tfti_ctx *c, const tfti_input *in,
+                      const tfti_frames *f, const double t[27],
+                      const double sv[27], int full, tfti_diag *d)
+{
+    fits *w = tfti_alloc(c, sizeof *w);
+    if (!w)
+        return TFT_ERR_NOMEM; /* d as it was */
+    d->valid = 0;
+    memset(w, 0, sizeof *w);
+    w->full = full;
+    int rc = measure(in, f, t, sv, w, d);
+    tfti_free(c, w, sizeof *w);
+    return rc;
+}
+
+void tfti_diag_measure_workspace(tfti_wsum *w)
+{
+    tfti_wsum_block(w, sizeof(fits));
 }

@@ -90,18 +90,18 @@ void tfti_perp_basis(const double u[3], double U[2][3])
 
 /* The 9 equations of eq. (9) have rank 4: e_c = U2^T E U3 (E = [u2]_x M
  * [u3]_x^T) holds all of them (|e_c| = |E|). Its rows are u1 (x) W2 (x) W3
- * with W = U^T [u]_x, and its J is U2^T (dE/dx) U3. */
-static void compact(const double u[3][3], const double t[27],
-                    double rows[4 * 27], double Jc[4][6])
+ * with W = U^T [u]_x (compact_rows), and its J is U2^T (dE/dx) U3: J's
+ * first 4 rows, formed in place from the 9 of eq. (9) one column at a time
+ * (compact_jacobian). */
+static void compact_rows(const double u[3][3], double rows[4 * 27])
 {
-    double U[2][2][3], W[2][2][3], S[9], J[9][6];
+    double W[2][2][3], S[9], U[2][3];
     for (int v = 0; v < 2; v++) {
-        tfti_perp_basis(u[v + 1], U[v]);
+        tfti_perp_basis(u[v + 1], U);
         tfti_skew(u[v + 1], S);
         for (int a = 0; a < 2; a++)
-            tfti_mat3_tvec(S, U[v][a], W[v][a]); /* row a of U^T S */
+            tfti_mat3_tvec(S, U[a], W[v][a]); /* row a of U^T S */
     }
-    jacobian(9, u, t, J);
     for (int a = 0; a < 2; a++)
         for (int b = 0; b < 2; b++) {
             double *r = rows + 27 * (2 * a + b);
@@ -110,30 +110,45 @@ static void compact(const double u[3][3], const double t[27],
                     for (int m = 0; m < 3; m++)
                         r[9 * i + 3 * j + m] =
                             u[0][i] * W[0][a][j] * W[1][b][m];
-            for (int c = 0; c < 6; c++) {
+        }
+}
+
+static void compact_jacobian(const double u[3][3], const double t[27],
+                             double J[9][6])
+{
+    double U[2][2][3];
+    for (int v = 0; v < 2; v++)
+        tfti_perp_basis(u[v + 1], U[v]);
+    jacobian(9, u, t, J);
+    for (int c = 0; c < 6; c++) {
+        double Jc[4];
+        for (int a = 0; a < 2; a++)
+            for (int b = 0; b < 2; b++) {
                 double acc = 0.0;
                 for (int p = 0; p < 3; p++)
                     for (int q = 0; q < 3; q++)
                         acc += U[0][a][p] * J[3 * p + q][c] * U[1][b][q];
-                Jc[2 * a + b][c] = acc;
+                Jc[2 * a + b] = acc;
             }
-        }
+        for (int r = 0; r < 4; r++)
+            J[r][c] = Jc[r];
+    }
 }
 
-/* The point's 4 equations (eq. 11, or the compact form of eq. 9) and J. */
+/* J of the point's 4 equations (eq. 11, or the compact form of eq. 9),
+ * and the equations themselves when rows is not NULL. */
 static void four_rows(int eq, const double u[3][3], const double t[27],
-                      double rows[4 * 27], double J[9][6])
+                      double *rows, double J[9][6])
 {
     if (eq == 4) {
-        tfti_point_rows4(u[0], u[1], u[2], rows);
+        if (rows)
+            tfti_point_rows4(u[0], u[1], u[2], rows);
         jacobian(4, u, t, J);
         return;
     }
-    double Jc[4][6];
-    compact(u, t, rows, Jc);
-    for (int r = 0; r < 4; r++)
-        for (int c = 0; c < 6; c++)
-            J[r][c] = Jc[r][c];
+    if (rows)
+        compact_rows(u, rows);
+    compact_jacobian(u, t, J);
 }
 
 static double row_norm2(const double *x, int n)
@@ -146,8 +161,8 @@ static double row_norm2(const double *x, int n)
 
 double tfti_point_weight(int eq, const double u[3][3], const double t[27])
 {
-    double rows[4 * 27], J[9][6], f2 = 0.0;
-    four_rows(eq, u, t, rows, J);
+    double J[9][6], f2 = 0.0;
+    four_rows(eq, u, t, NULL, J);
     for (int r = 0; r < 4; r++)
         f2 += row_norm2(J[r], 6);
     return f2 > 0.0 && isfinite(f2) ? 2.0 / sqrt(f2) : 1.0;
@@ -185,8 +200,8 @@ static int rows_per_row(int eq, const double u[3][3], const double t[27],
 static int rows_sampson(int eq, const double u[3][3], const double t[27],
                         double *rows)
 {
-    double J[9][6], C[16], V[16], w[4], in[4 * 27];
-    four_rows(eq, u, t, in, J);
+    double J[9][6], C[16], V[16], w[4], f[4];
+    four_rows(eq, u, t, rows, J);
     for (int a = 0; a < 4; a++)
         for (int b = 0; b < 4; b++) {
             C[4 * a + b] = 0.0;
@@ -196,12 +211,17 @@ static int rows_sampson(int eq, const double u[3][3], const double t[27],
     tfti_sym4_eigen(C, V, w);
     for (int a = 0; a < 4; a++) {
         double wa = fmax(w[a], fmax(w[1], 1e-12 * w[3]));
-        double f = wa > 0.0 ? 1.0 / sqrt(wa) : 1.0;
-        for (int x = 0; x < 27; x++) {
+        f[a] = wa > 0.0 ? 1.0 / sqrt(wa) : 1.0;
+    }
+    for (int x = 0; x < 27; x++) { /* in place, one column at a time */
+        double in[4];
+        for (int r = 0; r < 4; r++)
+            in[r] = rows[27 * r + x];
+        for (int a = 0; a < 4; a++) {
             double acc = 0.0;
             for (int r = 0; r < 4; r++)
-                acc += V[4 * r + a] * in[27 * r + x];
-            rows[27 * a + x] = f * acc;
+                acc += V[4 * r + a] * in[r];
+            rows[27 * a + x] = f[a] * acc;
         }
     }
     return 4;
@@ -214,3 +234,4 @@ int tfti_point_rows_weighted(int eq, int kind, const double u[3][3],
         return rows_sampson(eq, u, t, rows);
     return rows_per_row(eq, u, t, rows);
 }
+

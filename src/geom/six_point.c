@@ -49,48 +49,52 @@ static int normalise(const double xy[36], int v, six_view *sv)
     return TFT_OK;
 }
 
-/* |det[a b c]| of unit vectors for the 20 triangles of the six points in
- * each view: tri[v][i][j][k], i < j < k (other entries unused). */
-typedef double six_tris[3][6][6][6];
+/* For the 20 triangles i < j < k of the six points, the smallest over the
+ * views of |det[a b c]| of unit vectors, at tri[TRI(i, j, k)], their
+ * lexicographic rank 0..19. A basis is scored by its worst triangle in any
+ * view, so the minimum over the views is all it needs (a [3][6][6][6]
+ * table took 5 KB of stack). */
+static const signed char pair_base[5][6] = { /* rank of (i, j, k) - k */
+    {0, -2, 1, 3, 4, 0}, {0, 0, 7, 9, 10, 0}, {0, 0, 0, 12, 13, 0},
+    {0, 0, 0, 0, 14, 0}, {0, 0, 0, 0, 0, 0}};
+#define TRI(i, j, k) (pair_base[i][j] + (k))
 
-static void triangles(const six_view V[3], six_tris tri)
+static double min2(double a, double b) { return b < a ? b : a; }
+
+static void triangles(const six_view V[3], double tri[20])
 {
-    for (int v = 0; v < 3; v++) {
-        double y[6][3], x[3];
+    double y[3][6][3];
+    for (int v = 0; v < 3; v++)
         for (int i = 0; i < 6; i++) {
             const double *p = V[v].y[i];
             double n = sqrt(tfti_dot3(p, p));
             for (int k = 0; k < 3; k++)
-                y[i][k] = p[k] / n;
+                y[v][i][k] = p[k] / n;
         }
-        for (int i = 0; i < 6; i++)
-            for (int j = i + 1; j < 6; j++) {
-                tfti_cross(y[i], y[j], x);
-                for (int k = j + 1; k < 6; k++)
-                    tri[v][i][j][k] = fabs(tfti_dot3(x, y[k]));
+    for (int i = 0; i < 6; i++)
+        for (int j = i + 1; j < 6; j++) {
+            double x[3][3];
+            for (int v = 0; v < 3; v++)
+                tfti_cross(y[v][i], y[v][j], x[v]);
+            for (int k = j + 1; k < 6; k++) {
+                double d = fabs(tfti_dot3(x[0], y[0][k]));
+                d = min2(d, fabs(tfti_dot3(x[1], y[1][k])));
+                tri[TRI(i, j, k)] = min2(d, fabs(tfti_dot3(x[2], y[2][k])));
             }
-    }
+        }
 }
 
-static double min2(double a, double b) { return b < a ? b : a; }
-
-/* Worst triangle of the basis b (ascending) in any view. */
-static double basis_score(six_tris tri, const int b[4])
+/* Worst triangle of the basis a < b < c < d in any view. */
+static double basis_score(const double tri[20], int a, int b, int c, int d)
 {
-    double worst = HUGE_VAL;
-    for (int v = 0; v < 3; v++) {
-        worst = min2(worst, tri[v][b[0]][b[1]][b[2]]);
-        worst = min2(worst, tri[v][b[0]][b[1]][b[3]]);
-        worst = min2(worst, tri[v][b[0]][b[2]][b[3]]);
-        worst = min2(worst, tri[v][b[1]][b[2]][b[3]]);
-    }
-    return worst;
+    return min2(min2(tri[TRI(a, b, c)], tri[TRI(a, b, d)]),
+                min2(tri[TRI(a, c, d)], tri[TRI(b, c, d)]));
 }
 
 /* The 15 four-subsets of the six points and their scores. */
 static void all_bases(const six_view V[3], int bases[15][4], double score[15])
 {
-    six_tris tri;
+    double tri[20];
     int n = 0;
     triangles(V, tri);
     for (int a = 0; a < 6; a++)
@@ -99,7 +103,7 @@ static void all_bases(const six_view V[3], int bases[15][4], double score[15])
                 for (int d = c + 1; d < 6; d++, n++) {
                     bases[n][0] = a, bases[n][1] = b;
                     bases[n][2] = c, bases[n][3] = d;
-                    score[n] = basis_score(tri, bases[n]);
+                    score[n] = basis_score(tri, a, b, c, d);
                 }
 }
 
@@ -306,12 +310,26 @@ static int best_score(const double score[15])
     return score[best] > BASIS_TOL ? best : -1;
 }
 
+/* The solutions of set into the caller's P, T and *count. */
+static void keep(const six_set *set, double P[3][24], double T[3][27],
+                 int *count)
+{
+    for (int s = 0; s < set->count; s++) {
+        memcpy(P[s], set->P[s], sizeof set->P[s]);
+        memcpy(T[s], set->T[s], sizeof set->T[s]);
+    }
+    *count = set->count;
+}
+
 /* Bases by image score until one gives a solution; then, if its frame
- * squeezes the scene, the basis its reconstruction predicts best. */
-static int solve_sets(const six_view V[3], six_set *set, six_set *alt)
+ * squeezes the scene, the basis its reconstruction predicts best, kept if
+ * its frame is better. The answer goes out (keep) as soon as it is one, so
+ * that the second basis is solved into set itself: one set on the stack. */
+static int solve_sets(const six_view V[3], six_set *set, double P[3][24],
+                      double T[3][27], int *count)
 {
     int bases[15][4], rc = TFT_OK, b = -1;
-    double score[15], sc[15], q;
+    double score[15], sc[15], q, q0;
     all_bases(V, bases, score);
     memcpy(sc, score, sizeof sc);
     for (int attempt = 0; attempt < MAX_BASES; attempt++) {
@@ -325,12 +343,14 @@ static int solve_sets(const six_view V[3], six_set *set, six_set *alt)
     }
     if (set->count == 0)
         return TFT_ERR_DEGENERATE;
+    keep(set, P, T, count);
     if (set->quality >= QUALITY_GOOD ||
         (b = predicted_best(set, bases, score, &q)) < 0)
         return TFT_OK;
-    if (solve_basis(V, bases[b], score[b], alt) == TFT_OK && alt->count > 0 &&
-        alt->quality > set->quality)
-        *set = *alt;
+    q0 = set->quality;
+    if (solve_basis(V, bases[b], score[b], set) == TFT_OK && set->count > 0 &&
+        set->quality > q0)
+        keep(set, P, T, count);
     return TFT_OK;
 }
 
@@ -338,8 +358,7 @@ int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
                    int *count)
 {
     six_view V[3];
-    six_set set, alt;
-    int rc;
+    six_set set;
     if (!xy || !P || !T || !count)
         return TFT_ERR_INVALID_ARGUMENT;
     *count = 0;
@@ -348,12 +367,5 @@ int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
     for (int v = 0; v < 3; v++)
         if (normalise(xy, v, &V[v]))
             return TFT_ERR_DEGENERATE;
-    if ((rc = solve_sets(V, &set, &alt)) != TFT_OK)
-        return rc;
-    for (int s = 0; s < set.count; s++) {
-        memcpy(P[s], set.P[s], sizeof set.P[s]);
-        memcpy(T[s], set.T[s], sizeof set.T[s]);
-    }
-    *count = set.count;
-    return TFT_OK;
+    return solve_sets(V, &set, P, T, count);
 }

@@ -14,6 +14,7 @@
  * which at these sizes buys nothing: the instruction count of a 7-point
  * solve is the same with 896. */
 #define SMALL_WORK 160
+#define QR_COMPLEMENT_N 16 /* most columns of tfti_qr_complement */
 
 /* dgesvd's dbdsqr can loop for ever on a NaN or Inf (found by
  * tests/fuzz), so the SVDs refuse such input. */
@@ -54,6 +55,29 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
     lapack_int info = LAPACKE_dgesvd_work(
         LAPACK_COL_MAJOR, ju, jv, m, n, A, m, s, U ? U : &dummy, m,
         Vt ? Vt : &dummy, n, work, SMALL_WORK);
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
+/* A = Q R (dgeqrf), then Q applied to [0; I] (dormqr): the last m - n
+ * columns of Q. They are the columns dgesvd's full U (jobu = 'A') carries
+ * after the first n, since dgesvd forms that U from the same QR, without
+ * the m x m array. */
+int tfti_qr_complement(int m, int n, double *A, double *Q)
+{
+    double tau[QR_COMPLEMENT_N], work[SMALL_WORK];
+    int k = m - n;
+    if (n < 1 || n > QR_COMPLEMENT_N || k < 1 || k > SMALL_WORK ||
+        !finite_matrix(m, n, A))
+        return TFT_ERR_LAPACK;
+    lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, m, n, A, m, tau,
+                                          work, SMALL_WORK);
+    if (info != 0)
+        return TFT_ERR_LAPACK;
+    for (int c = 0; c < k; c++)
+        for (int r = 0; r < m; r++)
+            Q[r + m * c] = r == n + c ? 1.0 : 0.0;
+    info = LAPACKE_dormqr_work(LAPACK_COL_MAJOR, 'L', 'N', m, k, n, A, m, tau,
+                               Q, m, work, SMALL_WORK);
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 

@@ -41,6 +41,10 @@ size_t tfti_svd_vt_lwork(int m, int n);
 /* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
+/* Orthonormal basis Q (m x (m - n), ld m) of the orthogonal complement of
+ * the columns of A (m x n, lda m, n <= 16, m - n <= 160; destroyed: R in
+ * its upper triangle), from A's Householder QR. */
+int tfti_qr_complement(int m, int n, double *A, double *Q);
 /* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
 int tfti_cholesky_upper(int n, double *A);
 /* A x = b for n x n SPD A by Cholesky (dposv; n <= 32 by

@@ -36,27 +36,30 @@ static void store_feature(const tfti_input *in, tfti_lm_normal *nrm,
            (size_t)k * sizeof(double));
 }
 
-/* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24. */
-static void project_cameras(tfti_lm_normal *nrm, const double *U24,
-                            const double *g24)
+/* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24, one column of U24 Bc at a time
+ * (the same sums in the same order as with the whole product, without its
+ * 3.4 KB on the stack). */
+static void project_cameras(tfti_lm_normal *nrm)
 {
-    double T[24 * 18];
-    for (int a = 0; a < 24; a++)
-        for (int c = 0; c < 18; c++) {
-            double acc = 0.0;
-            for (int k = 0; k < 24; k++)
-                acc += U24[24 * a + k] * nrm->Bc[k + 24 * c];
-            T[18 * a + c] = acc;
-        }
+    const double *U24 = nrm->U24, *Bc = nrm->Bc;
     for (int r = 0; r < 18; r++) {
         double acc = 0.0;
         for (int a = 0; a < 24; a++)
-            acc += nrm->Bc[a + 24 * r] * g24[a];
+            acc += Bc[a + 24 * r] * nrm->g24[a];
         nrm->gc[r] = acc;
-        for (int c = 0; c < 18; c++) {
+    }
+    for (int c = 0; c < 18; c++) {
+        double t[24];
+        for (int a = 0; a < 24; a++) {
+            double acc = 0.0;
+            for (int k = 0; k < 24; k++)
+                acc += U24[24 * a + k] * Bc[k + 24 * c];
+            t[a] = acc;
+        }
+        for (int r = 0; r < 18; r++) {
             double u = 0.0;
             for (int a = 0; a < 24; a++)
-                u += nrm->Bc[a + 24 * r] * T[18 * a + c];
+                u += Bc[a + 24 * r] * t[a];
             nrm->U[18 * r + c] = u;
         }
     }
@@ -66,11 +69,16 @@ double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         tfti_lm_normal *nrm)
 {
     const tfti_input *in = lp->in;
-    double cost = 0.0, U24[24 * 24] = {0.0}, g24[24] = {0.0};
-    tfti_lm_block blk, *b = nrm ? &blk : NULL;
-    blk.U = U24;
-    blk.gc = g24;
-    blk.Bc = nrm ? nrm->Bc : NULL;
+    double cost = 0.0;
+    tfti_lm_block blk, *b = NULL;
+    if (nrm) { /* the accumulators only when the equations are wanted */
+        memset(nrm->U24, 0, 24 * 24 * sizeof(double));
+        memset(nrm->g24, 0, 24 * sizeof(double));
+        blk.U = nrm->U24;
+        blk.gc = nrm->g24;
+        blk.Bc = nrm->Bc;
+        b = &blk;
+    }
     for (size_t i = 0; i < in->n + in->m; i++) {
         cost += i < in->n ? tfti_lm_point_terms(lp, s, i, b)
                           : tfti_lm_line_terms(lp, s, i - in->n, b);
@@ -78,6 +86,6 @@ double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
             store_feature(in, nrm, i, b);
     }
     if (nrm)
-        project_cameras(nrm, U24, g24);
+        project_cameras(nrm);
     return cost;
 }

@@ -7,10 +7,13 @@
  */
 #include "lm/lm.h"
 
+/* Bc: the complement of G's columns from G's QR (the basis the full U
+ * of G's SVD holds after its first 6 columns, without the 24 x 24 U on
+ * the stack); the rank test on the singular values of R (those of G). */
 int tfti_lm_gauge_basis(const double P2[12], const double P3[12],
                         double Bc[24 * 18])
 {
-    double G[24 * 6] = {0.0}, s[6], U[24 * 24];
+    double G[24 * 6] = {0.0}, R[6 * 6], s[6];
     for (int k = 0; k < 12; k++) {
         G[k] = P2[k];            /* column 0: scale of P2 */
         G[24 + 12 + k] = P3[k];  /* column 1: scale of P3 */
@@ -20,13 +23,15 @@ int tfti_lm_gauge_basis(const double P2[12], const double P3[12],
             G[24 * (2 + j) + 4 * r + j] = P2[4 * r + 3];
             G[24 * (2 + j) + 12 + 4 * r + j] = P3[4 * r + 3];
         }
-    int rc = tfti_svd_small(24, 6, G, s, U, NULL);
+    int rc = tfti_qr_complement(24, 6, G, Bc);
+    for (int c = 0; c < 6; c++)
+        for (int r = 0; r < 6; r++)
+            R[r + 6 * c] = r <= c ? G[r + 24 * c] : 0.0;
+    if (!rc)
+        rc = tfti_svd_small(6, 6, R, s, NULL, NULL);
     if (rc)
         return rc;
     if (!(s[5] > 1e-12 * s[0]))
         return TFT_ERR_DEGENERATE; /* e.g. a camera centre at P1's */
-    for (int c = 0; c < 18; c++)
-        for (int r = 0; r < 24; r++)
-            Bc[r + 24 * c] = U[r + 24 * (6 + c)];
     return TFT_OK;
 }

@@ -34,13 +34,17 @@ typedef struct tfti_lm_state {
 
 /* Normal equations after eliminating nothing yet, in the 18 gauge-free
  * camera coordinates c (dP = Bc c): U, gc; per feature W (18 x k),
- * V (k x k, k = 3 for points, 4 for lines), g (k). */
+ * V (k x k, k = 3 for points, 4 for lines), g (k). Every array is
+ * allocated (tfti_lm_normal_alloc), none is on the stack: the frames stay
+ * within the 4 KiB bound of .ci/footprint.sh. */
 typedef struct tfti_lm_normal tfti_lm_normal;
 struct tfti_lm_normal {
-    double Bc[24 * 18];
-    double U[18 * 18], gc[18];
+    double *Bc;         /* 24 x 18, column-major */
+    double *U, *gc;     /* 18 x 18 (row-major), 18 */
     double *W, *V, *g;  /* packed: points first (k = 3), then lines (4) */
     double *Vi;         /* damped inverses of V (solve workspace) */
+    double *U24, *g24;  /* tfti_lm_evaluate's sums over the 24 camera
+                           entries (24 x 24, 24), projected into U, gc */
 };
 
 /* Everything constant during one refinement. */

@@ -2,7 +2,8 @@
  * solve whose null space was clearly one-dimensional measured only the
  * cheap ones (geom/degeneracy.c); the rest are measured here, on demand,
  * from what the solve kept (its input, the linear tensor, the singular
- * values), into a copy: asking changes nothing. */
+ * values), into a copy: asking changes nothing but for the memory the
+ * measurement holds meanwhile (tfti_diagnostic_workspace). */
 #include "pipeline/pipeline.h"
 
 int tfti_job_diagnostic(const tfti_job *j, int key, double *value)
@@ -12,17 +13,15 @@ int tfti_job_diagnostic(const tfti_job *j, int key, double *value)
     if (!d.valid)
         return TFT_ERR_NOT_SOLVED;
     if (!d.complete) {
-        tfti_job quiet = *j;
-        tfti_ctx c = {j->c->mem, NULL};
+        tfti_ctx c = {j->c->mem, NULL}; /* quiet: j's message stays */
         double t[27], sv[27];
-        quiet.c = &c;
         for (int k = 0; k < 27; k++) {
             t[k] = d.t[k];
             sv[k] = d.sv[k];
         }
-        if (tfti_job_frames(&quiet, &f) != TFT_OK ||
-            tfti_diag_measure(&j->in, &f, t, sv, 1, &d) != TFT_OK)
-            return TFT_ERR_LAPACK;
+        int rc = tfti_input_frames(&c, &j->in, &f);
+        if (rc || (rc = tfti_diag_measure(&c, &j->in, &f, t, sv, 1, &d)))
+            return rc;
     }
     *value = d.value[key];
     return TFT_OK;

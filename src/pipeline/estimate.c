@@ -33,7 +33,7 @@ int tfti_estimate(tfti_job *j, const tfti_frames *f, double t[27],
         rc = tfti_degeneracy_camera(j->c, &j->in, f, &j->diag, rc,
                                     "epipoles (Proposition 2)");
     if (!rc && j->lin.epipole_method == TFT_EPIPOLES_ALGEBRAIC &&
-        (rc = tfti_algebraic_epipoles(j->c, &s, a4, b4, NULL)) != TFT_OK)
+        (rc = tfti_algebraic_epipoles(j->c, &s, a4, b4)) != TFT_OK)
         rc = tfti_fail(m, rc, "epipoles (algebraic minimisation)");
     if (!rc && (rc = cameras(j, &s, t, a4, b4, Pn)) != TFT_OK)
         rc = tfti_degeneracy_camera(j->c, &j->in, f, &j->diag, rc,

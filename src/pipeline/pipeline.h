@@ -47,8 +47,11 @@ int tfti_job_solve(tfti_job *j);
 int tfti_job_model(tfti_job *j, double P[36]);
 
 /* ---- frames.c ---- */
-/* Normalisations of the three views (TFT_ERR_COINCIDENT, with the view). */
+/* Normalisations of the three views (TFT_ERR_COINCIDENT, with the view),
+ * of the job's input or of in (described in c's message). */
 int tfti_job_frames(const tfti_job *j, tfti_frames *f);
+int tfti_input_frames(const tfti_ctx *c, const tfti_input *in,
+                      tfti_frames *f);
 
 /* ---- estimate.c: Sections 4-5 in the normalised frames ----
  * Linear tensor t, singular values (j->res.sv), diagnostics, epipoles and
@@ -94,5 +97,6 @@ int tfti_job_set_lines(tfti_job *j, const double *L);
 void tfti_solve_workspace(tfti_wsum *w, size_t n, size_t m);
 void tfti_results_workspace(tfti_wsum *w, size_t n, size_t m);
 void tfti_refine_workspace(tfti_wsum *w, size_t n, size_t m);
+void tfti_diagnostic_workspace(tfti_wsum *w); /* tfti_job_diagnostic */
 
 #endif

@@ -41,7 +41,7 @@ double tlm_cost_along(tlm_setup *t, size_t k, double h, tfti_lm_normal *nrm2)
     step[k] = h;
     tfti_lm_apply(&t->lp, &t->s, &t->nrm, step, &t->trial);
     if (nrm2)
-        memcpy(nrm2->Bc, t->nrm.Bc, sizeof nrm2->Bc);
+        memcpy(nrm2->Bc, t->nrm.Bc, 24 * 18 * sizeof(double));
     cost = tfti_lm_evaluate(&t->lp, &t->trial, nrm2);
     free(step);
     return cost;

@@ -102,7 +102,7 @@ static void algebraic(const tfs_scene *s, int eq, double out[2])
     if (rc == TFT_OK)
         rc = tfti_epipoles(t, a4, b4);
     if (rc == TFT_OK)
-        rc = tfti_algebraic_epipoles(&p->ctx, &sys, a4, b4, out);
+        rc = tfti_algebraic_epipoles_err(&p->ctx, &sys, a4, b4, out);
     if (rc != TFT_OK)
         out[0] = out[1] = -1.0;
     if (built)
