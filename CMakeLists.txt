@@ -26,6 +26,7 @@ option(TFT_BUILD_TESTS "Build the Check test suite" ON)
 option(TFT_BUILD_BENCH "Build the benchmark programs" ON)
 option(TFT_BUILD_CLI "Build the tft command-line program" ON)
 option(TFT_FUZZ "Build the libFuzzer targets (clang; see .ci/fuzz.sh)" OFF)
+option(TFT_MINIMAL "Build the minimal core: the linear pipeline, the LM and caller memory (src/minimal.txt)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """stack_chains.py - the deepest call chain of the core's public entry points.
 
-    stack_chains.py [--root ROOT] [--frame-bound B] [--chain-bound B] CI...
+    stack_chains.py [--root ROOT] [--frame-bound B] [--chain-bound B]
+                    [--top N] [--brief] CI...
 
 CI: the .ci files GCC writes with -fcallgraph-info=su (one per object,
 VCG format): every function the object defines, with its frame as
@@ -139,8 +140,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--root", default="")
     ap.add_argument("--frame-bound", type=int, default=4096)
-    ap.add_argument("--chain-bound", type=int, default=12288)
+    ap.add_argument("--chain-bound", type=int, default=12288,
+                    help="0: print the chains, bound none")
     ap.add_argument("--top", type=int, default=8)
+    ap.add_argument("--brief", action="store_true",
+                    help="the worst chain's total only, not its frames")
     ap.add_argument("ci", nargs="+")
     a = ap.parse_args()
     root = a.root.rstrip("/") + "/" if a.root else "\0"
@@ -164,16 +168,18 @@ def main():
         print("FAIL: no public entry point (tft_*) in the call graph")
         return 1
     worst, _, top = entries[-1]
-    print("worst chain: %d B from %s (bound %d B, frames <= %d B)" %
-          (worst, short_name(top), a.chain_bound, a.frame_bound))
-    for f in memo[top][1]:
-        size, kind, where = frames[f]
-        print("  %6d B  %-30s %s" % (size, short_name(f), where))
-    print("deepest entry points:")
-    for total, name, _ in reversed(entries[-a.top:]):
-        print("  %6d B  %s" % (total, name))
+    bound = "bound %d B" % a.chain_bound if a.chain_bound > 0 else "no bound"
+    print("worst chain: %d B from %s (%s; frames <= %d B)" %
+          (worst, short_name(top), bound, a.frame_bound))
+    if not a.brief:
+        for f in memo[top][1]:
+            size, kind, where = frames[f]
+            print("  %6d B  %-30s %s" % (size, short_name(f), where))
+    print("deepest entry points: " + ", ".join(
+        "%s %d B" % (name, total) for total, name, _ in
+        reversed(entries[-a.top:])))
     for total, name, _ in entries:
-        if total > a.chain_bound:
+        if a.chain_bound > 0 and total > a.chain_bound:
             errors.append("%s: chain %d B > %d B" % (name, total,
                                                      a.chain_bound))
     for e in errors:

@@ -104,7 +104,9 @@ typedef enum tft_status {
     TFT_ERR_NO_GOOD_SAMPLE = 19,  /* no robust model: every sample was
                                      degenerate, or no model reached enough
                                      inliers for the final solve */
-    TFT_ERR_OUT_OF_RANGE = 20     /* a coordinate beyond +-1e100 pixels */
+    TFT_ERR_OUT_OF_RANGE = 20,    /* a coordinate beyond +-1e100 pixels */
+    TFT_ERR_UNSUPPORTED = 21      /* not in this build: the minimal core
+                                     (TFT_MINIMAL) leaves it out */
 } tft_status;
 
 /* English description of a status code (static storage, never NULL). */
@@ -285,7 +287,9 @@ typedef enum tft_camera_method {
  * Codes: TFT_OK, TFT_ERR_INVALID_ARGUMENT (unknown key, a fraction for an
  * integer option, or a value out of range: the message names the option
  * and its range; the option keeps its value), TFT_ERR_NONFINITE,
- * TFT_ERR_MISUSE. */
+ * TFT_ERR_MISUSE; in the minimal core TFT_ERR_UNSUPPORTED for a value
+ * other than the default of an option flagged TFT_OPTION_DEFAULT_ONLY
+ * (camera_method, point_reweight and the ransac_ options). */
 TFT_API int tft_set_option(tft_problem *p, int key, double value);
 TFT_API int tft_get_option(const tft_problem *p, int key, double *value);
 
@@ -302,7 +306,10 @@ typedef enum tft_option_type {
 } tft_option_type;
 
 typedef enum tft_option_flags {
-    TFT_OPTION_MIN_EXCLUDED = 1 /* the range is (min, max] */
+    TFT_OPTION_MIN_EXCLUDED = 1, /* the range is (min, max] */
+    TFT_OPTION_DEFAULT_ONLY = 2  /* this build takes the default value only
+                                    (the minimal core leaves the feature
+                                    out): others give TFT_ERR_UNSUPPORTED */
 } tft_option_flags;
 
 /* Number of option keys. */

@@ -1,16 +1,33 @@
 # The core, one folder per layer (src/README.md), one purpose per file.
+# The minimal core (TFT_MINIMAL) leaves out the sources minimal.txt lists
+# and builds the layers' minimal.c in their place; the full one skips those.
 set(TFT_LAYERS base mem linalg geom lm pipeline robust api)
 set(TFT_CORE_SOURCES)
 foreach(layer ${TFT_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.c)
   list(APPEND TFT_CORE_SOURCES ${layer_sources})
 endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/minimal.txt)
+if(TFT_MINIMAL)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/minimal.txt TFT_MINIMAL_OUT
+       REGEX "^[^#]")
+  foreach(pattern ${TFT_MINIMAL_OUT})
+    file(GLOB out_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${pattern})
+    if(out_sources)
+      list(REMOVE_ITEM TFT_CORE_SOURCES ${out_sources})
+    endif()
+  endforeach()
+else()
+  list(FILTER TFT_CORE_SOURCES EXCLUDE REGEX "/minimal\\.c$")
+endif()
 
 add_library(trifocal_obj OBJECT ${TFT_CORE_SOURCES})
 target_include_directories(trifocal_obj PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(trifocal_obj PRIVATE TFT_BUILDING)
+target_compile_definitions(trifocal_obj PRIVATE TFT_BUILDING
+  $<$<BOOL:${TFT_MINIMAL}>:TFT_MINIMAL>)
 target_compile_options(trifocal_obj PRIVATE ${TFT_WARN})
 set_target_properties(trifocal_obj PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden)

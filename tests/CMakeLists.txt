@@ -8,11 +8,20 @@ file(GLOB TFT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
 
+# The minimal core (TFT_MINIMAL, src/minimal.txt) lacks what these suites
+# test; run_all.c leaves them out there too, and the other suites skip
+# their tests of left-out features (#ifndef TFT_MINIMAL).
+if(TFT_MINIMAL)
+  foreach(suite six_point degeneracy robust refine_robust parse line_points)
+    list(REMOVE_ITEM TFT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_${suite}.c)
+  endforeach()
+endif()
+
 add_executable(tft_tests ${TFT_TEST_SOURCES})
 target_include_directories(tft_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(tft_tests PRIVATE ${TFT_WARN})
 target_compile_definitions(tft_tests PRIVATE _XOPEN_SOURCE=700
-  TFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  TFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" $<$<BOOL:${TFT_MINIMAL}>:TFT_MINIMAL>)
 target_link_libraries(tft_tests PRIVATE trifocal_internal tftsynth
   PkgConfig::CHECK m)
 

@@ -172,7 +172,7 @@ START_TEST(test_exact_stays_exact)
         ck_assert_int_eq(tfs_scene_house(&s, 44), 0);
     for (int e = 0; e < 2; e++)
         for (int eq = 4; eq <= 9; eq += 5)
-            for (int w = 0; w < 4; w++)
+            for (int w = 0; w < (TS_FULL ? 4 : 1); w++) /* point weights */
                 for (int l = 0; l <= 2; l += 2) {
                     int o[5] = {e, eq, w ? 2 : 0, w ? w - 1 : 0, l};
                     assert_exact(&s, o);
@@ -333,7 +333,8 @@ START_TEST(test_paths_agree)
         tfti_sys sys;
         double sv[27];
         ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, eq);
-        ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
+        if (TS_FULL) /* no point re-weighting in the minimal core */
+            ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
         ts_option(p, TFT_OPT_LINE_REWEIGHT, 1);
         p->job.lin.point_weight_kind = kind;
         ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
@@ -418,14 +419,16 @@ START_TEST(test_options)
     try_set(p, TFT_OPT_EPIPOLES, 0.5, E);
     try_set(p, TFT_OPT_EPIPOLES, NAN, TFT_ERR_NONFINITE);
     ck_assert(get(p, TFT_OPT_EPIPOLES) == TFT_EPIPOLES_ALGEBRAIC);
-    try_set(p, TFT_OPT_POINT_REWEIGHT, 3, TFT_OK);
-    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 3.0);
-    try_set(p, TFT_OPT_POINT_REWEIGHT, 100, TFT_OK);
+    /* the minimal core takes the default (0) only */
+    const int U = TS_FULL ? TFT_OK : TFT_ERR_UNSUPPORTED;
+    try_set(p, TFT_OPT_POINT_REWEIGHT, 3, U);
+    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == (TS_FULL ? 3.0 : 0.0));
+    try_set(p, TFT_OPT_POINT_REWEIGHT, 100, U);
     try_set(p, TFT_OPT_POINT_REWEIGHT, 101, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, -1, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, 1.5, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, INFINITY, TFT_ERR_NONFINITE);
-    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 100.0);
+    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == (TS_FULL ? 100.0 : 0.0));
     try_set(p, TFT_OPT_POINT_REWEIGHT, 0, TFT_OK);
     ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 0.0);
     tft_problem_destroy(p);
@@ -469,7 +472,8 @@ Suite *algebraic_suite(void)
     tcase_add_loop_test(tc, test_never_increases, 0, N_CLASSES);
     tcase_add_loop_test(tc, test_median_lower, 0, 2 * N_CLASSES);
     tcase_add_loop_test(tc, test_exact_stays_exact, 0, 5);
-    tcase_add_test(tc, test_weights_are_distances);
+    if (TS_FULL) /* the point weights: not in the minimal core */
+        tcase_add_test(tc, test_weights_are_distances);
     tcase_add_test(tc, test_gram_kronecker);
     tcase_add_loop_test(tc, test_paths_agree, 0, 12);
     tcase_add_loop_test(tc, test_residual_estimate, 0, 6);

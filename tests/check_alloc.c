@@ -50,8 +50,14 @@ static int add_everything(tft_problem *p, const tfs_scene *s)
         case 0: rc = tft_add_points(p, s->pts, s->n_points); break;
         case 1: rc = tft_add_lines(p, s->segs, s->n_lines); break;
         case 2: rc = tft_add_point(p, s->pts); break;
-        case 3: rc = add_points_line(p, s->segs); break;
-        default: rc = tft_add_text(p, text, sizeof text - 1, &line); break;
+        case 3: /* lines by points and text: not in the minimal core */
+            rc = TS_FULL ? add_points_line(p, s->segs)
+                         : tft_add_line(p, s->segs);
+            break;
+        default:
+            rc = TS_FULL ? tft_add_text(p, text, sizeof text - 1, &line)
+                         : tft_add_points(p, s->pts, 2);
+            break;
         }
         if (rc != TFT_OK) {
             ck_assert_msg(rc == TFT_ERR_NOMEM, "input step %d: %d", step, rc);
@@ -85,6 +91,10 @@ static void diagnostic_or_recover(tft_problem *p, talloc *t)
 {
     double v = -1.0, w = -2.0;
     int rc = tft_get_diagnostic(p, TFT_DIAG_HOMOGRAPHY_12, &v);
+    if (!TS_FULL) { /* the minimal core has no such indicator */
+        ck_assert_int_eq(rc, TFT_ERR_UNSUPPORTED);
+        return;
+    }
     if (rc != TFT_OK) {
         ck_assert_msg(rc == TFT_ERR_NOMEM, "diagnostic: %d", rc);
         ck_assert(v == -1.0);
@@ -169,7 +179,7 @@ Suite *alloc_suite(void)
     Suite *s = suite_create("alloc");
     TCase *tc = tcase_create("failing allocator");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_fail_kth_allocation, 0, 3);
+    tcase_add_loop_test(tc, test_fail_kth_allocation, 0, TS_CAMERA_METHODS);
     tcase_add_test(tc, test_all_through_hook);
     suite_add_tcase(s, tc);
     return s;

@@ -59,7 +59,8 @@ Suite *cameras_suite(void)
     Suite *s = suite_create("cameras");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_direct_least_squares, 0, 8);
+    if (TS_FULL) /* the direct method: not in the minimal core */
+        tcase_add_loop_test(tc, test_direct_least_squares, 0, 8);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -109,15 +109,15 @@ START_TEST(test_null_arrays)
     ck_assert_int_eq(tft_add_points(p, NULL, 2), EINV);
     ck_assert_int_eq(tft_add_line(p, NULL), EINV);
     ck_assert_int_eq(tft_add_lines(p, NULL, 1), EINV);
-    ck_assert_int_eq(tft_add_line_points(p, NULL, n), EINV);
-    ck_assert_int_eq(tft_add_line_points(p, xy, NULL), EINV);
-    ck_assert_int_eq(tft_add_line_points(p, xy, one), EINV);
+    ck_assert_int_eq(tft_add_line_points(p, NULL, n), TS_LEFT_OUT(EINV));
+    ck_assert_int_eq(tft_add_line_points(p, xy, NULL), TS_LEFT_OUT(EINV));
+    ck_assert_int_eq(tft_add_line_points(p, xy, one), TS_LEFT_OUT(EINV));
     /* empty arrays add nothing and need no pointer */
     ck_assert_int_eq(tft_add_points(p, xy, 0), TFT_OK);
     ck_assert_int_eq(tft_add_points(p, NULL, 0), TFT_OK);
     ck_assert_int_eq(tft_add_lines(p, xy, 0), TFT_OK);
     ck_assert_int_eq(tft_add_lines(p, NULL, 0), TFT_OK);
-    ck_assert_int_eq(tft_add_text(p, NULL, 4, &line), EINV);
+    ck_assert_int_eq(tft_add_text(p, NULL, 4, &line), TS_LEFT_OUT(EINV));
     ck_assert_int_eq(tft_point_count(p, NULL), EINV);
     ck_assert_int_eq(tft_line_count(p, NULL), EINV);
     ck_assert_int_eq(tft_get_option(p, TFT_OPT_CAMERA_METHOD, NULL), EINV);
@@ -217,7 +217,7 @@ static void check_nonfinite(int k)
         bad[k % 8] = bad_value(k);
         lq[k % 3] = bad;
         assert_failed_with(p, ts_add_line_points(p, lq, n),
-                           TFT_ERR_NONFINITE);
+                           TS_LEFT_OUT(TFT_ERR_NONFINITE));
     }
     assert_counts(p, 0, 0);
     tft_problem_destroy(p);
@@ -251,16 +251,17 @@ START_TEST(test_zero_length)
     assert_failed_with(p, tft_add_line(p, segs + 12), TFT_ERR_ZERO_LENGTH);
     assert_failed_with(p, tft_add_lines(p, segs, 3), TFT_ERR_ZERO_LENGTH);
     lq[v] = q;
-    assert_failed_with(p, ts_add_line_points(p, lq, n), TFT_ERR_ZERO_LENGTH);
+    assert_failed_with(p, ts_add_line_points(p, lq, n),
+                       TS_LEFT_OUT(TFT_ERR_ZERO_LENGTH));
     lq[v] = ok;
     n[v] = 1; /* a line needs two points per view */
-    assert_failed_with(p, ts_add_line_points(p, lq, n), EINV);
+    assert_failed_with(p, ts_add_line_points(p, lq, n), TS_LEFT_OUT(EINV));
     assert_counts(p, 0, 0);
     /* the valid ones still go in */
     ck_assert_int_eq(tft_add_line(p, segs), TFT_OK);
     n[v] = 4;
-    ck_assert_int_eq(ts_add_line_points(p, lq, n), TFT_OK);
-    assert_counts(p, 0, 2);
+    ck_assert_int_eq(ts_add_line_points(p, lq, n), TS_LEFT_OUT(TFT_OK));
+    assert_counts(p, 0, TS_FULL ? 2 : 1);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
 }
@@ -327,8 +328,9 @@ START_TEST(test_collinear)
         s.pts[6 * i + 2 * _i] = 100.0 + 3.0 * t;
         s.pts[6 * i + 2 * _i + 1] = 50.0 + 2.0 * t;
     }
-    p = ts_problem(&s);
-    assert_failed_with(p, tft_solve(p), TFT_ERR_COLLINEAR);
+    p = ts_problem(&s); /* the minimal core names no cause */
+    assert_failed_with(p, tft_solve(p),
+                       TS_FULL ? TFT_ERR_COLLINEAR : TFT_ERR_DEGENERATE);
     assert_getters(p, TFT_ERR_NOT_SOLVED);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
@@ -402,7 +404,8 @@ START_TEST(test_options)
     try_option(p, TFT_OPT_EQUATIONS_PER_POINT, 8.5, E);
     try_option(p, TFT_OPT_EQUATIONS_PER_POINT, NAN, NF);
     try_option(p, TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OK);
-    try_option(p, TFT_OPT_CAMERA_METHOD, TFT_CAMERAS_DIRECT, TFT_OK);
+    try_option(p, TFT_OPT_CAMERA_METHOD, TFT_CAMERAS_DIRECT,
+               TS_LEFT_OUT(TFT_OK));
     try_option(p, TFT_OPT_CAMERA_METHOD, 3, E);
     try_option(p, TFT_OPT_CAMERA_METHOD, -1, E);
     try_option(p, TFT_OPT_CAMERA_METHOD, 0.5, E);
@@ -424,7 +427,8 @@ START_TEST(test_options)
     ck_assert(tft_errmsg(p)[0] != '\0');
     /* options survive tft_problem_clear */
     ck_assert_int_eq(tft_problem_clear(p), TFT_OK);
-    ck_assert(option(p, TFT_OPT_CAMERA_METHOD) == TFT_CAMERAS_DIRECT);
+    ck_assert(option(p, TFT_OPT_CAMERA_METHOD) ==
+              (TS_FULL ? TFT_CAMERAS_DIRECT : TFT_CAMERAS_RECOMPUTE));
     ck_assert(option(p, TFT_OPT_LINE_REWEIGHT) == 5.0);
     tft_problem_destroy(p);
 }
@@ -432,10 +436,11 @@ END_TEST
 
 START_TEST(test_strerror)
 {
-    const int unknown[] = {-1, 21, 100, -1000};
-    const char *t[21];
+    const int last = TFT_ERR_UNSUPPORTED;
+    const int unknown[] = {-1, last + 1, 100, -1000};
+    const char *t[TFT_ERR_UNSUPPORTED + 1];
     int i, j;
-    for (i = 0; i < 21; i++) {
+    for (i = 0; i <= last; i++) {
         t[i] = tft_strerror(i);
         ck_assert_ptr_nonnull(t[i]);
         ck_assert_msg(t[i][0] != '\0', "empty text for code %d", i);

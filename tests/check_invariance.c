@@ -58,7 +58,7 @@ static void assert_linear_equivariant(const tft_problem *a,
     double Ta[27], Tb[27], Tt[27];
     ck_assert_int_eq(tft_get_tensor_linear(a, Ta), TFT_OK);
     ck_assert_int_eq(tft_get_tensor_linear(b, Tb), TFT_OK);
-    ck_assert_int_eq(tft_tensor_transform(Ta, H[0], H[1], H[2], Tt), TFT_OK);
+    ck_assert(tg_tensor_transform(Ta, H[0], H[1], H[2], Tt));
     ck_assert_msg(tg_max_abs_diff(Tt, Tb, 27) <= TOL, "tensor_linear: %g",
                   tg_max_abs_diff(Tt, Tb, 27));
 }
@@ -92,7 +92,7 @@ static void assert_equivariant(const tft_problem *a, const tft_problem *b,
     double Ta[27], Tb[27], Tt[27];
     ck_assert_int_eq(tft_get_tensor(a, Ta), TFT_OK);
     ck_assert_int_eq(tft_get_tensor(b, Tb), TFT_OK);
-    ck_assert_int_eq(tft_tensor_transform(Ta, H[0], H[1], H[2], Tt), TFT_OK);
+    ck_assert(tg_tensor_transform(Ta, H[0], H[1], H[2], Tt));
     ck_assert_msg(tg_max_abs_diff(Tt, Tb, 27) <= TOL, "tensor: %g",
                   tg_max_abs_diff(Tt, Tb, 27));
     assert_linear_equivariant(a, b, H);

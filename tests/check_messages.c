@@ -38,18 +38,23 @@ START_TEST(test_coordinate_out_of_range)
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     xy[3] = 1e308;
     ck_assert_int_eq(tft_add_point(p, xy), TFT_ERR_OUT_OF_RANGE);
-    assert_msg(p, "coordinate 1.00e+308 beyond +-1e100 px (point 0)");
+    /* the minimal core's messages carry no numbers */
+    assert_msg(p, TS_FULL ? "coordinate 1.00e+308 beyond +-1e100 px (point 0)"
+                          : "coordinate beyond +-1e100 px (point 0)");
     xy[3] = -2e100;
     ck_assert_int_eq(tft_add_points(p, xy, 1), TFT_ERR_OUT_OF_RANGE);
-    assert_msg(p, "-2.00e+100");
+    assert_msg(p, TS_FULL ? "-2.00e+100" : "(point 0)");
     seg[7] = 1e101;
     ck_assert_int_eq(tft_add_lines(p, seg, 1), TFT_ERR_OUT_OF_RANGE);
     assert_msg(p, "(line 0)");
-    ck_assert_int_eq(tft_add_line_points(p, lp, n), TFT_ERR_OUT_OF_RANGE);
-    assert_msg(p, "(view 2)");
-    ck_assert_int_eq(tft_add_text(p, "p 1 2 3 4 5 1e300\n", 18, &line),
-                     TFT_ERR_OUT_OF_RANGE);
-    ck_assert_uint_eq(line, 1);
+    if (TS_FULL) { /* input paths the minimal core leaves out */
+        ck_assert_int_eq(tft_add_line_points(p, lp, n),
+                         TFT_ERR_OUT_OF_RANGE);
+        assert_msg(p, "(view 2)");
+        ck_assert_int_eq(tft_add_text(p, "p 1 2 3 4 5 1e300\n", 18, &line),
+                         TFT_ERR_OUT_OF_RANGE);
+        ck_assert_uint_eq(line, 1);
+    }
     ck_assert_int_eq(tft_status_base(TFT_ERR_OUT_OF_RANGE),
                      TFT_ERR_INVALID_ARGUMENT);
     size_t np = 9, nl = 9;
@@ -116,8 +121,10 @@ Suite *messages_suite(void)
     TCase *tc = tcase_create("causes");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
     tcase_add_test(tc, test_coordinate_out_of_range);
-    tcase_add_loop_test(tc, test_collinear_names_view, 0, 3);
-    tcase_add_test(tc, test_robust_no_model);
+    if (TS_FULL) { /* the degeneracy text and robust estimation */
+        tcase_add_loop_test(tc, test_collinear_names_view, 0, 3);
+        tcase_add_test(tc, test_robust_no_model);
+    }
     suite_add_tcase(s, tc);
     return s;
 }

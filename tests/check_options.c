@@ -128,6 +128,18 @@ static void assert_refused(int key, double value, int code, const char *msg)
 START_TEST(test_messages)
 {
     const int E = TFT_ERR_INVALID_ARGUMENT;
+    if (!TS_FULL) { /* the minimal core's messages carry no numbers */
+        assert_refused(TFT_OPT_EQUATIONS_PER_POINT, 5, E,
+                       "option equations_per_point: value out of range");
+        assert_refused(TFT_OPT_MAX_ITERATIONS, 2.5, E,
+                       "option max_iterations: not an integer");
+        assert_refused(TFT_OPT_CAMERA_METHOD, 1, TFT_ERR_UNSUPPORTED,
+                       "option camera_method: the minimal core takes its "
+                       "default only");
+        assert_refused(TFT_OPT_LOSS, NAN, TFT_ERR_NONFINITE, "option loss");
+        assert_refused(99, 1, E, "unknown option key");
+        return;
+    }
     assert_refused(TFT_OPT_EQUATIONS_PER_POINT, 5, E,
                    "option equations_per_point: 5 is out of range: it takes "
                    "one of 4, 9");

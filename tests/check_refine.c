@@ -194,7 +194,8 @@ Suite *refine_suite(void)
     tcase_add_loop_test(tc, test_noise_free_stays, 0, 5);
     tcase_add_loop_test(tc, test_costs_agree, 0, 5);
     tcase_add_test(tc, test_refine_twice);
-    tcase_add_test(tc, test_camera_methods_agree);
+    if (TS_FULL) /* one camera method in the minimal core */
+        tcase_add_test(tc, test_camera_methods_agree);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -93,7 +93,8 @@ static void failing_points(int kind, double xy[6 * 9])
 START_TEST(test_after_failed_solve)
 {
     static const int want[3] = {TFT_ERR_TOO_FEW, TFT_ERR_COINCIDENT,
-                                TFT_ERR_COLLINEAR};
+                                TS_FULL ? TFT_ERR_COLLINEAR /* no cause in */
+                                        : TFT_ERR_DEGENERATE}; /* minimal */
     tft_problem *p;
     double xy[6 * 9];
     failing_points(_i, xy);

@@ -62,7 +62,7 @@ static void assert_cameras(const tft_problem *p, double P[36])
     ck_assert_double_le(fabs(tg_norm(P + 12, 12) - 1.0), 1e-12);
     ck_assert_double_le(fabs(tg_norm(P + 24, 12) - 1.0), 1e-12);
     ck_assert_int_eq(tft_get_tensor(p, T), TFT_OK);
-    ck_assert_int_eq(tft_tensor_from_cameras(P, P + 12, P + 24, Tc), TFT_OK);
+    ck_assert(tg_tensor_of_cameras(P, Tc));
     ck_assert_double_le(tg_max_abs_diff(T, Tc, 27), TENSOR_TOL);
 }
 
@@ -142,14 +142,15 @@ static void assert_lines(const tft_problem *p, const tfs_scene *s,
     free(E);
 }
 
-/* Transfer with the returned tensor reproduces the measurements. */
+/* Transfer with the returned tensor (eqs. 7 and 4, independent of the
+ * core: tgeom.c) reproduces the measurements. */
 static void assert_transfer(const double T[27], const tfs_scene *s)
 {
     size_t i;
     for (i = 0; i < s->n_points; i++) {
         const double *x = s->pts + 6 * i;
         double x3[2];
-        ck_assert_int_eq(tft_transfer_point(T, x, x + 2, x3), TFT_OK);
+        ck_assert(tg_transfer_point(T, x, x + 2, x3));
         ck_assert_double_le(tg_dist2d(x3, x + 4), PIXEL_TOL);
     }
     for (i = 0; i < s->n_lines; i++) {
@@ -157,7 +158,7 @@ static void assert_transfer(const double T[27], const tfs_scene *s)
         double l1[3], l2[3], l3[3];
         tg_line_through(g + 4, g + 6, l2);
         tg_line_through(g + 8, g + 10, l3);
-        ck_assert_int_eq(tft_transfer_line(T, l2, l3, l1), TFT_OK);
+        tg_transfer_line(T, l2, l3, l1);
         ck_assert_double_le(tg_point_line_dist(l1, g), PIXEL_TOL);
         ck_assert_double_le(tg_point_line_dist(l1, g + 2), PIXEL_TOL);
     }
@@ -240,16 +241,16 @@ START_TEST(test_exact_mixes)
 }
 END_TEST
 
-/* Loop: 2 scenes x equations {9, 4} x camera methods {recompute,
- * closed form, direct}. */
+/* Loop: camera methods {recompute, closed form, direct} (the build's:
+ * TS_CAMERA_METHODS) x equations {9, 4} x 2 scenes. */
 START_TEST(test_exact_modes)
 {
     const int methods[3] = {TFT_CAMERAS_RECOMPUTE, TFT_CAMERAS_CLOSED_FORM,
                             TFT_CAMERAS_DIRECT};
-    int method = methods[_i % 3], eq = (_i / 3) % 2 ? 4 : 9;
+    int method = methods[_i / 4], eq = _i % 2 ? 4 : 9;
     tfs_scene s;
     tft_problem *p;
-    if (_i / 6)
+    if ((_i / 2) % 2)
         ts_scene(&s, 7, 0, 300u + (unsigned long)_i);
     else
         ts_scene(&s, 10, 10, 300u + (unsigned long)_i);
@@ -326,7 +327,7 @@ Suite *solve_suite(void)
     TCase *tc = tcase_create("exact");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
     tcase_add_loop_test(tc, test_exact_mixes, 0, N_MIXES * N_SEEDS);
-    tcase_add_loop_test(tc, test_exact_modes, 0, 12);
+    tcase_add_loop_test(tc, test_exact_modes, 0, 4 * TS_CAMERA_METHODS);
     tcase_add_loop_test(tc, test_exact_reweight, 0, 4);
     tcase_add_loop_test(tc, test_exact_house, 0, 3);
     tcase_add_test(tc, test_resolve);

@@ -326,6 +326,10 @@ Suite *tensor_suite(void)
     Suite *s = suite_create("tensor");
     TCase *tc = tcase_create("free functions");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
+    if (!TS_FULL) { /* left out of the minimal core: check_minimal.c */
+        suite_add_tcase(s, tc);
+        return s;
+    }
     tcase_add_loop_test(tc, test_from_cameras_eq3, 0, 12);
     tcase_add_loop_test(tc, test_from_cameras_identity, 0, 6);
     tcase_add_loop_test(tc, test_line_transfer, 0, 6);

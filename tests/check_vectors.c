@@ -88,8 +88,7 @@ static void check_results(const char *name, const tft_problem *p,
     compare_residual(name, json, "lines_rms", lr, sigma);
     if (sigma == 0.0) {
         expect(json, "true_cameras", want, 36);
-        ck_assert_int_eq(tft_tensor_from_cameras(want, want + 12, want + 24,
-                                                 got), TFT_OK);
+        ck_assert(tg_tensor_of_cameras(want, got));
         ck_assert_int_eq(tft_get_tensor(p, want), TFT_OK);
         compare(name, "true tensor", want, got, 27);
     }
@@ -125,7 +124,9 @@ static void check_vector(const char *dir, const char *name)
     ck_assert_msg(json != NULL, "cannot read %s", path);
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     paper_options(p);
-    rc = tft_add_text(p, text, len, &line);
+    /* the minimal core has no parser: the test's own reads the text */
+    rc = TS_FULL ? tft_add_text(p, text, len, &line)
+                 : tf_add_text(p, text, &line);
     ck_assert_msg(rc == TFT_OK, "%s.txt line %zu: %s", name, line,
                   tft_errmsg(p));
     rc = tft_solve(p);

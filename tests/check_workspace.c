@@ -26,6 +26,7 @@ static const size_t grid[][2] = {{7, 0},   {0, 13},  {3, 7},     {5, 3},
 /* Option settings (key, value pairs, 0-terminated), explicit so that both
  * equation modes and both epipole methods are covered whatever the
  * defaults; every key is set on both handles. */
+#if TS_FULL
 static const double opt_sets[][14] = {
     {0},
     {TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER,
@@ -38,6 +39,18 @@ static const double opt_sets[][14] = {
      TFT_EPIPOLES_ALGEBRAIC, TFT_OPT_POINT_REWEIGHT, 2,
      TFT_OPT_LINE_REWEIGHT, 1, TFT_OPT_LOSS, TFT_LOSS_CAUCHY, 0},
 };
+#else /* the minimal core: one camera method, no point re-weighting */
+static const double opt_sets[][14] = {
+    {0},
+    {TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER,
+     TFT_OPT_TRIANGULATION_ITERATIONS, 0, 0},
+    {TFT_OPT_EQUATIONS_PER_POINT, 4, TFT_OPT_LINE_REWEIGHT, 2, TFT_OPT_LOSS,
+     TFT_LOSS_HUBER, 0},
+    {TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OPT_EPIPOLES,
+     TFT_EPIPOLES_ALGEBRAIC, TFT_OPT_LINE_REWEIGHT, 1, TFT_OPT_LOSS,
+     TFT_LOSS_CAUCHY, 0},
+};
+#endif
 #define N_OPTS (int)(sizeof opt_sets / sizeof opt_sets[0])
 
 /* Aligned view of a malloc'd block: exactly size usable bytes at buf. */
@@ -112,6 +125,16 @@ static int add_as_text(tft_problem *p, const tfs_scene *s, size_t i,
     return rc;
 }
 
+/* What add_as_text adds, by arrays. */
+static int add_as_arrays(tft_problem *p, const tfs_scene *s, size_t i,
+                         size_t k, size_t j)
+{
+    int rc = tft_add_points(p, s->pts + 6 * i, k);
+    if (!rc && j < s->n_lines)
+        rc = tft_add_line(p, s->segs + 12 * j);
+    return rc;
+}
+
 /* Every kind of input call, interleaved: a bulk third of the points, a
  * text of up to 20 more and one line, then single points and lines
  * alternately, lines 1 and 2 by points, the rest of the lines in bulk.
@@ -121,8 +144,9 @@ static int add_mixed(tft_problem *p, const tfs_scene *s)
     size_t n = s->n_points, m = s->n_lines, i = n / 3, j = 0;
     size_t k = n - i < 20 ? n - i : 20;
     int rc = i ? tft_add_points(p, s->pts, i) : TFT_OK;
-    if (!rc && (k || m > 3)) {
-        rc = add_as_text(p, s, i, k, m > 3 ? m - 1 : m);
+    if (!rc && (k || m > 3)) { /* no text in the minimal core */
+        rc = TS_FULL ? add_as_text(p, s, i, k, m > 3 ? m - 1 : m)
+                     : add_as_arrays(p, s, i, k, m > 3 ? m - 1 : m);
         i += k;
         m -= m > 3;
     }
@@ -130,8 +154,9 @@ static int add_mixed(tft_problem *p, const tfs_scene *s)
         if (i < n)
             rc = tft_add_point(p, s->pts + 6 * i++);
         if (!rc && j < m / 2)
-            rc = (j == 1 || j == 2) ? add_points_line(p, s->segs + 12 * j)
-                                    : tft_add_line(p, s->segs + 12 * j);
+            rc = (j == 1 || j == 2) && TS_FULL
+                     ? add_points_line(p, s->segs + 12 * j)
+                     : tft_add_line(p, s->segs + 12 * j);
         j += j < m / 2;
     }
     if (!rc && j < m)
@@ -174,7 +199,9 @@ static void collect(const tft_problem *p, size_t n, size_t m, outcome *o)
                          TFT_OK);
     v += 4;
     for (int k = TFT_DIAG_NULL_GAP; k <= TFT_DIAG_IMAGE_COLLINEARITY; k++)
-        ck_assert_int_eq(tft_get_diagnostic(p, k, v++), TFT_OK);
+        ck_assert_int_eq(tft_get_diagnostic(p, k, v++),
+                         k <= TFT_DIAG_SV_RATIO ? TFT_OK
+                                                : TS_LEFT_OUT(TFT_OK));
 }
 
 /* Options, mixed input, solve, refine on p; a failed step stops. */
@@ -421,9 +448,31 @@ START_TEST(test_bad_buffers)
     ck_assert_int_eq(tft_add_point(q, xy), TFT_ERR_NOMEM);
     ck_assert_int_eq(tft_point_count(q, &np), TFT_OK);
     ck_assert_uint_eq(np, 0);
-    ck_assert_int_eq(tft_set_option(q, TFT_OPT_CAMERA_METHOD, 1), TFT_OK);
+    ck_assert_int_eq(tft_set_option(q, TFT_OPT_LOSS, 1), TFT_OK);
     tft_problem_destroy(q);
     free(b.raw);
+}
+END_TEST
+
+/* The bound the header documents: 7 points, solve and refine, in 48 KiB,
+ * which serves them. */
+START_TEST(test_documented_bound)
+{
+    tfs_scene s;
+    abuf b;
+    tft_problem *p = NULL;
+    ck_assert_uint_le(ws(7, 0, 0), 48 * 1024);
+    ck_assert_uint_le(ws(7, 0, TFT_WORK_REFINE), 48 * 1024);
+    ts_scene(&s, 7, 0, 77);
+    tfs_scene_add_noise(&s, 0.5, 78);
+    abuf_make(&b, 48 * 1024);
+    ck_assert_int_eq(tft_problem_create_in(b.buf, b.size, &p), TFT_OK);
+    ck_assert_int_eq(tft_add_points(p, s.pts, 7), TFT_OK);
+    ck_assert_int_eq(tft_solve(p), TFT_OK);
+    ck_assert_int_eq(tft_refine(p), TFT_OK);
+    tft_problem_destroy(p);
+    free(b.raw);
+    tfs_scene_free(&s);
 }
 END_TEST
 
@@ -448,8 +497,15 @@ START_TEST(test_size_arguments)
         size_t s = ws(n, n / 3, 0), r = ws(n, n / 3, TFT_WORK_REFINE);
         ck_assert_uint_ge(s, prev);
         ck_assert_uint_ge(r, s);
-        ck_assert_uint_ge(ws(n, n / 3, TFT_WORK_ROBUST), r);
-        ck_assert_uint_ge(ws(n, n / 3, 3), r);
+        if (TS_FULL) {
+            ck_assert_uint_ge(ws(n, n / 3, TFT_WORK_ROBUST), r);
+            ck_assert_uint_ge(ws(n, n / 3, 3), r);
+        } else { /* no robust solve in the minimal core */
+            size_t b = 1;
+            ck_assert_int_eq(tft_workspace_size(n, n / 3, TFT_WORK_ROBUST,
+                                                &b), TFT_ERR_UNSUPPORTED);
+            ck_assert_uint_eq(b, 0);
+        }
         prev = s;
     }
 }
@@ -610,9 +666,11 @@ Suite *workspace_suite(void)
     tcase_add_test(tc, test_size_sweep);
     tcase_add_test(tc, test_bad_buffers);
     tcase_add_test(tc, test_size_arguments);
+    tcase_add_test(tc, test_documented_bound);
     tcase_add_test(tc, test_reuse_buffer);
     tcase_add_test(tc, test_arena_blocks);
-    tcase_add_loop_test(tc, test_robust_in_buffer, 0, 3);
+    if (TS_FULL) /* robust estimation */
+        tcase_add_loop_test(tc, test_robust_in_buffer, 0, 3);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -9,16 +9,20 @@
 
 int main(void)
 {
+    /* The minimal core (TFT_MINIMAL) leaves out what the suites marked
+     * full-only test (tests/CMakeLists.txt does not build them there). */
     Suite *(*const suites[])(void) = {
         synth_suite, tensor_suite, solve_suite, noise_suite,
-        invariance_suite, errors_suite, alloc_suite, parse_suite,
-        vectors_suite, line_points_suite, refine_suite, refine_api_suite,
+        invariance_suite, errors_suite, alloc_suite,
+#ifndef TFT_MINIMAL
+        parse_suite, line_points_suite, refine_robust_suite, robust_suite,
+        six_point_suite, degeneracy_suite,
+#endif
+        vectors_suite, refine_suite, refine_api_suite,
         refine_start_suite, refine_stats_suite, refine_jac_suite,
-        refine_robust_suite, refine_alloc_suite, infinity_suite,
-        robust_suite, workspace_suite,
-        six_point_suite,
-        degeneracy_suite,
-        algebraic_suite, options_suite, messages_suite, cameras_suite};
+        refine_alloc_suite, infinity_suite, workspace_suite,
+        algebraic_suite, options_suite, messages_suite, cameras_suite,
+        minimal_suite};
     size_t i, n = sizeof suites / sizeof suites[0];
     SRunner *sr;
     int failed;

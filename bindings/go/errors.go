@@ -38,6 +38,7 @@ const (
 	StatusBadConfidence     Status = C.TFT_ERR_BAD_CONFIDENCE     // robust confidence outside (0, 1)
 	StatusNoGoodSample      Status = C.TFT_ERR_NO_GOOD_SAMPLE     // no robust model reached enough inliers
 	StatusOutOfRange        Status = C.TFT_ERR_OUT_OF_RANGE       // a coordinate beyond +-1e100 pixels
+	StatusUnsupported       Status = C.TFT_ERR_UNSUPPORTED        // not in this build (the minimal core)
 )
 
 var statusNames = map[Status]string{
@@ -52,6 +53,7 @@ var statusNames = map[Status]string{
 	StatusCoincidentCentres: "TFT_ERR_COINCIDENT_CENTRES",
 	StatusBadThreshold:      "TFT_ERR_BAD_THRESHOLD", StatusBadConfidence: "TFT_ERR_BAD_CONFIDENCE",
 	StatusNoGoodSample: "TFT_ERR_NO_GOOD_SAMPLE", StatusOutOfRange: "TFT_ERR_OUT_OF_RANGE",
+	StatusUnsupported: "TFT_ERR_UNSUPPORTED",
 }
 
 // Base is the family of the code (tft_status_base): the older code it
@@ -149,6 +151,7 @@ var (
 	ErrBadConfidence     = sentinel(StatusBadConfidence)
 	ErrNoGoodSample      = sentinel(StatusNoGoodSample)
 	ErrOutOfRange        = sentinel(StatusOutOfRange)
+	ErrUnsupported       = sentinel(StatusUnsupported)
 
 	// ErrClosed is returned by every method of a Problem after Close. Its
 	// Code is StatusMisuse (errors.Is(err, ErrMisuse) holds too); the

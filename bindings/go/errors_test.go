@@ -50,7 +50,7 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		trifocal.ErrLapack, trifocal.ErrMisuse, trifocal.ErrNotSolved, trifocal.ErrParse,
 		trifocal.ErrPlanar, trifocal.ErrConcurrent, trifocal.ErrCoincidentCentres,
 		trifocal.ErrBadThreshold, trifocal.ErrBadConfidence, trifocal.ErrNoGoodSample,
-		trifocal.ErrOutOfRange,
+		trifocal.ErrOutOfRange, trifocal.ErrUnsupported,
 	}
 	// the codes that refine an older one also match its sentinel (and
 	// nothing else): the families of tft_status_base

@@ -10,5 +10,9 @@ int tft_get_diagnostic(const tft_problem *p, int key, double *value)
     if (!value || key < TFT_DIAG_NULL_GAP ||
         key > TFT_DIAG_IMAGE_COLLINEARITY)
         return TFT_ERR_INVALID_ARGUMENT;
+#ifdef TFT_MINIMAL
+    if (key > TFT_DIAG_SV_RATIO) /* the cause indicators: geom/minimal.c */
+        return p->job.diag.valid ? TFT_ERR_UNSUPPORTED : TFT_ERR_NOT_SOLVED;
+#endif
     return tfti_job_diagnostic(&p->job, key, value);
 }

@@ -42,6 +42,10 @@ void tfti_input_workspace(tfti_wsum *w, size_t n, size_t m);
 /* TFT_OK, NONFINITE or OUT_OF_RANGE (beyond +-1e100 px): the rule every
  * input path shares. */
 int tfti_coordinates_ok(const double *x, size_t count);
+/* The same, described in p's message naming the item (noun index) and the
+ * value. */
+int tfti_coordinates(tft_problem *p, const double *x, size_t count,
+                     const char *noun, size_t index);
 /* Segment endpoints that coincide, by the rule every input path shares. */
 int tfti_zero_length(const double seg[4]);
 /* A validated segment (12 doubles) as a line correspondence. */

@@ -86,22 +86,25 @@ int tfti_coordinates_ok(const double *x, size_t count)
     return TFT_OK;
 }
 
-/* tfti_coordinates_ok with a message naming the item and the value. */
-static int coordinates(tft_problem *p, const double *x, size_t count,
-                       const char *noun, size_t index)
+int tfti_coordinates(tft_problem *p, const double *x, size_t count,
+                     const char *noun, size_t index)
 {
     char what[64];
-    size_t k = 0, at;
+    size_t at;
     int rc = tfti_coordinates_ok(x, count);
     if (rc == TFT_ERR_NONFINITE)
         return tfti_fail_at(&p->msg, rc, "coordinate", noun, index);
     if (rc == TFT_OK)
         return rc;
+    at = tfti_text_put(what, sizeof what, 0, "coordinate ");
+#ifndef TFT_MINIMAL /* the minimal core's messages carry no numbers */
+    size_t k = 0;
     while (fabs(x[k]) <= COORD_MAX)
         k++;
-    at = tfti_text_put(what, sizeof what, 0, "coordinate ");
     at = tfti_text_num(what, sizeof what, at, x[k]);
-    tfti_text_put(what, sizeof what, at, " beyond +-1e100 px");
+    at = tfti_text_put(what, sizeof what, at, " ");
+#endif
+    tfti_text_put(what, sizeof what, at, "beyond +-1e100 px");
     return tfti_fail_at(&p->msg, rc, what, noun, index);
 }
 
@@ -115,7 +118,7 @@ int tft_add_points(tft_problem *p, const double *xy, size_t n)
     if (!xy)
         return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "points array");
     for (size_t i = 0; i < n; i++)
-        if ((rc = coordinates(p, xy + 6 * i, 6, "point", i)) != TFT_OK)
+        if ((rc = tfti_coordinates(p, xy + 6 * i, 6, "point", i)))
             return rc;
     if ((rc = tfti_reserve_points(p, n)) != TFT_OK)
         return rc;
@@ -163,7 +166,7 @@ int tft_add_lines(tft_problem *p, const double *seg, size_t m)
     if (!seg)
         return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "segments array");
     for (size_t i = 0; i < m; i++) {
-        if ((rc = coordinates(p, seg + 12 * i, 12, "line", i)) != TFT_OK)
+        if ((rc = tfti_coordinates(p, seg + 12 * i, 12, "line", i)))
             return rc;
         for (int v = 0; v < 3; v++)
             if (tfti_zero_length(seg + 12 * i + 4 * v))
@@ -182,51 +185,6 @@ int tft_add_lines(tft_problem *p, const double *seg, size_t m)
 int tft_add_line(tft_problem *p, const double seg[12])
 {
     return tft_add_lines(p, seg, 1);
-}
-
-/* View v's points (Appendix C) into l; a status with the view. */
-static int line_view(tft_problem *p, const double *xy, size_t n, int v,
-                     tfti_line *l)
-{
-    int rc;
-    if (n < 2)
-        return tfti_fail_at(&p->msg, TFT_ERR_INVALID_ARGUMENT,
-                            "need >= 2 points", "view", (size_t)v + 1);
-    if ((rc = coordinates(p, xy, 2 * n, "view", (size_t)v + 1)) != TFT_OK)
-        return rc;
-    rc = tfti_line_view_from_points(xy, n, l->q[v], &l->xi0[v], l->ends[v]);
-    if (rc == TFT_ERR_NONFINITE)
-        return tfti_fail_at(&p->msg, rc, "coordinates overflow", "view",
-                            (size_t)v + 1);
-    if (rc != TFT_OK)
-        return tfti_fail_at(&p->msg, TFT_ERR_ZERO_LENGTH, "points coincide",
-                            "view", (size_t)v + 1);
-    l->count[v] = (double)n;
-    return TFT_OK;
-}
-
-int tft_add_line_points(tft_problem *p, const double *xy, const size_t n[3])
-{
-    int rc = tfti_check(p);
-    tfti_line l;
-    if (rc)
-        return rc;
-    if (!xy || !n)
-        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "point sets");
-    if (n[0] > ((size_t)-1) / 4 || n[1] > ((size_t)-1) / 4 ||
-        n[2] > ((size_t)-1) / 4)
-        return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, "point counts");
-    memset(&l, 0, sizeof l);
-    for (int v = 0; v < 3; v++) {
-        if ((rc = line_view(p, xy, n[v], v, &l)) != TFT_OK)
-            return rc;
-        xy += 2 * n[v];
-    }
-    if ((rc = tfti_reserve_lines(p, 1)) != TFT_OK)
-        return rc;
-    tfti_input_changed(p);
-    p->lines[p->job.in.m++] = l;
-    return TFT_OK;
 }
 
 int tft_point_count(const tft_problem *p, size_t *n)

@@ -12,6 +12,7 @@
 #define REAL TFT_OPTION_REAL
 #define ENUM TFT_OPTION_ENUM
 #define OPEN TFT_OPTION_MIN_EXCLUDED
+#define FULL TFTI_OPTION_FULL
 
 static const char *const cameras[] = {"recompute", "closed-form", "direct"};
 static const char *const losses[] = {"none", "huber", "cauchy"};
@@ -23,7 +24,7 @@ static const tfti_option_def defs[] = {
     {TFT_OPT_EQUATIONS_PER_POINT, "equations_per_point", INT, 0, 4, 9, 4,
      AT(job.lin.eq_per_point), NULL, four_or_nine,
      "equations per point: 4 (eq. 11) or 9 (eq. 8/9, the paper's)"},
-    {TFT_OPT_CAMERA_METHOD, "camera_method", ENUM, 0, 0, 2, 0,
+    {TFT_OPT_CAMERA_METHOD, "camera_method", ENUM, FULL, 0, 2, 0,
      AT(job.lin.camera_method), cameras, NULL,
      "cameras from the tensor: recomputation (Section 5.2), closed form "
      "(Appendix B) or direct least squares (Section 5.1)"},
@@ -54,21 +55,21 @@ static const tfti_option_def defs[] = {
     {TFT_OPT_LOSS_SCALE, "loss_scale", REAL, OPEN, 0, HUGE_VAL, 1.0,
      AT(job.lm.loss_scale), NULL, NULL,
      "scale of the robust loss, pixels"},
-    {TFT_OPT_RANSAC_MAX_SAMPLES, "ransac_max_samples", INT, 0, 1, 1e9,
+    {TFT_OPT_RANSAC_MAX_SAMPLES, "ransac_max_samples", INT, FULL, 1, 1e9,
      100000, AT(ransac.max_samples), NULL, NULL,
      "robust solve: most samples drawn"},
-    {TFT_OPT_RANSAC_SAMPLER, "ransac_sampler", ENUM, 0, 0, 2, 2,
+    {TFT_OPT_RANSAC_SAMPLER, "ransac_sampler", ENUM, FULL, 0, 2, 2,
      AT(ransac.sampler), samplers, NULL,
      "robust solve: minimal linear samples of points and lines, the "
      "6-point solver, or auto (6-point when points are at least half)"},
-    {TFT_OPT_RANSAC_LOCAL_ROUNDS, "ransac_local_rounds", INT, 0, 0, 100, 4,
+    {TFT_OPT_RANSAC_LOCAL_ROUNDS, "ransac_local_rounds", INT, FULL, 0, 100, 4,
      AT(ransac.local_rounds), NULL, NULL,
      "robust solve: local-optimisation rounds per new best model"},
     {TFT_OPT_EPIPOLES, "epipoles", ENUM, 0, 0, 1, 1,
      AT(job.lin.epipole_method), epipoles, NULL,
      "epipoles: Proposition 2 (paper), or the algebraic minimisation of "
      "Hartley & Zisserman Algorithm 16.2 started from it"},
-    {TFT_OPT_POINT_REWEIGHT, "point_reweight", INT, 0, 0, 100, 0,
+    {TFT_OPT_POINT_REWEIGHT, "point_reweight", INT, FULL, 0, 100, 0,
      AT(job.lin.point_reweight), NULL, NULL,
      "passes of the re-weighting of the point equations towards a "
      "geometric distance (Sampson)"},

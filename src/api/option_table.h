@@ -12,13 +12,17 @@ typedef struct tfti_option_def {
     int key;
     const char *name;
     int type;                  /* TFT_OPTION_* */
-    int flags;                 /* TFT_OPTION_MIN_EXCLUDED */
+    int flags;                 /* TFT_OPTION_MIN_EXCLUDED, TFTI_OPTION_FULL */
     double min, max, def;
     size_t offset;             /* of the int or double in tft_problem */
     const char *const *values; /* enum: names of min .. max, else NULL */
     const double *only;        /* int: the allowed values (2), or NULL */
     const char *help;
 } tfti_option_def;
+
+/* The option's feature is left out of the minimal core (src/minimal.txt),
+ * which takes its default value only (TFT_OPTION_DEFAULT_ONLY there). */
+#define TFTI_OPTION_FULL 0x100
 
 /* The entry of key, or NULL. */
 const tfti_option_def *tfti_option_find(int key);

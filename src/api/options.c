@@ -2,7 +2,6 @@
  * value leaves the option unchanged and the message names the option and
  * what is wrong with the value. */
 #include <math.h>
-#include <string.h>
 #include "api/option_table.h"
 
 typedef struct text {
@@ -15,6 +14,7 @@ static void put(text *t, const char *s)
     t->at = tfti_text_put(t->buf, sizeof t->buf, t->at, s);
 }
 
+#ifndef TFT_MINIMAL /* the minimal core's messages carry no numbers */
 static void num(text *t, double v)
 {
     t->at = tfti_text_g(t->buf, sizeof t->buf, t->at, v);
@@ -46,21 +46,26 @@ static void allowed(text *t, const tfti_option_def *d)
     num(t, d->max);
     put(t, isinf(d->max) ? ")" : "]");
 }
+#endif
 
-/* TFT_OK, or the failure naming d and value (problem: what is wrong). */
+/* The failure naming d and what is wrong with value: a fraction, or (range)
+ * out of range, then the range. */
 static int refuse(tft_problem *p, const tfti_option_def *d, double value,
-                  const char *problem)
+                  int range)
 {
     text t = {{0}, 0};
     put(&t, "option ");
     put(&t, d->name);
+#ifdef TFT_MINIMAL
+    (void)value;
+    put(&t, range ? ": value out of range" : ": not an integer");
+#else
     put(&t, ": ");
     num(&t, value);
-    put(&t, problem);
-    if (!strcmp(problem, " is out of range: ")) {
-        put(&t, "it takes ");
+    put(&t, range ? " is out of range: it takes " : " is not an integer");
+    if (range)
         allowed(&t, d);
-    }
+#endif
     return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, t.buf);
 }
 
@@ -73,6 +78,28 @@ static int in_range(const tfti_option_def *d, double v)
     return v <= d->max;
 }
 
+/* 0 when the minimal core lacks the feature value asks for. */
+static int full_value(const tfti_option_def *d, double value)
+{
+#ifdef TFT_MINIMAL
+    return !(d->flags & TFTI_OPTION_FULL) || value == d->def;
+#else
+    (void)d, (void)value;
+    return 1;
+#endif
+}
+
+/* The public flags of d in this build. */
+static int public_flags(const tfti_option_def *d)
+{
+    int f = d->flags & TFT_OPTION_MIN_EXCLUDED;
+#ifdef TFT_MINIMAL
+    if (d->flags & TFTI_OPTION_FULL)
+        f |= TFT_OPTION_DEFAULT_ONLY;
+#endif
+    return f;
+}
+
 int tft_set_option(tft_problem *p, int key, double value)
 {
     int rc = tfti_check(p);
@@ -81,8 +108,11 @@ int tft_set_option(tft_problem *p, int key, double value)
         return rc;
     if (!d) {
         text t = {{0}, 0};
-        put(&t, "unknown option key ");
+        put(&t, "unknown option key");
+#ifndef TFT_MINIMAL
+        put(&t, " ");
         num(&t, key);
+#endif
         return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, t.buf);
     }
     if (!isfinite(value)) {
@@ -92,9 +122,16 @@ int tft_set_option(tft_problem *p, int key, double value)
         return tfti_api_fail(p, TFT_ERR_NONFINITE, t.buf);
     }
     if (d->type != TFT_OPTION_REAL && value != floor(value))
-        return refuse(p, d, value, " is not an integer");
+        return refuse(p, d, value, 0);
     if (!in_range(d, value))
-        return refuse(p, d, value, " is out of range: ");
+        return refuse(p, d, value, 1);
+    if (!full_value(d, value)) {
+        text t = {{0}, 0};
+        put(&t, "option ");
+        put(&t, d->name);
+        put(&t, ": the minimal core takes its default only");
+        return tfti_api_fail(p, TFT_ERR_UNSUPPORTED, t.buf);
+    }
     unsigned char *at = (unsigned char *)p + d->offset;
     if (d->type == TFT_OPTION_REAL)
         *(double *)(void *)at = value;
@@ -130,7 +167,7 @@ int tft_option_info(int key, const char **name, int *type, int *flags,
     if (type)
         *type = d->type;
     if (flags)
-        *flags = d->flags;
+        *flags = public_flags(d);
     if (min)
         *min = d->only ? d->only[0] : d->min;
     if (max)

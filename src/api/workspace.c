@@ -31,16 +31,35 @@
 #include "api/handle.h"
 #include "mem/arena.h"
 
+/* The robust solve's buffers and the inlier mask, on top of the rest. */
+static void add_robust(tfti_wsum *total, size_t n, size_t m)
+{
+#ifdef TFT_MINIMAL
+    (void)total, (void)n, (void)m;
+#else
+    tfti_wsum robust = {0, 0};
+    tfti_robust_workspace(&robust, n, m);
+    tfti_wsum_block(&robust, tfti_wsum_mul(&robust, 1, n + m));
+    if (n + m < n)
+        robust.overflow = 1;
+    tfti_wsum_add_sum(total, &robust);
+#endif
+}
+
 int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
                        size_t *bytes)
 {
-    tfti_wsum total = {0, 0}, solve = {0, 0}, after = {0, 0}, robust = {0, 0};
+    tfti_wsum total = {0, 0}, solve = {0, 0}, after = {0, 0};
     tfti_wsum refine = {0, 0}, diag = {0, 0};
     if (!bytes)
         return TFT_ERR_INVALID_ARGUMENT;
     *bytes = 0;
     if (flags & ~(TFT_WORK_REFINE | TFT_WORK_ROBUST))
         return TFT_ERR_INVALID_ARGUMENT;
+#ifdef TFT_MINIMAL
+    if (flags & TFT_WORK_ROBUST)
+        return TFT_ERR_UNSUPPORTED; /* no robust solve in the minimal core */
+#endif
     tfti_wsum_add(&total, tfti_arena_overhead(sizeof(tft_problem)));
     tfti_input_workspace(&total, n_points, n_lines);
     tfti_solve_workspace(&solve, n_points, n_lines);
@@ -50,14 +69,8 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
     tfti_diagnostic_workspace(&diag);
     tfti_wsum_add_max(&after, &refine, &diag);
     tfti_wsum_add_max(&total, &solve, &after);
-    if (flags & TFT_WORK_ROBUST) {
-        tfti_robust_workspace(&robust, n_points, n_lines);
-        tfti_wsum_block(&robust, tfti_wsum_mul(&robust, 1,
-                                               n_points + n_lines));
-        if (n_points + n_lines < n_points)
-            robust.overflow = 1;
-        tfti_wsum_add_sum(&total, &robust);
-    }
+    if (flags & TFT_WORK_ROBUST)
+        add_robust(&total, n_points, n_lines);
     if (total.overflow)
         return TFT_ERR_INVALID_ARGUMENT;
     *bytes = total.v;

@@ -28,14 +28,15 @@ int tfti_fail(tfti_msg *m, int code, const char *what);
 int tfti_fail_at(tfti_msg *m, int code, const char *what, const char *noun,
                  size_t index);
 
-/* Append s / the number v (3 significant digits, "1.23e-04") / the
- * unsigned integer v to buf of cap bytes at offset at; return the new
- * offset. buf stays terminated. */
+/* Append s / the number v (3 significant digits, "1.23e-04"; text_num.c,
+ * not in the minimal core) / the unsigned integer v to buf of cap bytes at
+ * offset at; return the new offset. buf stays terminated. */
 size_t tfti_text_put(char *buf, size_t cap, size_t at, const char *s);
 size_t tfti_text_num(char *buf, size_t cap, size_t at, double v);
 size_t tfti_text_uint(char *buf, size_t cap, size_t at, size_t v);
+size_t tfti_text_u64(char *buf, size_t cap, size_t at, uint64_t v);
 /* v as a person writes it: integers exactly (|v| < 1e15), else 6
- * significant digits, "inf" for infinities. */
+ * significant digits, "inf" for infinities (text_num.c). */
 size_t tfti_text_g(char *buf, size_t cap, size_t at, double v);
 
 /* 1 if none of the n values is NaN or infinite. */

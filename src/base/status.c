@@ -24,6 +24,7 @@ static const char *const texts[] = {
     "robust confidence must lie strictly between 0 and 1",
     "no robust model",
     "coordinate out of range (beyond +-1e100 pixels)",
+    "not in this build: the minimal core (TFT_MINIMAL) leaves it out",
 };
 
 const char *tfti_status_text(int code)

@@ -35,7 +35,7 @@
 #include <string.h>
 #include "geom/degeneracy.h"
 
-#define GAP_EXACT 1e-9
+#define GAP_EXACT TFTI_GAP_EXACT
 #define GAP_GATE 1e-6
 #define RATIO_GATE 0.25
 #define KAPPA 3.0

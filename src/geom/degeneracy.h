@@ -27,6 +27,11 @@ typedef struct tfti_diag {
     double t[27], sv[27];
 } tfti_diag;
 
+/* s26 / s1 at or below which exact data leave the tensor undetermined
+ * (a null space of dimension >= 2; degeneracy.c, and all the minimal core
+ * tests: geom/minimal.c). */
+#define TFTI_GAP_EXACT 1e-9
+
 /* Stand-in distance (pixels) of a point a homography sends to infinity. */
 #define TFTI_FAR 1e6
 

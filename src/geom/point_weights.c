@@ -72,22 +72,6 @@ static int jacobian(int eq, const double u[3][3], const double t[27],
     return k;
 }
 
-/* Orthonormal U[0], U[1] spanning the plane orthogonal to u: the column
- * space of [u]_x. */
-void tfti_perp_basis(const double u[3], double U[2][3])
-{
-    double a[3] = {0.0, 0.0, 0.0};
-    int k = 0;
-    for (int i = 1; i < 3; i++)
-        if (fabs(u[i]) < fabs(u[k]))
-            k = i;
-    a[k] = 1.0;
-    tfti_cross(u, a, U[0]);
-    tfti_scale(U[0], 3, 1.0 / tfti_norm(U[0], 3));
-    tfti_cross(u, U[0], U[1]);
-    tfti_scale(U[1], 3, 1.0 / tfti_norm(U[1], 3));
-}
-
 /* The 9 equations of eq. (9) have rank 4: e_c = U2^T E U3 (E = [u2]_x M
  * [u3]_x^T) holds all of them (|e_c| = |E|). Its rows are u1 (x) W2 (x) W3
  * with W = U^T [u]_x (compact_rows), and its J is U2^T (dE/dx) U3: J's

@@ -83,8 +83,6 @@ int tfti_add_point_rows(tfti_sys *s, const double *t);
 double tfti_point_weight(int eq, const double u[3][3], const double t[27]);
 int tfti_point_rows_weighted(int eq, int kind, const double u[3][3],
                              const double t[27], double rows[9 * 27]);
-/* Orthonormal U[0], U[1] orthogonal to the non-zero u. */
-void tfti_perp_basis(const double u[3], double U[2][3]);
 /* Line rows; t (normalised tensor) non-NULL gives the Section 4 weights
  * (l1^2 + l2^2)^(-1/2) of the transferred line, else weight 1. */
 int tfti_add_line_rows(tfti_sys *s, const double *t);

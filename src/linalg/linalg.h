@@ -22,6 +22,8 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3]);
 double tfti_det3(const double A[9]);
 int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
+/* Orthonormal U[0], U[1] orthogonal to the non-zero u. */
+void tfti_perp_basis(const double u[3], double U[2][3]);
 /* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
 /* A x = b for SPD n x n A (column-major, lower triangle; destroyed),

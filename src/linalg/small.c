@@ -222,3 +222,19 @@ int tfti_chol_solve_small(int n, double *A, double *b)
     }
     return TFT_OK;
 }
+
+/* Orthonormal U[0], U[1] spanning the plane orthogonal to u: the column
+ * space of [u]_x. */
+void tfti_perp_basis(const double u[3], double U[2][3])
+{
+    double a[3] = {0.0, 0.0, 0.0};
+    int k = 0;
+    for (int i = 1; i < 3; i++)
+        if (fabs(u[i]) < fabs(u[k]))
+            k = i;
+    a[k] = 1.0;
+    tfti_cross(u, a, U[0]);
+    tfti_scale(U[0], 3, 1.0 / tfti_norm(U[0], 3));
+    tfti_cross(u, U[0], U[1]);
+    tfti_scale(U[1], 3, 1.0 / tfti_norm(U[1], 3));
+}

@@ -9,6 +9,22 @@
 /* Per-test timeout (seconds), generous for sanitizer builds. */
 #define TFT_TEST_TIMEOUT 120
 
+/* 1 for the full library, 0 for the minimal core (TFT_MINIMAL,
+ * src/minimal.txt), which leaves out robust estimation, the six-point
+ * solver, the degeneracy indicators, the text parser, lines given by
+ * points, the free functions and the camera methods but recomputation and
+ * the point re-weighting: the tests of those are skipped there
+ * (check_minimal.c asserts TFT_ERR_UNSUPPORTED instead). */
+#ifdef TFT_MINIMAL
+#define TS_FULL 0
+#else
+#define TS_FULL 1
+#endif
+/* The code an entry point the minimal core leaves out gives there. */
+#define TS_LEFT_OUT(code) (TS_FULL ? (code) : TFT_ERR_UNSUPPORTED)
+/* Camera methods the build has: recompute, then closed form and direct. */
+#define TS_CAMERA_METHODS (TS_FULL ? 3 : 1)
+
 Suite *synth_suite(void);
 Suite *tensor_suite(void);
 Suite *solve_suite(void);
@@ -35,5 +51,6 @@ Suite *algebraic_suite(void);
 Suite *options_suite(void);
 Suite *messages_suite(void);
 Suite *cameras_suite(void);
+Suite *minimal_suite(void);
 
 #endif

@@ -4,6 +4,7 @@
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include "tfiles.h"
 
@@ -61,4 +62,45 @@ const char *tf_vectors_dir(void)
         return NULL;
     }
     return v;
+}
+
+/* The k numbers after the tag of one line into x; 1 if exactly k. */
+static int numbers(const char *at, const char *end, double *x, int k)
+{
+    char *next;
+    for (int i = 0; i < k; i++) {
+        x[i] = strtod(at, &next);
+        if (next == at || next > end)
+            return 0;
+        at = next;
+    }
+    while (at < end && (*at == ' ' || *at == '\t' || *at == '\r'))
+        at++;
+    return at == end || *at == '#';
+}
+
+int tf_add_text(tft_problem *p, const char *text, size_t *line)
+{
+    *line = 0;
+    for (const char *at = text; *at;) {
+        const char *end = strchr(at, '\n');
+        double x[12];
+        int rc = TFT_OK;
+        end = end ? end : at + strlen(at);
+        ++*line;
+        while (at < end && (*at == ' ' || *at == '\t'))
+            at++;
+        if (at < end && *at == 'p')
+            rc = numbers(at + 1, end, x, 6) ? tft_add_point(p, x)
+                                            : TFT_ERR_PARSE;
+        else if (at < end && *at == 'l')
+            rc = numbers(at + 1, end, x, 12) ? tft_add_line(p, x)
+                                             : TFT_ERR_PARSE;
+        else if (at < end && *at != '#' && *at != '\r')
+            rc = TFT_ERR_PARSE;
+        if (rc)
+            return rc;
+        at = *end ? end + 1 : end;
+    }
+    return TFT_OK;
 }

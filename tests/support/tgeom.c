@@ -253,3 +253,90 @@ void tg_map_point(const double H[9], const double xy[2], double out[2])
     out[0] = y[0] / y[2];
     out[1] = y[1] / y[2];
 }
+
+/* det of the 4 x 4 matrix with rows r[0..3]. */
+static double det4_rows(const double *r[4])
+{
+    double d = 0.0;
+    for (int c = 0; c < 4; c++) {
+        double M[9];
+        int k = 0;
+        for (int i = 1; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                if (j != c)
+                    M[k++] = r[i][j];
+        d += (c % 2 ? -1.0 : 1.0) * r[0][c] * tg_det3(M);
+    }
+    return d;
+}
+
+int tg_tensor_of_cameras(const double P[36], double T[27])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++) {
+                const double *r[4] = {P + 4 * ((i + 1) % 3),
+                                      P + 4 * ((i + 2) % 3),
+                                      P + 12 + 4 * j, P + 24 + 4 * k};
+                T[9 * i + 3 * j + k] = det4_rows(r);
+            }
+    if (!(tg_norm(T, 27) > 0.0))
+        return 0;
+    tg_unit_sign(T, 27);
+    return 1;
+}
+
+int tg_transfer_point(const double T[27], const double x1[2],
+                      const double x2[2], double x3[2])
+{
+    const double u[3] = {x1[0], x1[1], 1.0};
+    const double lines[2][3] = {{1.0, 0.0, -x2[0]}, {0.0, 1.0, -x2[1]}};
+    double best[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < 2; a++) { /* the better of two lines through x2 */
+        double y[3] = {0.0, 0.0, 0.0};
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                for (int k = 0; k < 3; k++)
+                    y[k] += u[i] * lines[a][j] * T[9 * i + 3 * j + k];
+        if (tg_norm(y, 3) > tg_norm(best, 3))
+            memcpy(best, y, sizeof best);
+    }
+    if (!(fabs(best[2]) > 1e-12 * tg_norm(best, 3)))
+        return 0;
+    x3[0] = best[0] / best[2];
+    x3[1] = best[1] / best[2];
+    return 1;
+}
+
+void tg_transfer_line(const double T[27], const double l2[3],
+                      const double l3[3], double l1[3])
+{
+    for (int i = 0; i < 3; i++) {
+        l1[i] = 0.0;
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++)
+                l1[i] += l2[j] * l3[k] * T[9 * i + 3 * j + k];
+    }
+}
+
+int tg_tensor_transform(const double T[27], const double H1[9],
+                        const double H2[9], const double H3[9],
+                        double Tout[27])
+{
+    double G[9]; /* H1^-1: the covariant index moves as a line of view 1 */
+    if (!tg_inv3(H1, G))
+        return 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++) {
+                double acc = 0.0;
+                for (int r = 0; r < 3; r++)
+                    for (int s = 0; s < 3; s++)
+                        for (int t = 0; t < 3; t++)
+                            acc += G[3 * r + i] * H2[3 * j + s] *
+                                   H3[3 * k + t] * T[9 * r + 3 * s + t];
+                Tout[9 * i + 3 * j + k] = acc;
+            }
+    tg_unit_sign(Tout, 27);
+    return 1;
+}

@@ -49,4 +49,16 @@ void tg_similarity(double s, double theta, double tx, double ty,
 /* Pixel point xy mapped by the 3x3 homography H. */
 void tg_map_point(const double H[9], const double xy[2], double out[2]);
 
+/* The oracles of the free functions (eq. 3 for any P1 of rank 3 by
+ * determinants, eq. 7, eq. 4, eq. 12), unit norm and the library's sign
+ * where the library gives them so; 0 when undefined. */
+int tg_tensor_of_cameras(const double P[36], double T[27]);
+int tg_transfer_point(const double T[27], const double x1[2],
+                      const double x2[2], double x3[2]);
+void tg_transfer_line(const double T[27], const double l2[3],
+                      const double l3[3], double l1[3]);
+int tg_tensor_transform(const double T[27], const double H1[9],
+                        const double H2[9], const double H3[9],
+                        double Tout[27]);
+
 #endif

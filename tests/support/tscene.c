@@ -58,8 +58,7 @@ void ts_solve(tft_problem *p)
 
 void ts_true_tensor(const tfs_scene *s, double T[27])
 {
-    ck_assert_int_eq(tft_tensor_from_cameras(s->P, s->P + 12, s->P + 24, T),
-                     TFT_OK);
+    ck_assert(tg_tensor_of_cameras(s->P, T)); /* independent of the core */
 }
 
 void ts_true_line(const tfs_scene *s, size_t j, int v, double l[3])

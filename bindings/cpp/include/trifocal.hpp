@@ -205,7 +205,8 @@ enum class status : int {
     bad_threshold = TFT_ERR_BAD_THRESHOLD,
     bad_confidence = TFT_ERR_BAD_CONFIDENCE,
     no_good_sample = TFT_ERR_NO_GOOD_SAMPLE,
-    out_of_range = TFT_ERR_OUT_OF_RANGE
+    out_of_range = TFT_ERR_OUT_OF_RANGE,
+    unsupported = TFT_ERR_UNSUPPORTED
 };
 
 /* The family of a code (tft_status_base): a code that refines an older
@@ -388,7 +389,8 @@ inline const char *strerror(int code) noexcept { return tft_strerror(code); }
  *       no_good_sample_error
  *     nonfinite_error, zero_length_error, too_few_error, coincident_error,
  *     collinear_error, no_convergence_error, out_of_memory_error,
- *     lapack_error, misuse_error, not_solved_error, parse_error
+ *     lapack_error, misuse_error, not_solved_error, parse_error,
+ *     unsupported_error (the minimal core leaves the feature out)
  */
 
 namespace detail {
@@ -467,6 +469,7 @@ TRIFOCAL_HPP_ERROR_(no_good_sample_error, degenerate_error,
                     TFT_ERR_NO_GOOD_SAMPLE)
 TRIFOCAL_HPP_ERROR_(out_of_range_error, invalid_argument_error,
                     TFT_ERR_OUT_OF_RANGE)
+TRIFOCAL_HPP_ERROR_(unsupported_error, error, TFT_ERR_UNSUPPORTED)
 #undef TRIFOCAL_HPP_ERROR_
 
 namespace detail {
@@ -496,6 +499,7 @@ namespace detail {
     case TFT_ERR_BAD_CONFIDENCE: throw bad_confidence_error(code, m, f, l);
     case TFT_ERR_NO_GOOD_SAMPLE: throw no_good_sample_error(code, m, f, l);
     case TFT_ERR_OUT_OF_RANGE: throw out_of_range_error(code, m, f, l);
+    case TFT_ERR_UNSUPPORTED: throw unsupported_error(code, m, f, l);
     default: break;
     }
     /* A code this header does not know: a later 1.x library may add codes

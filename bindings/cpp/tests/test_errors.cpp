@@ -417,6 +417,8 @@ TEST(throw_status_maps_every_code)
                     TFT_ERR_NO_GOOD_SAMPLE);
     CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_OUT_OF_RANGE), tf::out_of_range_error,
                     TFT_ERR_OUT_OF_RANGE);
+    CHECK_TFT_ERROR(tf::throw_status(TFT_ERR_UNSUPPORTED), tf::unsupported_error,
+                    TFT_ERR_UNSUPPORTED);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_PLANAR), tf::planar_error);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_DEGENERATE), tf::degenerate_error);
     CHECK_THROWS_EXACT(tf::throw_status(TFT_ERR_INVALID_ARGUMENT), tf::invalid_argument_error);
@@ -432,7 +434,7 @@ TEST(throw_status_maps_every_code)
         CHECK(typed);
         last = code;
     }
-    CHECK(last == TFT_ERR_OUT_OF_RANGE); /* the header's last code */
+    CHECK(last == TFT_ERR_UNSUPPORTED); /* the header's last code */
     CHECK_TFT_ERROR(tf::throw_status(99), tf::error, 99);
     CHECK_THROWS_EXACT(tf::throw_status(99), tf::error);
     CHECK_THROWS(tf::throw_status(0), std::logic_error);

@@ -57,6 +57,9 @@ pub enum Error {
     NoGoodSample(String),
     /// `TFT_ERR_OUT_OF_RANGE`: a coordinate beyond +-1e100 pixels.
     OutOfRange(String),
+    /// `TFT_ERR_UNSUPPORTED`: not in this build (the minimal core of the
+    /// C library leaves the feature out).
+    Unsupported(String),
     /// A status code this version of the crate does not know.
     Unknown(i32, String),
 }
@@ -88,6 +91,7 @@ impl Error {
             Error::BadConfidence(_) => sys::TFT_ERR_BAD_CONFIDENCE,
             Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
             Error::OutOfRange(_) => sys::TFT_ERR_OUT_OF_RANGE,
+            Error::Unsupported(_) => sys::TFT_ERR_UNSUPPORTED,
             Error::Unknown(code, _) => *code,
         }
     }
@@ -115,6 +119,7 @@ impl Error {
             | Error::BadConfidence(m)
             | Error::NoGoodSample(m)
             | Error::OutOfRange(m)
+            | Error::Unsupported(m)
             | Error::Unknown(_, m) => m,
         }
     }
@@ -168,6 +173,7 @@ impl Error {
             sys::TFT_ERR_BAD_CONFIDENCE => Error::BadConfidence(m),
             sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
             sys::TFT_ERR_OUT_OF_RANGE => Error::OutOfRange(m),
+            sys::TFT_ERR_UNSUPPORTED => Error::Unsupported(m),
             other => Error::Unknown(other, m),
         }
     }

@@ -378,7 +378,7 @@ fn error_trait_and_codes() {
     // every code the library has a text for has its variant
     let unknown = trifocal::strerror(-1);
     let last = (1..).find(|&c| trifocal::strerror(c) == unknown).unwrap() - 1;
-    assert_eq!(last, trifocal::sys::TFT_ERR_OUT_OF_RANGE);
+    assert_eq!(last, trifocal::sys::TFT_ERR_UNSUPPORTED);
     for code in 1..=last {
         let e = Error::from_code(code, trifocal::strerror(code));
         assert_eq!(e.code(), code);
@@ -403,7 +403,7 @@ fn error_families() {
         sys::TFT_ERR_BAD_CONFIDENCE,
         sys::TFT_ERR_OUT_OF_RANGE,
     ];
-    for code in 1..=sys::TFT_ERR_OUT_OF_RANGE {
+    for code in 1..=sys::TFT_ERR_UNSUPPORTED {
         let e = Error::from_code(code, "message");
         let want = if degenerate.contains(&code) {
             sys::TFT_ERR_DEGENERATE
