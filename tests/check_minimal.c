@@ -84,6 +84,15 @@ START_TEST(test_left_out_entries)
     ck_assert_int_eq(tft_workspace_size(7, 0, TFT_WORK_ROBUST, &bytes),
                      TS_LEFT_OUT(TFT_OK));
     ck_assert_uint_eq(bytes > 0, TS_FULL);
+    ck_assert_int_eq(tft_covariance_size(TFT_COV_TENSOR, &k),
+                     TS_LEFT_OUT(TFT_OK));
+    ck_assert_uint_eq(k, TS_FULL ? 27 * 27 : 0);
+    if (TS_FULL) /* a covariance needs a refinement */
+        ck_assert_int_ne(tft_get_covariance(p, TFT_COV_TENSOR, 0, T), UNSUP);
+    else
+        ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, T), UNSUP);
+    ck_assert_int_eq(tft_transfer_point_cov(p, s.pts, s.pts + 2, NULL, x, F),
+                     TS_FULL ? TFT_ERR_NOT_SOLVED : UNSUP);
     ts_true_tensor(&s, T);
     memcpy(P, s.P, sizeof P);
     ck_assert_int_eq(tft_tensor_from_cameras(P, P + 12, P + 24, T),
@@ -101,6 +110,8 @@ START_TEST(test_left_out_entries)
     ck_assert_int_eq(tft_get_inliers(&dead, mask), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_add_text(&dead, "", 0, &line), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_add_line_points(&dead, xy, n), TFT_ERR_MISUSE);
+    ck_assert_int_eq(tft_get_covariance(&dead, TFT_COV_TENSOR, 0, T),
+                     TFT_ERR_MISUSE);
     tft_problem_destroy(p);
     tfs_scene_free(&s);
 }

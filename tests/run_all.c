@@ -22,7 +22,10 @@ int main(void)
         refine_start_suite, refine_stats_suite, refine_jac_suite,
         refine_alloc_suite, infinity_suite, workspace_suite,
         algebraic_suite, options_suite, messages_suite, cameras_suite,
-        minimal_suite};
+#ifndef TFT_MINIMAL
+        covariance_suite, covariance_api_suite, covariance_mc_suite,
+#endif
+        linalg_suite, files_suite, minimal_suite};
     size_t i, n = sizeof suites / sizeof suites[0];
     SRunner *sr;
     int failed;

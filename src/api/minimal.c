@@ -2,8 +2,9 @@
  * minimal.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt):
  * the public entry points of what it leaves out return TFT_ERR_UNSUPPORTED
  * (after the handle check, so a dead handle is still MISUSE): robust
- * estimation, the text parser, lines given by many points and the free
- * functions on raw arrays (include/trifocal.h lists them).
+ * estimation, the text parser, lines given by many points, the
+ * covariances and the free functions on raw arrays (include/trifocal.h
+ * lists them).
  */
 #include "api/handle.h"
 
@@ -98,4 +99,26 @@ int tft_fundamental_from_tensor(const double T[27], double F21[9],
 {
     (void)T, (void)F21, (void)F31;
     return TFT_ERR_UNSUPPORTED;
+}
+
+int tft_covariance_size(int kind, size_t *count)
+{
+    (void)kind;
+    if (count)
+        *count = 0;
+    return TFT_ERR_UNSUPPORTED;
+}
+
+int tft_get_covariance(tft_problem *p, int kind, size_t index, double *out)
+{
+    (void)kind, (void)index, (void)out;
+    return left_out(p, "covariances");
+}
+
+int tft_transfer_point_cov(tft_problem *p, const double x1[2],
+                           const double x2[2], const double cov12[16],
+                           double x3[2], double cov3[4])
+{
+    (void)x1, (void)x2, (void)cov12, (void)x3, (void)cov3;
+    return left_out(p, "covariances");
 }

@@ -15,9 +15,11 @@
  *            before the results are allocated;
  *  results   the per-feature result arrays (pipeline/results.c);
  *  refine    the LM's state and work, on top of the results (TFT_WORK_
- *            REFINE, pipeline/workspace.c);
+ *            REFINE, pipeline/workspace.c), or after it the covariance
+ *            blocks (tft_get_covariance: held until the solution is freed);
  *  diagnostic the indicators tft_get_diagnostic measures on demand, on top
- *            of the results (never while refining);
+ *            of the results and the covariance blocks (never while
+ *            refining);
  *  robust    the sampler's buffers and a second set of results (robust/),
  *            plus the inlier mask (here); the robust pipeline ends with a
  *            refinement, so TFT_WORK_ROBUST implies REFINE.
@@ -46,6 +48,17 @@ static void add_robust(tfti_wsum *total, size_t n, size_t m)
 #endif
 }
 
+/* The covariance blocks a refined solution may hold (none in the minimal
+ * core, which leaves the covariances out). */
+static void add_covariance(tfti_wsum *w)
+{
+#ifdef TFT_MINIMAL
+    (void)w;
+#else
+    tfti_wsum_block(w, sizeof(tfti_cov));
+#endif
+}
+
 int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
                        size_t *bytes)
 {
@@ -64,9 +77,11 @@ int tft_workspace_size(size_t n_points, size_t n_lines, int flags,
     tfti_input_workspace(&total, n_points, n_lines);
     tfti_solve_workspace(&solve, n_points, n_lines);
     tfti_results_workspace(&after, n_points, n_lines);
-    if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST))
-        tfti_refine_workspace(&refine, n_points, n_lines);
     tfti_diagnostic_workspace(&diag);
+    if (flags & (TFT_WORK_REFINE | TFT_WORK_ROBUST)) {
+        tfti_refine_workspace(&refine, n_points, n_lines);
+        add_covariance(&diag);
+    }
     tfti_wsum_add_max(&after, &refine, &diag);
     tfti_wsum_add_max(&total, &solve, &after);
     if (flags & TFT_WORK_ROBUST)

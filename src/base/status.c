@@ -24,6 +24,7 @@ static const char *const texts[] = {
     "robust confidence must lie strictly between 0 and 1",
     "no robust model",
     "coordinate out of range (beyond +-1e100 pixels)",
+    "at infinity: no covariance in pixels or coordinates",
     "not in this build: the minimal core (TFT_MINIMAL) leaves it out",
 };
 

@@ -24,6 +24,10 @@ int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
 /* Orthonormal U[0], U[1] orthogonal to the non-zero u. */
 void tfti_perp_basis(const double u[3], double U[2][3]);
+/* SVD of the row-major 3x3 A (svd3.c, one-sided Jacobi): singular values
+ * s descending, right singular vectors the columns of the row-major V.
+ * TFT_ERR_LAPACK for NaN/Inf input. */
+int tfti_svd3(const double A[9], double s[3], double V[9]);
 /* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
 /* A x = b for SPD n x n A (column-major, lower triangle; destroyed),
@@ -49,6 +53,9 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
 int tfti_qr_complement(int m, int n, double *A, double *Q);
 /* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
 int tfti_cholesky_upper(int n, double *A);
+/* C += A B^T for column-major A (m x k), B (n x k), C (m x n): BLAS dgemm. */
+void tfti_gemm_nt(int m, int n, int k, const double *A, int lda,
+                  const double *B, int ldb, double *C, int ldc);
 /* A x = b for n x n SPD A by Cholesky (dposv; n <= 32 by
  * tfti_chol_solve_small); A destroyed, b <- x. */
 int tfti_spd_solve(int n, double *A, double *b);

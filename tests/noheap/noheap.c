@@ -7,7 +7,8 @@
  * own - passes through them, and counts the calls made while armed.
  * Armed: tft_workspace_size, create_in, every kind of input call (text
  * included), solve
- * and refine under several option settings, the getters, destroy, and an
+ * and refine under several option settings, the getters and covariances,
+ * destroy, and an
  * exhausted buffer. Also reported (not asserted): whether the LAPACK calls
  * the core makes allocate on a cold first call and on later calls.
  * Not built with TFT_SANITIZE (ASan replaces the allocator itself).
@@ -145,7 +146,14 @@ static int add_all(tft_problem *p, const tfs_scene *s, const char *text)
     double xy[3][6]; /* the views' points end to end, as the API takes them */
     const size_t cnt[3] = {3, 3, 3};
     size_t n = s->n_points, m = s->n_lines, h = n / 2;
+#ifdef TFT_MINIMAL /* no text parser, no lines by points there */
+    int rc = tft_add_point(p, s->pts);
+    (void)text, (void)xy, (void)cnt;
+    if (!rc && m > 1)
+        rc = tft_add_line(p, s->segs + 12 * (m - 1));
+#else
     int rc = tft_add_text(p, text, strlen(text), NULL);
+#endif
     if (!rc && h > 1)
         rc = tft_add_points(p, s->pts + 6, h - 1);
     for (size_t i = h; !rc && i < n; i++)
@@ -154,6 +162,7 @@ static int add_all(tft_problem *p, const tfs_scene *s, const char *text)
         rc = tft_add_line(p, s->segs);
     if (!rc && m > 2)
         rc = tft_add_lines(p, s->segs + 12, m - 2);
+#ifndef TFT_MINIMAL
     if (!rc && m > 1) { /* the last line by 3 points per view */
         const double *g = s->segs + 12 * (m - 1);
         for (int v = 0; v < 3; v++)
@@ -164,6 +173,7 @@ static int add_all(tft_problem *p, const tfs_scene *s, const char *text)
             }
         rc = tft_add_line_points(p, xy[0], cnt);
     }
+#endif
     return rc;
 }
 
@@ -172,10 +182,17 @@ static int run(const job *j, const tfs_scene *s, const char *text,
                void *buf, size_t size)
 {
     tft_problem *p = NULL;
-    double T[27], rms[2];
+    double T[27], rms[2], C[729], x3[2];
     int rc = tft_problem_create_in(buf, size, &p);
-    for (const int *o = j->opts; !rc && o[0]; o += 2)
+    for (const int *o = j->opts; !rc && o[0]; o += 2) {
+#ifdef TFT_MINIMAL /* its options of left-out features take the default */
+        int flags = 0;
+        tft_option_info(o[0], NULL, NULL, &flags, NULL, NULL, NULL);
+        if (flags & TFT_OPTION_DEFAULT_ONLY)
+            continue;
+#endif
         rc = tft_set_option(p, o[0], o[1]);
+    }
     if (!rc)
         rc = add_all(p, s, text);
     if (!rc)
@@ -186,6 +203,16 @@ static int run(const job *j, const tfs_scene *s, const char *text,
         rc = tft_get_tensor(p, T);
     if (!rc)
         rc = tft_get_residuals(p, TFT_RESIDUALS_REFINED, rms, rms + 1);
+#ifdef TFT_MINIMAL /* no covariances there */
+    (void)C, (void)x3;
+#else
+    if (!rc) /* the covariance's blocks live in the handle */
+        rc = tft_get_covariance(p, TFT_COV_TENSOR, 0, C);
+    if (!rc)
+        rc = tft_get_covariance(p, TFT_COV_POINT, 0, C);
+    if (!rc)
+        rc = tft_transfer_point_cov(p, s->pts, s->pts + 2, NULL, x3, C);
+#endif
     tft_problem_destroy(p);
     return rc;
 }

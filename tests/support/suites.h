@@ -52,5 +52,10 @@ Suite *options_suite(void);
 Suite *messages_suite(void);
 Suite *cameras_suite(void);
 Suite *minimal_suite(void);
+Suite *linalg_suite(void);
+Suite *covariance_suite(void);
+Suite *covariance_api_suite(void);
+Suite *covariance_mc_suite(void);
+Suite *files_suite(void);
 
 #endif

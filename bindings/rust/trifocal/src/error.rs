@@ -57,6 +57,10 @@ pub enum Error {
     NoGoodSample(String),
     /// `TFT_ERR_OUT_OF_RANGE`: a coordinate beyond +-1e100 pixels.
     OutOfRange(String),
+    /// `TFT_ERR_AT_INFINITY`: the quantity asked for (an epipole, a 3D
+    /// point) is at infinity, so it has no covariance in pixels or
+    /// coordinates.
+    AtInfinity(String),
     /// `TFT_ERR_UNSUPPORTED`: not in this build (the minimal core of the
     /// C library leaves the feature out).
     Unsupported(String),
@@ -91,6 +95,7 @@ impl Error {
             Error::BadConfidence(_) => sys::TFT_ERR_BAD_CONFIDENCE,
             Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
             Error::OutOfRange(_) => sys::TFT_ERR_OUT_OF_RANGE,
+            Error::AtInfinity(_) => sys::TFT_ERR_AT_INFINITY,
             Error::Unsupported(_) => sys::TFT_ERR_UNSUPPORTED,
             Error::Unknown(code, _) => *code,
         }
@@ -119,6 +124,7 @@ impl Error {
             | Error::BadConfidence(m)
             | Error::NoGoodSample(m)
             | Error::OutOfRange(m)
+            | Error::AtInfinity(m)
             | Error::Unsupported(m)
             | Error::Unknown(_, m) => m,
         }
@@ -128,7 +134,7 @@ impl Error {
     /// refine earlier ones: `Planar`, `Concurrent`, `CoincidentCentres` and
     /// `NoGoodSample` belong to `TFT_ERR_DEGENERATE`; `BadThreshold`,
     /// `BadConfidence` and `OutOfRange` to `TFT_ERR_INVALID_ARGUMENT`;
-    /// every other code is its own family. The library decides, so a code
+    /// every other code (also `AtInfinity`) is its own family. The library decides, so a code
     /// newer than this crate gets its family too.
     pub fn base_code(&self) -> i32 {
         // SAFETY: a pure function of its argument.
@@ -173,6 +179,7 @@ impl Error {
             sys::TFT_ERR_BAD_CONFIDENCE => Error::BadConfidence(m),
             sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
             sys::TFT_ERR_OUT_OF_RANGE => Error::OutOfRange(m),
+            sys::TFT_ERR_AT_INFINITY => Error::AtInfinity(m),
             sys::TFT_ERR_UNSUPPORTED => Error::Unsupported(m),
             other => Error::Unknown(other, m),
         }

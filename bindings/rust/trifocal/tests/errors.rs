@@ -426,6 +426,13 @@ fn error_families() {
         Error::OutOfRange("m".into()).family(),
         Error::InvalidArgument(_)
     ));
+    // AtInfinity is its own family (tft_status_base(21) == 21)
+    let e = Error::from_code(sys::TFT_ERR_AT_INFINITY, "m");
+    assert!(matches!(e, Error::AtInfinity(ref m) if m == "m"), "{e:?}");
+    assert_eq!(
+        (e.base_code(), e.family()),
+        (sys::TFT_ERR_AT_INFINITY, e.clone())
+    );
     // a code this crate does not know is its own family
     assert_eq!(
         Error::from_code(77, "?").family(),
