@@ -40,6 +40,7 @@ static void class_scene(int c, unsigned long seed, double sigma,
         tfs_scene_add_noise(s, sigma, seed * 7919u + 13u);
 }
 
+#ifndef TFT_MINIMAL /* tfti_algebraic_epipoles_err is not in the minimal core */
 /* |A t| before/after the minimisation, in storage mode 'mode'. */
 static void algebraic_errors(const tfs_scene *s, int eq, int mode,
                              double err[2])
@@ -89,6 +90,7 @@ START_TEST(test_never_increases)
     ck_assert_int_ge(2 * lowered, trials);
 }
 END_TEST
+#endif
 
 static int cmp(const void *a, const void *b)
 {
@@ -372,6 +374,7 @@ START_TEST(test_paths_agree)
 }
 END_TEST
 
+#ifndef TFT_MINIMAL /* the unstaged moments are not in the minimal core */
 /* The Kronecker form of eq. (11)'s normal matrix (and of eq. 9's, and of
  * a line's eq. 5), summed as moments and spread into G, is the sum of the
  * rows' outer products, scaled u1 (per-point weight) included. */
@@ -414,6 +417,7 @@ START_TEST(test_gram_kronecker)
         ck_assert_double_le(fabs(g[k] - h[k]), 1e-13 * (1.0 + fabs(h[k])));
 }
 END_TEST
+#endif
 
 static void try_set(tft_problem *p, int key, double v, int want)
 {
@@ -491,13 +495,17 @@ Suite *algebraic_suite(void)
     Suite *s = suite_create("algebraic");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
+#ifndef TFT_MINIMAL
     tcase_add_loop_test(tc, test_never_increases, 0, N_CLASSES);
+#endif
     tcase_add_loop_test(tc, test_median_lower, 0, 2 * N_CLASSES);
     tcase_add_loop_test(tc, test_never_worse_than_prop2, 0, 8);
     tcase_add_loop_test(tc, test_exact_stays_exact, 0, 5);
     if (TS_FULL) /* the point weights: not in the minimal core */
         tcase_add_test(tc, test_weights_are_distances);
+#ifndef TFT_MINIMAL
     tcase_add_test(tc, test_gram_kronecker);
+#endif
     tcase_add_loop_test(tc, test_paths_agree, 0, 12);
     tcase_add_loop_test(tc, test_residual_estimate, 0, 6);
     tcase_add_test(tc, test_options);

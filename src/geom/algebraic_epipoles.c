@@ -81,6 +81,7 @@ static int settle(const alg_ctx *c, alg_state *x)
     return 1;
 }
 
+#ifndef TFT_MINIMAL /* the tests' measure, left out of the minimal core */
 /* |A t(e)| for the tensor the pipeline computes (tfti_cameras_recompute,
  * refined against the equations), with the normal matrix from the
  * equations themselves. */
@@ -97,6 +98,7 @@ static int exact_error(alg_ctx *c, const double e[6], double *err)
         *err = sqrt(apply(c, t, r));
     return TFT_OK;
 }
+#endif
 
 /* dt/dp_q (raw, before normalising t) for parameter q: a4's tangent
  * directions (q 0, 1), b4's (2, 3), then y's entries (eq. 3: t_i^{jk} =
@@ -262,8 +264,10 @@ int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
     return TFT_OK;
 }
 
+#ifndef TFT_MINIMAL
 /* Apart from the pipeline's entry: its recomputations deepen the stack,
- * and only the tests and experiments ask for them. */
+ * and only the tests and experiments ask for them (not in the minimal
+ * core). */
 int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
                                 double a4[3], double b4[3], double err[2])
 {
@@ -284,6 +288,7 @@ int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
         rc = exact_error(&c, e, &err[1]);
     return rc;
 }
+#endif
 
 void tfti_algebraic_epipoles_workspace(tfti_wsum *w)
 {

@@ -39,6 +39,7 @@ static void outer6(const double u[3], double w, double g[6])
     g[5] = w * u[2] * u[2];
 }
 
+#ifndef TFT_MINIMAL /* for the unstaged forms below only */
 /* mom += a (x) b (x) c over the distinct entries. */
 static void moments_add(double mom[216], const double a[6], const double b[6],
                         const double c[6])
@@ -50,7 +51,9 @@ static void moments_add(double mom[216], const double a[6], const double b[6],
                 m[r] += ab * c[r];
         }
 }
+#endif
 
+#ifndef TFT_MINIMAL /* the tests' unstaged form: not in the minimal core */
 void tfti_gram_point9(const double u1[3], const double u2[3],
                       const double u3[3], double mom[216])
 {
@@ -60,7 +63,9 @@ void tfti_gram_point9(const double u1[3], const double u2[3],
     skew_gram6(u3, c);
     moments_add(mom, a, b, c);
 }
+#endif
 
+#ifndef TFT_MINIMAL /* the tests' unstaged form: not in the minimal core */
 /* The 2 rows a_i = e_i - u^i e_3 of eq. (11) have the Gram matrix
  * [1 0 -x; 0 1 -y; -x -y x^2 + y^2] (u = (x, y, 1)): its 6 distinct
  * entries take only the values 1, -x, -y, x^2 + y^2 and 0, so their moments reduce to 6 x 4 x 4 sums of
@@ -80,6 +85,7 @@ void tfti_gram_point4(const double u1[3], const double u2[3],
                 m[p] += a[p] * bc;
         }
 }
+#endif
 
 /* Entry q of that Gram matrix as (index into (1, x, y, r), sign); -1 for 0. */
 static const int pair_index[6] = {0, -1, 1, 0, 2, 3};
@@ -98,6 +104,7 @@ void tfti_moments_fold_pair(double pm[96], double mom[216])
         pm[k] = 0.0;
 }
 
+#ifndef TFT_MINIMAL /* the tests' unstaged form: not in the minimal core */
 void tfti_gram_line(const double q1[2][3], const double l2[3],
                     const double l3[3], double w, double mom[216])
 {
@@ -110,6 +117,7 @@ void tfti_gram_line(const double q1[2][3], const double l2[3],
     outer6(l3, 1.0, c);
     moments_add(mom, a, b, c);
 }
+#endif
 
 /* ---- staged moments -------------------------------------------------
  * A feature's moments are a (x) b (x) c (216, or 6 x 16 reduced); summed

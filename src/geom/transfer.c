@@ -14,6 +14,7 @@ void tfti_transfer_line_raw(const double T[27], const double l2[3],
     }
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 /* Eq. (7): u3^l ~ u1^k (u2^i T_k^{jl} - u2^j T_k^{il}) for each pair
  * i < j; the pair giving the largest vector is the best conditioned. */
 void tfti_transfer_point_raw(const double T[27], const double u1[3],
@@ -39,3 +40,4 @@ void tfti_transfer_point_raw(const double T[27], const double u1[3],
         }
     }
 }
+#endif

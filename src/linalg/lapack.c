@@ -103,19 +103,6 @@ int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 
-/* min |A x - b| (m >= n, full rank) by QR (dgels); x gets n values. */
-int tfti_lstsq_small(int m, int n, double *A, double *b, double *x)
-{
-    double work[SMALL_WORK];
-    lapack_int info = LAPACKE_dgels_work(LAPACK_COL_MAJOR, 'N', m, n, 1, A,
-                                         m, b, m, work, SMALL_WORK);
-    if (info != 0)
-        return TFT_ERR_LAPACK;
-    for (int i = 0; i < n; i++)
-        x[i] = b[i];
-    return TFT_OK;
-}
-
 /* Solve the n x n SPD system A x = b (A destroyed, b <- x) by Cholesky;
  * TFT_ERR_DEGENERATE if A is not positive definite. */
 int tfti_spd_solve(int n, double *A, double *b)

@@ -64,7 +64,5 @@ int tfti_spd_solve(int n, double *A, double *b);
 size_t tfti_qr_work_size(int n, int b);
 int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
                    double *work);
-/* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
-int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 
 #endif

@@ -60,6 +60,7 @@ int tfti_unit_sign(double *x, size_t n)
     return 1;
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 void tfti_mat3_mul(const double A[9], const double B[9], double C[9])
 {
     double t[9];
@@ -70,6 +71,7 @@ void tfti_mat3_mul(const double A[9], const double B[9], double C[9])
     for (int i = 0; i < 9; i++)
         C[i] = t[i];
 }
+#endif
 
 void tfti_mat3_vec(const double A[9], const double x[3], double y[3])
 {
@@ -81,6 +83,7 @@ void tfti_mat3_vec(const double A[9], const double x[3], double y[3])
     y[2] = t[2];
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 /* y = A^T x */
 void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
 {
@@ -91,6 +94,7 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
     y[1] = t[1];
     y[2] = t[2];
 }
+#endif
 
 double tfti_det3(const double A[9])
 {

@@ -52,6 +52,7 @@ int tfti_job_solve(tfti_job *j)
     return has_alt ? keep_better(j, &f, t, alt) : TFT_OK;
 }
 
+#ifndef TFT_MINIMAL /* for robust/ only */
 int tfti_job_model(tfti_job *j, double P[36])
 {
     tfti_frames f;
@@ -67,3 +68,4 @@ int tfti_job_model(tfti_job *j, double P[36])
     }
     return TFT_OK;
 }
+#endif
