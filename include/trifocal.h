@@ -1072,7 +1072,10 @@ TFT_API int tft_covariance_size(int kind, size_t *count);
  *         TFT_OPT_NOISE_SIGMA
  * @retval TFT_ERR_DEGENERATE the reduced camera system vanished
  * @retval TFT_ERR_NOMEM the first request after a refinement could not
- *         allocate the reduced camera system
+ *         allocate the reduced camera system (or, for the while, its
+ *         sums)
+ * @retval TFT_ERR_UNSUPPORTED the minimal core (TFT_MINIMAL) has no
+ *         covariances
  * @retval TFT_ERR_LAPACK
  */
 TFT_API int tft_get_covariance(tft_problem *p, int kind, size_t index,

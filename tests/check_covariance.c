@@ -498,8 +498,9 @@ END_TEST
 
 /* The covariance blocks are one allocation, made by the first request
  * after a refinement and kept for the later ones (which allocate
- * nothing); refused, the request fails with TFT_ERR_NOMEM and the next
- * one succeeds; a new solution frees the block. */
+ * nothing), with the sums that form them for the while (freed); either
+ * refused, the request fails with TFT_ERR_NOMEM, holds nothing, and the
+ * next one succeeds; a new solution frees the block. */
 START_TEST(test_one_allocation)
 {
     tfs_scene s;
@@ -516,16 +517,23 @@ START_TEST(test_one_allocation)
     ts_solve(p);
     tr_refine(p);
     long before = t.requests, blocks = t.blocks;
+    size_t live = t.live;
     t.fail_at = before; /* the first request is refused */
     ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, out),
                      TFT_ERR_NOMEM);
     ck_assert_int_eq(t.blocks, blocks);
+    t.fail_at = t.requests + 1; /* the block granted, its sums refused */
+    ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, out),
+                     TFT_ERR_NOMEM);
+    ck_assert_int_eq(t.blocks, blocks);
+    ck_assert_int_eq(t.live, live);
     t.fail_at = -1;
     for (int kind = TFT_COV_TENSOR; kind <= TFT_COV_SIGMA_ESTIMATED; kind++)
         tc_cov(p, kind, kind == TFT_COV_POINT ? 14 : 0, out);
     ck_assert_int_eq(tft_transfer_point_cov(p, x12, x12 + 2, NULL, x3, out),
                      TFT_OK);
-    ck_assert_int_eq(t.requests, before + 2); /* refused + the block */
+    /* refused; block, refused sums; block, sums */
+    ck_assert_int_eq(t.requests, before + 5);
     ck_assert_int_eq(t.blocks, blocks + 1);
     ts_solve(p); /* a new solution: the block goes */
     ck_assert_int_eq(tft_get_covariance(p, TFT_COV_TENSOR, 0, out),

@@ -5,7 +5,8 @@
  * (counted as the arena stores a block: 16-byte header + bytes rounded up
  * to 16); this file only says how the phases stack:
  *
- *     overhead + input + max(solve, results + max([refine], diagnostic))
+ *     overhead + input + max(solve, results + max([refine],
+ *                            [covariance +] max(diagnostic, [sums])))
  *     [+ robust]
  *
  *  overhead  the handle's slot and the arena state (mem/arena.c);
@@ -19,7 +20,7 @@
  *            blocks (tft_get_covariance: held until the solution is freed);
  *  diagnostic the indicators tft_get_diagnostic measures on demand, on top
  *            of the results and the covariance blocks (never while
- *            refining);
+ *            refining), or the sums that form those blocks;
  *  robust    the sampler's buffers and a second set of results (robust/),
  *            plus the inlier mask (here); the robust pipeline ends with a
  *            refinement, so TFT_WORK_ROBUST implies REFINE.
@@ -48,14 +49,20 @@ static void add_robust(tfti_wsum *total, size_t n, size_t m)
 #endif
 }
 
-/* The covariance blocks a refined solution may hold (none in the minimal
- * core, which leaves the covariances out). */
+/* w (the diagnostic's need) becomes that of a refined solution: the
+ * covariance blocks it may hold, and on top of them either the
+ * diagnostic's measure or the sums that form the blocks (none of it in
+ * the minimal core, which leaves the covariances out). */
 static void add_covariance(tfti_wsum *w)
 {
 #ifdef TFT_MINIMAL
     (void)w;
 #else
-    tfti_wsum_block(w, sizeof(tfti_cov));
+    tfti_wsum held = {0, 0}, sums = {0, 0};
+    tfti_wsum_block(&held, sizeof(tfti_cov));
+    tfti_cov_prepare_workspace(&sums);
+    tfti_wsum_add_max(&held, w, &sums);
+    *w = held;
 #endif
 }
 

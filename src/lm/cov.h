@@ -2,7 +2,7 @@
  * cov.h - the first-order covariance of the refinement's estimate from
  * its Gauss-Newton normal equations (Hartley & Zisserman 2nd ed., Section
  * 5.2 and Appendix A6.4, Schur complement on the cameras), formed one
- * feature at a time so that it needs no memory beyond the stack:
+ * feature at a time so that it needs no memory per feature:
  *
  *   S = U - sum_i W_i V_i^+ W_i^T        (18 x 18, gauge-free cameras)
  *   C = S^+                             (their covariance, sigma = 1 px)
@@ -11,7 +11,9 @@
  * for a feature i (3 tangent coordinates of a point, 4 of a line). The
  * matrices are those of tfti_lm_evaluate (residuals in pixels, weighted by
  * the loss), undamped, in the coordinates dP = Bc c of the 18 camera
- * dimensions left by the gauge (gauge.c).
+ * dimensions left by the gauge (gauge.c). The sums (10 KB) live where the
+ * caller puts them (pipeline/cov_prepare.c: the handle's allocator), so
+ * that no frame exceeds 4 KB.
  */
 #ifndef TFT_LM_COV_H
 #define TFT_LM_COV_H
@@ -20,8 +22,10 @@
 
 /* Sums over the features seen so far. */
 typedef struct tfti_lm_cov_sum {
-    double U24[24 * 24]; /* J^T J of the 24 entries of P2, P3 */
-    double R[18 * 18];   /* sum of W V^+ W^T (lower triangle, row-major) */
+    double U24[24 * 24]; /* J^T J of the 24 entries of P2, P3; then U */
+    double R[18 * 18];   /* sum of W V^+ W^T (lower triangle, row-major);
+                            then V^T */
+    double S[18 * 18];   /* tfti_lm_cov_cameras' reduced system */
     double cost;         /* robust cost, pixels^2 */
     double residuals;    /* N: measured coordinates' residuals */
     double params;       /* d: 18 + 3 per point + 4 per line */
@@ -31,9 +35,10 @@ void tfti_lm_cov_begin(tfti_lm_cov_sum *a);
 /* Add feature i of lp->in (points first, then lines) at state s. */
 void tfti_lm_cov_add(const tfti_lm_problem *lp, const tfti_lm_state *s,
                      size_t i, const double *Bc, tfti_lm_cov_sum *a);
-/* C = (Bc^T U24 Bc - R)^+ (18 x 18 row-major, symmetric). Codes: TFT_OK,
- * TFT_ERR_LAPACK, TFT_ERR_DEGENERATE (S vanishes or is not finite). */
-int tfti_lm_cov_cameras(const tfti_lm_cov_sum *a, const double *Bc,
+/* C = (Bc^T U24 Bc - R)^+ (18 x 18 row-major, symmetric); a's sums are
+ * spent (its arrays hold the SVD). Codes: TFT_OK, TFT_ERR_LAPACK,
+ * TFT_ERR_DEGENERATE (S vanishes or is not finite). */
+int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,
                         double C[18 * 18]);
 /* Blocks of feature i given C: Cii (k x k) and Cic (k x 18), row-major;
  * returns k (3 or 4). */

@@ -61,7 +61,8 @@ static void block_pinv(const double *V, int k, double *Vi)
         }
 }
 
-/* Feature i's terms into b (U accumulates into U24); its cost. */
+/* Feature i's terms into b (U accumulates into U24 unless NULL); its
+ * cost. */
 static double terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                     size_t i, const double *Bc, double *U24,
                     tfti_lm_block *b)
@@ -144,10 +145,11 @@ static void reduced(const tfti_lm_cov_sum *a, const double *Bc,
     }
 }
 
-int tfti_lm_cov_cameras(const tfti_lm_cov_sum *a, const double *Bc,
+int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,
                         double C[18 * 18])
 {
-    double S[18 * 18], U[18 * 18], Vt[18 * 18], sv[18];
+    /* U and V^T in the sums' place once S is formed (off the stack) */
+    double *S = a->S, *U = a->U24, *Vt = a->R, sv[18];
     reduced(a, Bc, S);
     if (!tfti_all_finite(S, 18 * 18))
         return TFT_ERR_DEGENERATE;
@@ -173,8 +175,8 @@ int tfti_lm_cov_feature(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         double *Cii, double *Cic)
 {
     tfti_lm_block b;
-    double U24[24 * 24] = {0.0}, Vi[16], Z[18 * 4], WV[18 * 4];
-    terms(lp, s, i, Bc, U24, &b);
+    double Vi[16], Z[18 * 4], WV[18 * 4];
+    terms(lp, s, i, Bc, NULL, &b); /* its U is not needed here */
     int k = b.k;
     block_pinv(b.V, k, Vi);
     for (int r = 0; r < 18; r++)

@@ -75,10 +75,10 @@ void tfti_cov_cameras(const tfti_job *j, const tfti_cov *cv, double s2,
     sandwich(Jp, 24, cv->C, s2, out);
 }
 
-int tfti_cov_epipole(const tfti_job *j, const tfti_cov *cv, int v,
+int tfti_cov_epipole(const tfti_job *j, tfti_cov *cv, int v,
                      double s2, double out[4])
 {
-    double Je[2 * 12], A[2 * 18], Jp[24 * 18];
+    double Je[2 * 12], A[2 * 18], *Jp = cv->work; /* 24 x 18 */
     if (!tfti_epipole_jac(j->res.P + 12 * v, Je))
         return 0;
     camera_map(j, cv, Jp);
@@ -143,11 +143,11 @@ int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
     return TFT_OK;
 }
 
-int tfti_cov_transfer(const tfti_job *j, const tfti_cov *cv, double s2,
+int tfti_cov_transfer(const tfti_job *j, tfti_cov *cv, double s2,
                       const double x1[2], const double x2[2],
                       const double *cov12, double x3[2], double out[4])
 {
-    double A[27 * 18], JT[2 * 27], Jx[2 * 4], JA[2 * 18];
+    double *A = cv->work, JT[2 * 27], Jx[2 * 4], JA[2 * 18]; /* A 27 x 18 */
     if (!tfti_transfer_point_jac(j->res.T, x1, x2, x3, JT, Jx))
         return 0;
     tensor_map(j, cv, A);

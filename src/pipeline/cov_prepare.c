@@ -56,25 +56,33 @@ static int camera_blocks(const tfti_job *j, const unsigned char *mask,
     tfti_lm_problem lp, lp1;
     tfti_lm_state s1;
     tfti_input in1;
-    tfti_lm_cov_sum sum;
+    tfti_lm_cov_sum *sum = tfti_alloc(j->c, sizeof *sum);
     double buf[8];
+    int rc = TFT_OK;
+    if (!sum)
+        return tfti_fail(j->c->msg, TFT_ERR_NOMEM, "covariance sums");
     tfti_lm_problem_init(&lp, j->c, &j->in, &cv->f, &cv->lm);
     memcpy(s1.P, cv->Pn, sizeof s1.P);
     lp1 = lp;
     lp1.in = &in1;
-    tfti_lm_cov_begin(&sum);
-    for (size_t i = 0; i < j->in.n + j->in.m; i++) {
-        if (mask && !mask[i])
-            continue;
-        int rc = one_feature(j, cv, i, &in1, &s1, buf);
-        if (rc)
-            return rc;
-        tfti_lm_cov_add(&lp1, &s1, 0, cv->Bc, &sum);
+    tfti_lm_cov_begin(sum);
+    for (size_t i = 0; !rc && i < j->in.n + j->in.m; i++)
+        if (!mask || mask[i])
+            if (!(rc = one_feature(j, cv, i, &in1, &s1, buf)))
+                tfti_lm_cov_add(&lp1, &s1, 0, cv->Bc, sum);
+    if (!rc) {
+        cv->cost = sum->cost;
+        cv->redundancy = sum->residuals - sum->params;
+        if ((rc = tfti_lm_cov_cameras(sum, cv->Bc, cv->C)))
+            tfti_fail(j->c->msg, rc, "reduced camera system");
     }
-    cv->cost = sum.cost;
-    cv->redundancy = sum.residuals - sum.params;
-    int rc = tfti_lm_cov_cameras(&sum, cv->Bc, cv->C);
-    return rc ? tfti_fail(j->c->msg, rc, "reduced camera system") : TFT_OK;
+    tfti_free(j->c, sum, sizeof *sum);
+    return rc;
+}
+
+void tfti_cov_prepare_workspace(tfti_wsum *w)
+{
+    tfti_wsum_block(w, sizeof(tfti_lm_cov_sum));
 }
 
 int tfti_cov_prepare(const tfti_job *j, const unsigned char *mask,

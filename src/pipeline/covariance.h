@@ -27,15 +27,20 @@ typedef struct tfti_cov {
     double C[18 * 18];    /* covariance of those coordinates, 1 px */
     double cost;          /* cost of the features used, pixels^2 */
     double redundancy;    /* N - d of those features */
+    double work[27 * 18]; /* a derivative of the epipole's or transfer's
+                             covariance, off the stack (4 KB frames) */
 } tfti_cov;
 
 /* Form cv from j's refined solution over the features whose byte in
  * mask (n + m, points first) is set, or all when mask is NULL; cv->lm
  * must hold the refinement's options. One pass over the features (about
- * one linearisation of the refinement), no allocation. Codes: TFT_OK,
- * DEGENERATE, LAPACK, COINCIDENT (with a message). */
+ * one linearisation of the refinement); its sums (10 KB) through j's
+ * allocator, freed on return. Codes: TFT_OK, DEGENERATE, LAPACK,
+ * COINCIDENT, NOMEM (with a message). */
 int tfti_cov_prepare(const tfti_job *j, const unsigned char *mask,
                      tfti_cov *cv);
+/* Bytes tfti_cov_prepare holds while it runs (freed on return). */
+void tfti_cov_prepare_workspace(tfti_wsum *w);
 
 /* Feature i of j alone at the solution, as cv saw it: lp1 over in1
  * (one point or line, index 0), the state s1 with its structure in buf. */
@@ -50,7 +55,7 @@ void tfti_cov_tensor(const tfti_job *j, const tfti_cov *cv, double s2,
 void tfti_cov_cameras(const tfti_job *j, const tfti_cov *cv, double s2,
                       double out[24 * 24]);
 /* 2 x 2 of e21 (v = 1) or e31 (v = 2) in pixels; 0 when at infinity. */
-int tfti_cov_epipole(const tfti_job *j, const tfti_cov *cv, int v,
+int tfti_cov_epipole(const tfti_job *j, tfti_cov *cv, int v,
                      double s2, double out[4]);
 /* 3 x 3 of point i's Euclidean coordinates (pixel frame). Codes:
  * TFT_OK, TFT_ERR_AT_INFINITY, TFT_ERR_DEGENERATE. */
@@ -60,7 +65,7 @@ int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
  * the tensor's, plus that of the measured x1, x2 when cov12 (4 x 4 of
  * x1, y1, x2, y2, pixels^2) is not NULL. 0 when the transfer is
  * undefined or at infinity. */
-int tfti_cov_transfer(const tfti_job *j, const tfti_cov *cv, double s2,
+int tfti_cov_transfer(const tfti_job *j, tfti_cov *cv, double s2,
                       const double x1[2], const double x2[2],
                       const double *cov12, double x3[2], double out[4]);
 
