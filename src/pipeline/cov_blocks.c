@@ -59,10 +59,10 @@ static void tensor_map(const tfti_job *j, const tfti_cov *cv,
     }
 }
 
-void tfti_cov_tensor(const tfti_job *j, const tfti_cov *cv, double s2,
+void tfti_cov_tensor(const tfti_job *j, tfti_cov *cv, double s2,
                      double out[27 * 27])
 {
-    double A[27 * 18];
+    double *A = cv->work; /* 27 x 18 */
     tensor_map(j, cv, A);
     sandwich(A, 27, cv->C, s2, out);
 }

@@ -27,8 +27,9 @@ typedef struct tfti_cov {
     double C[18 * 18];    /* covariance of those coordinates, 1 px */
     double cost;          /* cost of the features used, pixels^2 */
     double redundancy;    /* N - d of those features */
-    double work[27 * 18]; /* a derivative of the epipole's or transfer's
-                             covariance, off the stack (4 KB frames) */
+    double work[27 * 18]; /* the derivative of the tensor's, an epipole's
+                             or the transfer's covariance, off the stack
+                             (4 KB frames) */
 } tfti_cov;
 
 /* Form cv from j's refined solution over the features whose byte in
@@ -49,7 +50,7 @@ int tfti_cov_feature_view(const tfti_job *j, const tfti_cov *cv, size_t i,
                           tfti_lm_state *s1, double buf[8]);
 
 /* 27 x 27 of the returned unit tensor (rank 18). */
-void tfti_cov_tensor(const tfti_job *j, const tfti_cov *cv, double s2,
+void tfti_cov_tensor(const tfti_job *j, tfti_cov *cv, double s2,
                      double out[27 * 27]);
 /* 24 x 24 of P2, P3 as returned (row-major entries, P2 first). */
 void tfti_cov_cameras(const tfti_job *j, const tfti_cov *cv, double s2,
