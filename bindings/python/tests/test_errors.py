@@ -21,7 +21,7 @@ CLASSES = {
     15: trifocal.Concurrent, 16: trifocal.CoincidentCentres,
     17: trifocal.BadThreshold, 18: trifocal.BadConfidence,
     19: trifocal.NoGoodSample, 20: trifocal.OutOfRange,
-    21: trifocal.AtInfinity,
+    21: trifocal.AtInfinity, 22: trifocal.Unsupported,
 }
 
 

@@ -30,7 +30,7 @@ from ._errors import (AtInfinity, BadConfidence, BadThreshold, Coincident,
                       InvalidArgument, LapackError, LibraryNotFound, Misuse,
                       NoConvergence, NoGoodSample, NonFinite, NotSolved,
                       OutOfMemory, OutOfRange, ParseError, Planar, TooFew,
-                      TrifocalError, ZeroLength)
+                      TrifocalError, Unsupported, ZeroLength)
 from ._figures import Diagnostics, Inliers, Refinement, RobustInfo
 from ._free import (epipoles_from_tensor, fundamental_from_tensor,
                     tensor_from_cameras, tensor_transform, transfer_line,
@@ -77,6 +77,7 @@ __all__ = [
     "Coincident", "Collinear", "Degenerate", "NoConvergence", "OutOfMemory",
     "LapackError", "Misuse", "NotSolved", "ParseError", "Planar",
     "Concurrent", "CoincidentCentres", "BadThreshold", "BadConfidence",
-    "NoGoodSample", "OutOfRange", "AtInfinity", "LibraryNotFound",
+    "NoGoodSample", "OutOfRange", "AtInfinity", "Unsupported",
+    "LibraryNotFound",
     "library_path", "library_version", "strerror", "__version__",
 ]

@@ -13,7 +13,7 @@ written before the refinement still catches it. :class:`Planar`,
 :class:`Concurrent`, :class:`CoincidentCentres` and :class:`NoGoodSample`
 are :class:`Degenerate`; :class:`BadThreshold`, :class:`BadConfidence` and
 :class:`OutOfRange` are :class:`InvalidArgument`; every other code (also
-:class:`AtInfinity`) is its own family.
+:class:`AtInfinity` and :class:`Unsupported`) is its own family.
 
 The codes come from :mod:`trifocal._generated` (written from the header);
 this module does not load the library, so the loader can raise
@@ -49,6 +49,7 @@ __all__ = [
     "NoGoodSample",
     "OutOfRange",
     "AtInfinity",
+    "Unsupported",
     "LibraryNotFound",
     "error_class",
     "make_error",
@@ -219,6 +220,13 @@ class AtInfinity(TrifocalError):
     code = g.TFT_ERR_AT_INFINITY
 
 
+class Unsupported(TrifocalError):
+    """TFT_ERR_UNSUPPORTED: not in this build (the minimal core of the C
+    library, TFT_MINIMAL, leaves the feature out)."""
+
+    code = g.TFT_ERR_UNSUPPORTED
+
+
 class LibraryNotFound(ImportError):
     """The shared library libtrifocal could not be loaded.
 
@@ -237,7 +245,7 @@ _BY_CODE: Dict[int, Type[TrifocalError]] = {
                 Collinear, Degenerate, NoConvergence, OutOfMemory,
                 LapackError, Misuse, NotSolved, ParseError, Planar,
                 Concurrent, CoincidentCentres, BadThreshold, BadConfidence,
-                NoGoodSample, OutOfRange, AtInfinity)
+                NoGoodSample, OutOfRange, AtInfinity, Unsupported)
 }
 
 
