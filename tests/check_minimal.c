@@ -61,7 +61,7 @@ START_TEST(test_left_out_entries)
     const double l2[3] = {0.3, -0.7, 100.0}, l3[3] = {0.5, 0.2, -80.0};
     double xy[12];
     const size_t n[3] = {2, 2, 2};
-    unsigned char mask[16];
+    unsigned char mask[42]; /* 40 points, 2 lines */
     size_t line = 0, k = 0, bytes = 1;
     struct tft_problem dead;
     ts_scene(&s, 40, 2, 71);
