@@ -11,8 +11,10 @@ file(GLOB TFT_TEST_SOURCES CONFIGURE_DEPENDS
 # The minimal core (TFT_MINIMAL, src/minimal.txt) lacks what these suites
 # test; run_all.c leaves them out there too, and the other suites skip
 # their tests of left-out features (#ifndef TFT_MINIMAL).
+set(TFT_FULL_ONLY_SUITES six_point degeneracy robust refine_robust parse
+    line_points covariance covariance_api covariance_mc)
 if(TFT_MINIMAL)
-  foreach(suite six_point degeneracy robust refine_robust parse line_points)
+  foreach(suite ${TFT_FULL_ONLY_SUITES})
     list(REMOVE_ITEM TFT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_${suite}.c)
   endforeach()
 endif()
@@ -44,6 +46,12 @@ if(TFT_UNIT_PER_SUITE)
        REGEX "^Suite \\*[a-z0-9_]+_suite\\(void\\);$")
   list(TRANSFORM TFT_SUITES REPLACE "^Suite \\*([a-z0-9_]+)_suite.*" "\\1")
   foreach(suite IN LISTS TFT_SUITES)
+    # Not built in the minimal core, or (tensor, cameras: the free
+    # functions and the camera methods) with no test of its own there.
+    if(TFT_MINIMAL AND (suite IN_LIST TFT_FULL_ONLY_SUITES OR
+                        suite STREQUAL "tensor" OR suite STREQUAL "cameras"))
+      continue()
+    endif()
     add_test(NAME unit_${suite} COMMAND tft_tests)
     set_tests_properties(unit_${suite} PROPERTIES TIMEOUT ${TFT_UNIT_TIMEOUT}
       ENVIRONMENT "CK_RUN_SUITE=${suite}"
