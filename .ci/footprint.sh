@@ -75,7 +75,7 @@ if ! echo '#include <lapacke.h>' | "$ARM_CC" "${ARM_FLAGS[@]}" -E - \
 fi
 read -r -a LAPACKE_CFLAGS <<< "$(pkg-config --cflags lapacke 2>/dev/null || true)"
 
-# The sources of the full core (no minimal.c) or of the minimal one.
+# The sources of the full core (no left_out.c) or of the minimal one.
 sources() {
   local left_out="" f
   if [ "$1" = minimal ]; then
@@ -89,7 +89,7 @@ sources() {
       if [ "$1" = minimal ]; then
         grep -qxF "$rel" <<< "$left_out" && continue
       else
-        [ "$(basename "$f")" = minimal.c ] && continue
+        [ "$(basename "$f")" = left_out.c ] && continue
       fi
       echo "$f"
     done

@@ -1,6 +1,6 @@
 # The core, one folder per layer (src/README.md), one purpose per file.
 # The minimal core (TFT_MINIMAL) leaves out the sources minimal.txt lists
-# and builds the layers' minimal.c in their place; the full one skips those.
+# and builds the layers' left_out.c in their place; the full one skips those.
 set(TFT_LAYERS base mem linalg geom lm pipeline robust api)
 set(TFT_CORE_SOURCES)
 foreach(layer ${TFT_LAYERS})
@@ -19,7 +19,7 @@ if(TFT_MINIMAL)
     endif()
   endforeach()
 else()
-  list(FILTER TFT_CORE_SOURCES EXCLUDE REGEX "/minimal\\.c$")
+  list(FILTER TFT_CORE_SOURCES EXCLUDE REGEX "/left_out\\.c$")
 endif()
 
 add_library(trifocal_obj OBJECT ${TFT_CORE_SOURCES})

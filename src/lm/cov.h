@@ -41,9 +41,9 @@ void tfti_lm_cov_add(const tfti_lm_problem *lp, const tfti_lm_state *s,
 int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,
                         double C[18 * 18]);
 /* Blocks of feature i given C: Cii (k x k) and Cic (k x 18), row-major;
- * returns k (3 or 4). */
+ * returns k (3 or 4). U24 is scratch (off the stack: 4 KiB frames). */
 int tfti_lm_cov_feature(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         size_t i, const double *Bc, const double C[18 * 18],
-                        double *Cii, double *Cic);
+                        double *Cii, double *Cic, double U24[24 * 24]);
 
 #endif

@@ -61,8 +61,7 @@ static void block_pinv(const double *V, int k, double *Vi)
         }
 }
 
-/* Feature i's terms into b (U accumulates into U24 unless NULL); its
- * cost. */
+/* Feature i's terms into b (U accumulates into U24); its cost. */
 static double terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                     size_t i, const double *Bc, double *U24,
                     tfti_lm_block *b)
@@ -172,11 +171,12 @@ int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,
 
 int tfti_lm_cov_feature(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         size_t i, const double *Bc, const double C[18 * 18],
-                        double *Cii, double *Cic)
+                        double *Cii, double *Cic, double U24[24 * 24])
 {
     tfti_lm_block b;
     double Vi[16], Z[18 * 4], WV[18 * 4];
-    terms(lp, s, i, Bc, NULL, &b); /* its U is not needed here */
+    memset(U24, 0, 24 * 24 * sizeof(double));
+    terms(lp, s, i, Bc, U24, &b); /* its U is not needed here */
     int k = b.k;
     block_pinv(b.V, k, Vi);
     for (int r = 0; r < 18; r++)

@@ -34,7 +34,7 @@ static inline void accumulate_k(tfti_lm_block *b, int k, int cam,
     for (int a = 0; a < 12; a++) {
         double wa = w * jc[a];
         b->gc[o + a] += wa * r;
-        for (int c = 0; b->U && c < 12; c++) /* NULL: not wanted */
+        for (int c = 0; c < 12; c++)
             b->U[24 * (o + a) + o + c] += wa * jc[c];
     }
     for (int a = 0; a < 18; a++) {

@@ -122,7 +122,7 @@ static void point_sum(const double A[9], const double Cii[9], double s2,
         }
 }
 
-int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
+int tfti_cov_point(const tfti_job *j, tfti_cov *cv, size_t i,
                    double s2, double out[9])
 {
     tfti_lm_problem lp1;
@@ -135,7 +135,7 @@ int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
                             "no covariance of a point at infinity", "point",
                             i);
     tfti_cov_feature_view(j, cv, i, &lp1, &in1, &s1, Xn);
-    tfti_lm_cov_feature(&lp1, &s1, 0, cv->Bc, cv->C, Cii, Cic);
+    tfti_lm_cov_feature(&lp1, &s1, 0, cv->Bc, cv->C, Cii, Cic, cv->work);
     tfti_mat3_vec(cv->f.Ninv[0], Xn, Xh);
     Xh[3] = Xn[3];
     point_map(cv, Xn, Xh, A);

@@ -27,9 +27,10 @@ typedef struct tfti_cov {
     double C[18 * 18];    /* covariance of those coordinates, 1 px */
     double cost;          /* cost of the features used, pixels^2 */
     double redundancy;    /* N - d of those features */
-    double work[27 * 18]; /* the derivative of the tensor's, an epipole's
-                             or the transfer's covariance, off the stack
-                             (4 KB frames) */
+    double work[24 * 24]; /* the derivative of the tensor's, an epipole's
+                             or the transfer's covariance (27 x 18 at
+                             most), a point's U scratch (24 x 24): off the
+                             stack (4 KB frames) */
 } tfti_cov;
 
 /* Form cv from j's refined solution over the features whose byte in
@@ -60,7 +61,7 @@ int tfti_cov_epipole(const tfti_job *j, tfti_cov *cv, int v,
                      double s2, double out[4]);
 /* 3 x 3 of point i's Euclidean coordinates (pixel frame). Codes:
  * TFT_OK, TFT_ERR_AT_INFINITY, TFT_ERR_DEGENERATE. */
-int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
+int tfti_cov_point(const tfti_job *j, tfti_cov *cv, size_t i,
                    double s2, double out[9]);
 /* Eq. 7 of x1, x2 by the returned tensor and the 2 x 2 covariance of x3:
  * the tensor's, plus that of the measured x1, x2 when cov12 (4 x 4 of

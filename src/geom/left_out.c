@@ -1,5 +1,5 @@
 /*
- * minimal.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt
+ * left_out.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt
  * lists what it leaves out of geom/), in place of:
  *  - degeneracy*.c: the degeneracy test keeps its exact part, s26 <=
  *    1e-9 s1 (the equations leave the tensor undetermined), which fails

@@ -1,5 +1,5 @@
 /*
- * minimal.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt):
+ * left_out.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt):
  * the public entry points of what it leaves out return TFT_ERR_UNSUPPORTED
  * (after the handle check, so a dead handle is still MISUSE): robust
  * estimation, the text parser, lines given by many points, the
