@@ -47,7 +47,10 @@ INDIRECT = {
     "tft_problem_create_with": HOOKS,
     "tft_problem_destroy": HOOKS,
     "each_point": ["centroid_fn", "spread_fn"],
-    "tfti_lm_run": [],  # lp->solve_step: only the benchmark sets it
+    # lp->solve_step (lm.c's fixed-lambda step, trust.c's trust-region
+    # step): only the benchmark sets it
+    "tfti_lm_run": [],
+    "tfti_lm_trust_step": [],
 }
 
 

@@ -24,8 +24,8 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
                            double P2[12], double P3[12]);
 /* Bytes tfti_cameras_recompute holds. */
 void tfti_recompute_workspace(tfti_wsum *w);
-/* Section 5.2 on a 27 x 27 upper triangle R (column-major, |R t| = |A
- * t|): the unit-norm valid tensor t(a4, b4) minimising |R t| (unit
+/* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|: a QR
+ * triangle, or one with its columns permuted back): the unit-norm valid tensor t(a4, b4) minimising |R t| (unit
  * epipoles) and the cameras' coefficients y, t = H y (tfti_h_apply);
  * scratch holds TFTI_RECOMPUTE_SMALL_SCRATCH doubles. */
 #define TFTI_RECOMPUTE_SMALL_SCRATCH (27 * 15 + 15 * 15 + 120 + 15 * 15 + 15)

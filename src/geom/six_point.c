@@ -214,9 +214,10 @@ static int pixel_camera(const six_view V[3], const six_frame *fr,
     return TFT_OK;
 }
 
-/* The solutions of one basis, with what the frame test needs. */
+/* The solutions of one basis, with what the frame test needs (skipped
+ * when quick). */
 typedef struct six_set {
-    int count;
+    int count, quick;
     double P[3][24], T[3][27];
     double Y[3][24], C[3][12]; /* the six points and centres, basis frame */
     double quality; /* min(image score, frame spread) over the solutions */
@@ -252,6 +253,10 @@ static int one_solution(const six_view V[3], const six_frame *fr,
     tfti_tensor_of_cameras_I(P, P + 12, T);
     if (!unit_sign(T, 27))
         return TFT_ERR_DEGENERATE;
+    if (set->quick) {
+        set->count++;
+        return TFT_OK;
+    }
     structure(fr->b, fr->e, X6, set->Y[set->count]);
     tfti_six_centres(c, set->C[set->count]);
     set->quality = min2(set->quality,
@@ -344,7 +349,7 @@ static int solve_sets(const six_view V[3], six_set *set, double P[3][24],
     if (set->count == 0)
         return TFT_ERR_DEGENERATE;
     keep(set, P, T, count);
-    if (set->quality >= QUALITY_GOOD ||
+    if (set->quick || set->quality >= QUALITY_GOOD ||
         (b = predicted_best(set, bases, score, &q)) < 0)
         return TFT_OK;
     q0 = set->quality;
@@ -354,8 +359,8 @@ static int solve_sets(const six_view V[3], six_set *set, double P[3][24],
     return TFT_OK;
 }
 
-int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
-                   int *count)
+static int six_point(const double xy[36], double P[3][24], double T[3][27],
+                     int *count, int quick)
 {
     six_view V[3];
     six_set set;
@@ -367,5 +372,18 @@ int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
     for (int v = 0; v < 3; v++)
         if (normalise(xy, v, &V[v]))
             return TFT_ERR_DEGENERATE;
+    set.quick = quick;
     return solve_sets(V, &set, P, T, count);
+}
+
+int tfti_six_point(const double xy[36], double P[3][24], double T[3][27],
+                   int *count)
+{
+    return six_point(xy, P, T, count, 0);
+}
+
+int tfti_six_point_quick(const double xy[36], double P[3][24],
+                         double T[3][27], int *count)
+{
+    return six_point(xy, P, T, count, 1);
 }

@@ -38,10 +38,15 @@ static void store_feature(const tfti_input *in, tfti_lm_normal *nrm,
 
 /* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24, one column of U24 Bc at a time
  * (the same sums in the same order as with the whole product, without its
- * 3.4 KB on the stack). */
+ * 3.4 KB on the stack). The terms fill U24's upper triangle only; the
+ * lower one is copied from it first (lm/covariance.c reads all of U24). */
 static void project_cameras(tfti_lm_normal *nrm)
 {
-    const double *U24 = nrm->U24, *Bc = nrm->Bc;
+    double *U24 = nrm->U24;
+    const double *Bc = nrm->Bc;
+    for (int a = 0; a < 24; a++)
+        for (int c = 0; c < a; c++)
+            U24[24 * a + c] = U24[24 * c + a];
     for (int r = 0; r < 18; r++) {
         double acc = 0.0;
         for (int a = 0; a < 24; a++)

@@ -11,6 +11,7 @@ void tfti_lm_problem_init(tfti_lm_problem *lp, const tfti_ctx *c,
     lp->in = in;
     lp->f = f;
     lp->opt = *o;
+    lp->refit = TFTI_LM_REFIT;
     for (int v = 0; v < 3; v++)
         lp->scale[v] = f->N[v][0]; /* normalised units per pixel */
 }

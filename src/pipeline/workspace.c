@@ -44,9 +44,20 @@ void tfti_results_workspace(tfti_wsum *w, size_t n, size_t m)
     tfti_wsum_features(w, 0, n, 0, m, 1);
 }
 
-/* refine.c: the state, then the LM loop's work. */
+/* refine.c: the state, then the LM loop's work; where other starts are
+ * possible (starts.c) a second state, and on it either a linear solve's
+ * job and temporaries or the LM loop's work. */
 void tfti_refine_workspace(tfti_wsum *w, size_t n, size_t m)
 {
+    tfti_wsum run = {0, 0}, solve = {0, 0};
     tfti_lm_state_workspace(w, n, m);
-    tfti_lm_run_workspace(w, n, m);
+    tfti_lm_run_workspace(&run, n, m);
+#ifndef TFT_MINIMAL /* the minimal core has no other starts */
+    if (tfti_starts_possible(n, m)) {
+        tfti_lm_state_workspace(w, n, m);
+        tfti_wsum_block(&solve, tfti_starts_linear_bytes());
+        tfti_solve_workspace(&solve, n, m);
+    }
+#endif
+    tfti_wsum_add_max(w, &run, &solve);
 }

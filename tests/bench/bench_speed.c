@@ -16,9 +16,11 @@
  *
  * Every figure is the median over repeated in-process runs (CLOCK_MONOTONIC;
  * one untimed warm-up solve, then each timed run of a fast call repeats it
- * until >= 20 ms have passed).
+ * until >= 20 ms have passed). --cpu times the process's CPU instead
+ * (CLOCK_PROCESS_CPUTIME_ID): on a machine shared with other jobs it leaves
+ * out the time spent waiting for a core.
  *
- *   bench_speed [--quick] [--big] [--scenes N] [--results]
+ *   bench_speed [--quick] [--big] [--cpu] [--scenes N] [--results]
  *               [--only solve|paper0|robust|refine]
  *   bench_speed --dump CASE FILE
  *   bench_speed --file FILE [--modes M,M,...] [--reps N]
@@ -85,11 +87,12 @@ static double refine_iterations(const tft_problem *p)
 #define MIN_BATCH_S 0.02
 
 static int results; /* --results: RESULT lines too (set once by main) */
+static clockid_t bench_clock = CLOCK_MONOTONIC; /* --cpu: the process's */
 
 static double now_s(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(bench_clock, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -514,7 +517,7 @@ static int time_file(const char *path, unsigned modes, int reps)
 
 static int usage(FILE *f, int status)
 {
-    fprintf(f, "usage: bench_speed [--quick] [--big] [--scenes N] "
+    fprintf(f, "usage: bench_speed [--quick] [--big] [--cpu] [--scenes N] "
                "[--results]\n"
                "                   [--only solve|paper0|robust|refine]\n"
                "       bench_speed --dump CASE FILE   (CASE: 7 12 100 "
@@ -537,6 +540,8 @@ int main(int argc, char **argv)
             quick = 1;
         else if (!strcmp(argv[i], "--big"))
             big = 1;
+        else if (!strcmp(argv[i], "--cpu"))
+            bench_clock = CLOCK_PROCESS_CPUTIME_ID;
         else if (!strcmp(argv[i], "--results"))
             results = 1;
         else if (!strcmp(argv[i], "--only") && i + 1 < argc)
@@ -564,7 +569,8 @@ int main(int argc, char **argv)
         return time_file(file, modes, reps);
     if (!scenes)
         scenes = quick ? 3 : REPEATS;
-    printf("libtrifocal %s\n\n", tft_version());
+    printf("libtrifocal %s%s\n\n", tft_version(),
+           bench_clock == CLOCK_MONOTONIC ? "" : " (CPU time of the process)");
     if (!only || !strcmp(only, "solve"))
         bench_solve(quick);
     if (!only || !strcmp(only, "paper0"))

@@ -40,6 +40,7 @@ Suite *refine_api_suite(void);
 Suite *refine_start_suite(void);
 Suite *refine_stats_suite(void);
 Suite *refine_jac_suite(void);
+Suite *lm_trust_suite(void);
 Suite *refine_robust_suite(void);
 Suite *refine_alloc_suite(void);
 Suite *infinity_suite(void);
@@ -57,5 +58,7 @@ Suite *covariance_suite(void);
 Suite *covariance_api_suite(void);
 Suite *covariance_mc_suite(void);
 Suite *files_suite(void);
+Suite *first_order_suite(void);
+Suite *sprt_suite(void);
 
 #endif
