@@ -26,6 +26,7 @@ option(TFT_BUILD_TESTS "Build the Check test suite" ON)
 option(TFT_BUILD_BENCH "Build the benchmark programs" ON)
 option(TFT_BUILD_CLI "Build the tft command-line program" ON)
 option(TFT_FUZZ "Build the libFuzzer targets (clang; see .ci/fuzz.sh)" OFF)
+option(TFT_MINIMAL "Build the minimal core: the linear pipeline, the LM and caller memory (src/minimal.txt)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -68,19 +69,25 @@ set(TFT_TEST_TIMEOUT_FACTOR ${TFT_TIMEOUT_FACTOR_DEFAULT} CACHE STRING
 
 enable_testing()
 add_subdirectory(src)
-if(TFT_BUILD_CLI)
+# The CLI and the benchmarks use what the minimal core leaves out (the
+# text parser, robust estimation, the six-point solver): not built there.
+if(TFT_BUILD_CLI AND NOT TFT_MINIMAL)
   add_subdirectory(src/cli)
 endif()
 if(TFT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(TFT_BUILD_BENCH)
+if(TFT_BUILD_BENCH AND NOT TFT_MINIMAL)
   add_subdirectory(tests/bench)
 endif()
 if(TFT_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-add_subdirectory(examples)
+# The examples use what the minimal core leaves out (the free functions,
+# the text parser, robust estimation, the covariances).
+if(NOT TFT_MINIMAL)
+  add_subdirectory(examples)
+endif()
 
 # ---- install: header, both libraries, pkg-config, CMake package ----
 # Components (the Debian packages of cmake/packaging.cmake): runtime (the

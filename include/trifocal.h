@@ -137,9 +137,11 @@ typedef enum tft_status {
                                        degenerate, or no model reached enough
                                        inliers for the final solve */
     TFT_ERR_OUT_OF_RANGE = 20,    /**< a coordinate beyond +-1e100 pixels */
-    TFT_ERR_AT_INFINITY = 21      /**< the quantity asked for is at infinity
+    TFT_ERR_AT_INFINITY = 21,     /**< the quantity asked for is at infinity
                                        (an epipole, a 3D point): it has no
                                        covariance in pixels or coordinates */
+    TFT_ERR_UNSUPPORTED = 22      /**< not in this build: the minimal core
+                                       (TFT_MINIMAL) leaves it out */
 } tft_status;
 
 /** English description of a status code.
@@ -449,7 +451,11 @@ typedef enum tft_camera_method {
  *         an integer option, or a value out of range: the message names
  *         the option and its range; the option keeps its value
  * @retval TFT_ERR_NONFINITE value is NaN or Inf
- * @retval TFT_ERR_MISUSE p is not a live handle */
+ * @retval TFT_ERR_MISUSE p is not a live handle
+ * @retval TFT_ERR_UNSUPPORTED in the minimal core (TFT_MINIMAL), a value
+ *         other than the default of an option flagged
+ *         TFT_OPTION_DEFAULT_ONLY (camera_method, point_reweight and the
+ *         ransac_ options) */
 TFT_API int tft_set_option(tft_problem *p, int key, double value);
 /** Get an option. Integer and enum options give integral values.
  * @param p the handle
@@ -482,7 +488,10 @@ typedef enum tft_option_type {
 /** Flags of an option (tft_option_info). */
 typedef enum tft_option_flags {
     TFT_OPTION_MIN_EXCLUDED = 1, /**< the range is (min, max] */
-    TFT_OPTION_MIN_OR_MAX = 2    /**< min and max are the only values */
+    TFT_OPTION_MIN_OR_MAX = 2,   /**< min and max are the only values */
+    TFT_OPTION_DEFAULT_ONLY = 4  /**< this build takes the default value only
+                                      (the minimal core leaves the feature
+                                      out): others give TFT_ERR_UNSUPPORTED */
 } tft_option_flags;
 
 /** Number of option keys.
@@ -896,6 +905,10 @@ typedef enum tft_diagnostic {
  * @retval TFT_ERR_INVALID_ARGUMENT for an unknown key or NULL value (or a
  *         NULL p)
  * @retval TFT_ERR_LAPACK measuring an indicator failed
+ * @retval TFT_ERR_NOMEM the indicators a solve with a clear null space
+ *         did not need are measured on the first call (one pass over the
+ *         data, 7 KB through the handle's allocator, within
+ *         tft_workspace_size): the allocator failed, nothing changed
  * @retval TFT_ERR_MISUSE p is not a live handle */
 TFT_API int tft_get_diagnostic(const tft_problem *p, int key, double *value);
 
@@ -1071,7 +1084,10 @@ TFT_API int tft_covariance_size(int kind, size_t *count);
  *         TFT_OPT_NOISE_SIGMA
  * @retval TFT_ERR_DEGENERATE the reduced camera system vanished
  * @retval TFT_ERR_NOMEM the first request after a refinement could not
- *         allocate the reduced camera system
+ *         allocate the reduced camera system (or, for the while, its
+ *         sums)
+ * @retval TFT_ERR_UNSUPPORTED the minimal core (TFT_MINIMAL) has no
+ *         covariances
  * @retval TFT_ERR_LAPACK
  */
 TFT_API int tft_get_covariance(tft_problem *p, int kind, size_t index,

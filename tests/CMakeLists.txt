@@ -8,11 +8,22 @@ file(GLOB TFT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/check_*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c)
 
+# The minimal core (TFT_MINIMAL, src/minimal.txt) lacks what these suites
+# test; run_all.c leaves them out there too, and the other suites skip
+# their tests of left-out features (#ifndef TFT_MINIMAL).
+set(TFT_FULL_ONLY_SUITES six_point degeneracy robust refine_robust parse
+    line_points covariance covariance_api covariance_mc first_order sprt)
+if(TFT_MINIMAL)
+  foreach(suite ${TFT_FULL_ONLY_SUITES})
+    list(REMOVE_ITEM TFT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_${suite}.c)
+  endforeach()
+endif()
+
 add_executable(tft_tests ${TFT_TEST_SOURCES})
 target_include_directories(tft_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_options(tft_tests PRIVATE ${TFT_WARN})
 target_compile_definitions(tft_tests PRIVATE _XOPEN_SOURCE=700
-  TFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  TFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" $<$<BOOL:${TFT_MINIMAL}>:TFT_MINIMAL>)
 target_link_libraries(tft_tests PRIVATE trifocal_internal tftsynth
   PkgConfig::CHECK m)
 
@@ -35,6 +46,12 @@ if(TFT_UNIT_PER_SUITE)
        REGEX "^Suite \\*[a-z0-9_]+_suite\\(void\\);$")
   list(TRANSFORM TFT_SUITES REPLACE "^Suite \\*([a-z0-9_]+)_suite.*" "\\1")
   foreach(suite IN LISTS TFT_SUITES)
+    # Not built in the minimal core, or (tensor, cameras: the free
+    # functions and the camera methods) with no test of its own there.
+    if(TFT_MINIMAL AND (suite IN_LIST TFT_FULL_ONLY_SUITES OR
+                        suite STREQUAL "tensor" OR suite STREQUAL "cameras"))
+      continue()
+    endif()
     add_test(NAME unit_${suite} COMMAND tft_tests)
     set_tests_properties(unit_${suite} PROPERTIES TIMEOUT ${TFT_UNIT_TIMEOUT}
       ENVIRONMENT "CK_RUN_SUITE=${suite}"
@@ -47,7 +64,9 @@ endif()
 
 # No allocator call from a handle in a caller-owned buffer (own executable).
 add_subdirectory(noheap)
-add_subdirectory(threads)
+if(NOT TFT_MINIMAL) # its jobs solve robustly
+  add_subdirectory(threads)
+endif()
 
 # The layer rule of src/README.md over includes and object symbols, and
 # the checker refusing planted upward edges.

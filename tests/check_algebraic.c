@@ -40,6 +40,7 @@ static void class_scene(int c, unsigned long seed, double sigma,
         tfs_scene_add_noise(s, sigma, seed * 7919u + 13u);
 }
 
+#ifndef TFT_MINIMAL /* tfti_algebraic_epipoles_err is not in the minimal core */
 /* |A t| before/after the minimisation, in storage mode 'mode'. */
 static void algebraic_errors(const tfs_scene *s, int eq, int mode,
                              double err[2])
@@ -53,7 +54,7 @@ static void algebraic_errors(const tfs_scene *s, int eq, int mode,
     ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f, &p->job.lin,
                                         mode, &sys, t, sv), TFT_OK);
     ck_assert_int_eq(tfti_epipoles(t, a4, b4), TFT_OK);
-    ck_assert_int_eq(tfti_algebraic_epipoles(&p->ctx, &sys, a4, b4, err),
+    ck_assert_int_eq(tfti_algebraic_epipoles_err(&p->ctx, &sys, a4, b4, err),
                      TFT_OK);
     ck_assert_double_le(fabs(tg_norm(a4, 3) - 1.0), 1e-12);
     ck_assert_double_le(fabs(tg_norm(b4, 3) - 1.0), 1e-12);
@@ -89,6 +90,7 @@ START_TEST(test_never_increases)
     ck_assert_int_ge(2 * lowered, trials);
 }
 END_TEST
+#endif
 
 static int cmp(const void *a, const void *b)
 {
@@ -194,7 +196,7 @@ START_TEST(test_exact_stays_exact)
         ck_assert_int_eq(tfs_scene_house(&s, 44), 0);
     for (int e = 0; e < 2; e++)
         for (int eq = 4; eq <= 9; eq += 5)
-            for (int w = 0; w < 4; w++)
+            for (int w = 0; w < (TS_FULL ? 4 : 1); w++) /* point weights */
                 for (int l = 0; l <= 2; l += 2) {
                     int o[5] = {e, eq, w ? 2 : 0, w ? w - 1 : 0, l};
                     assert_exact(&s, o);
@@ -355,7 +357,8 @@ START_TEST(test_paths_agree)
         tfti_sys sys;
         double sv[27];
         ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, eq);
-        ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
+        if (TS_FULL) /* no point re-weighting in the minimal core */
+            ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
         ts_option(p, TFT_OPT_LINE_REWEIGHT, 1);
         p->job.lin.point_weight_kind = kind;
         ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
@@ -371,6 +374,7 @@ START_TEST(test_paths_agree)
 }
 END_TEST
 
+#ifndef TFT_MINIMAL /* the unstaged moments are not in the minimal core */
 /* The Kronecker form of eq. (11)'s normal matrix (and of eq. 9's, and of
  * a line's eq. 5), summed as moments and spread into G, is the sum of the
  * rows' outer products, scaled u1 (per-point weight) included. */
@@ -413,6 +417,7 @@ START_TEST(test_gram_kronecker)
         ck_assert_double_le(fabs(g[k] - h[k]), 1e-13 * (1.0 + fabs(h[k])));
 }
 END_TEST
+#endif
 
 static void try_set(tft_problem *p, int key, double v, int want)
 {
@@ -440,14 +445,16 @@ START_TEST(test_options)
     try_set(p, TFT_OPT_EPIPOLES, 0.5, E);
     try_set(p, TFT_OPT_EPIPOLES, NAN, TFT_ERR_NONFINITE);
     ck_assert(get(p, TFT_OPT_EPIPOLES) == TFT_EPIPOLES_ALGEBRAIC);
-    try_set(p, TFT_OPT_POINT_REWEIGHT, 3, TFT_OK);
-    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 3.0);
-    try_set(p, TFT_OPT_POINT_REWEIGHT, 100, TFT_OK);
+    /* the minimal core takes the default (0) only */
+    const int U = TS_FULL ? TFT_OK : TFT_ERR_UNSUPPORTED;
+    try_set(p, TFT_OPT_POINT_REWEIGHT, 3, U);
+    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == (TS_FULL ? 3.0 : 0.0));
+    try_set(p, TFT_OPT_POINT_REWEIGHT, 100, U);
     try_set(p, TFT_OPT_POINT_REWEIGHT, 101, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, -1, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, 1.5, E);
     try_set(p, TFT_OPT_POINT_REWEIGHT, INFINITY, TFT_ERR_NONFINITE);
-    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 100.0);
+    ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == (TS_FULL ? 100.0 : 0.0));
     try_set(p, TFT_OPT_POINT_REWEIGHT, 0, TFT_OK);
     ck_assert(get(p, TFT_OPT_POINT_REWEIGHT) == 0.0);
     tft_problem_destroy(p);
@@ -488,12 +495,17 @@ Suite *algebraic_suite(void)
     Suite *s = suite_create("algebraic");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
+#ifndef TFT_MINIMAL
     tcase_add_loop_test(tc, test_never_increases, 0, N_CLASSES);
+#endif
     tcase_add_loop_test(tc, test_median_lower, 0, 2 * N_CLASSES);
     tcase_add_loop_test(tc, test_never_worse_than_prop2, 0, 8);
     tcase_add_loop_test(tc, test_exact_stays_exact, 0, 5);
-    tcase_add_test(tc, test_weights_are_distances);
+    if (TS_FULL) /* the point weights: not in the minimal core */
+        tcase_add_test(tc, test_weights_are_distances);
+#ifndef TFT_MINIMAL
     tcase_add_test(tc, test_gram_kronecker);
+#endif
     tcase_add_loop_test(tc, test_paths_agree, 0, 12);
     tcase_add_loop_test(tc, test_residual_estimate, 0, 6);
     tcase_add_test(tc, test_options);

@@ -124,9 +124,16 @@ START_TEST(test_large_input_file)
     ck_assert_msg(text && got == (size_t)len, "read back %zu of %ld bytes",
                   got, len);
 
-    /* The head of the file is a correspondence file like any other. */
+    /* The head of the file is a correspondence file like any other (the
+     * minimal core has no text parser). */
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     rc = tft_add_text(p, text, got, &line);
+    if (!TS_FULL) {
+        ck_assert_int_eq(rc, TFT_ERR_UNSUPPORTED);
+        tft_problem_destroy(p);
+        free(text);
+        return;
+    }
     ck_assert_msg(rc == TFT_OK, "add_text, line %zu: %s", line,
                   tft_errmsg(p));
     ck_assert_int_eq(tft_point_count(p, &n), TFT_OK);

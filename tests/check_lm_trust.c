@@ -135,7 +135,11 @@ START_TEST(test_starts_never_higher)
         restarted += tr_info(p, TFT_INFO_ITERATIONS) > sum.iterations;
         tft_problem_destroy(p);
     }
+#ifdef TFT_MINIMAL /* one descent: the minimal core has no other starts */
+    ck_assert_int_eq(restarted, 0);
+#else
     ck_assert_int_gt(restarted, 0); /* the extra starts were exercised */
+#endif
 }
 END_TEST
 

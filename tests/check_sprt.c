@@ -199,7 +199,7 @@ START_TEST(test_null_small)
     tfs_rng g;
     const int m = _i == 0 ? 26 : 28;
     double A[28 * 27], B[28 * 27], C[28 * 27], M[27 * 27], x[27], sv[27];
-    double Vt[27 * 27];
+    double Vt[27 * 27], W[TFTI_NULL_SMALL_SCRATCH];
     ck_assert_int_eq(tft_problem_create(&p), TFT_OK);
     tfs_rng_seed(&g, 81);
     for (int i = 0; i < 26 * 27; i++)
@@ -214,7 +214,7 @@ START_TEST(test_null_small)
     for (int i = 0; i < m; i++) /* column-major copy for LAPACK */
         for (int j = 0; j < 27; j++)
             C[i + m * j] = A[27 * i + j];
-    ck_assert_int_eq(tfti_null_small(m, B, M, x), TFT_OK);
+    ck_assert_int_eq(tfti_null_small(m, B, M, x, W), TFT_OK);
     ck_assert_int_eq(tfti_svd_vt(&p->ctx, m, 27, C, sv, Vt), TFT_OK);
     double ax = 0.0, top = sv[0];
     for (int i = 0; i < m; i++)
@@ -238,8 +238,8 @@ START_TEST(test_null_small)
     }
     for (int i = 0; i < m * 27; i++) /* rank 25: degenerate */
         B[i] = A[i % (25 * 27)];
-    ck_assert_int_eq(tfti_null_small(m, B, M, x), TFT_ERR_DEGENERATE);
-    ck_assert_int_eq(tfti_null_small(25, B, M, x), TFT_ERR_INVALID_ARGUMENT);
+    ck_assert_int_eq(tfti_null_small(m, B, M, x, W), TFT_ERR_DEGENERATE);
+    ck_assert_int_eq(tfti_null_small(25, B, M, x, W), TFT_ERR_INVALID_ARGUMENT);
     tft_problem_destroy(p);
 }
 END_TEST

@@ -40,6 +40,8 @@ const (
 	StatusOutOfRange        Status = C.TFT_ERR_OUT_OF_RANGE       // a coordinate beyond +-1e100 pixels
 	// Its own family: no covariance of an epipole or a 3D point at infinity.
 	StatusAtInfinity Status = C.TFT_ERR_AT_INFINITY // the quantity asked for is at infinity
+	// Its own family: the minimal core (TFT_MINIMAL) leaves the feature out.
+	StatusUnsupported Status = C.TFT_ERR_UNSUPPORTED // not in this build
 )
 
 var statusNames = map[Status]string{
@@ -54,7 +56,8 @@ var statusNames = map[Status]string{
 	StatusCoincidentCentres: "TFT_ERR_COINCIDENT_CENTRES",
 	StatusBadThreshold:      "TFT_ERR_BAD_THRESHOLD", StatusBadConfidence: "TFT_ERR_BAD_CONFIDENCE",
 	StatusNoGoodSample: "TFT_ERR_NO_GOOD_SAMPLE", StatusOutOfRange: "TFT_ERR_OUT_OF_RANGE",
-	StatusAtInfinity: "TFT_ERR_AT_INFINITY",
+	StatusAtInfinity:  "TFT_ERR_AT_INFINITY",
+	StatusUnsupported: "TFT_ERR_UNSUPPORTED",
 }
 
 // Base is the family of the code (tft_status_base): the older code it
@@ -86,8 +89,8 @@ func (s Status) Text() string {
 // family matches the codes that refine it (Status.Base, tft_status_base):
 // ErrDegenerate matches ErrPlanar, ErrConcurrent, ErrCoincidentCentres and
 // ErrNoGoodSample; ErrInvalidArgument matches ErrBadThreshold,
-// ErrBadConfidence and ErrOutOfRange; every other code (also ErrAtInfinity)
-// is its own family. errors.As gives the fields.
+// ErrBadConfidence and ErrOutOfRange; every other code (also ErrAtInfinity and
+// ErrUnsupported) is its own family. errors.As gives the fields.
 type Error struct {
 	Code    Status
 	Message string
@@ -154,6 +157,7 @@ var (
 	ErrNoGoodSample      = sentinel(StatusNoGoodSample)
 	ErrOutOfRange        = sentinel(StatusOutOfRange)
 	ErrAtInfinity        = sentinel(StatusAtInfinity)
+	ErrUnsupported       = sentinel(StatusUnsupported)
 
 	// ErrClosed is returned by every method of a Problem after Close. Its
 	// Code is StatusMisuse (errors.Is(err, ErrMisuse) holds too); the

@@ -51,6 +51,7 @@ func TestSentinelsAreDistinct(t *testing.T) {
 		trifocal.ErrPlanar, trifocal.ErrConcurrent, trifocal.ErrCoincidentCentres,
 		trifocal.ErrBadThreshold, trifocal.ErrBadConfidence, trifocal.ErrNoGoodSample,
 		trifocal.ErrOutOfRange, trifocal.ErrAtInfinity,
+		trifocal.ErrUnsupported,
 	}
 	// the codes that refine an older one also match its sentinel (and
 	// nothing else): the families of tft_status_base

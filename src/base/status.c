@@ -25,6 +25,7 @@ static const char *const texts[] = {
     "no robust model",
     "coordinate out of range (beyond +-1e100 pixels)",
     "at infinity: no covariance in pixels or coordinates",
+    "not in this build: the minimal core (TFT_MINIMAL) leaves it out",
 };
 
 const char *tfti_status_text(int code)

@@ -81,6 +81,7 @@ static int settle(const alg_ctx *c, alg_state *x)
     return 1;
 }
 
+#ifndef TFT_MINIMAL /* the tests' measure, left out of the minimal core */
 /* |A t(e)| for the tensor the pipeline computes (tfti_cameras_recompute,
  * refined against the equations), with the normal matrix from the
  * equations themselves. */
@@ -97,6 +98,7 @@ static int exact_error(alg_ctx *c, const double e[6], double *err)
         *err = sqrt(apply(c, t, r));
     return TFT_OK;
 }
+#endif
 
 /* dt/dp_q (raw, before normalising t) for parameter q: a4's tangent
  * directions (q 0, 1), b4's (2, 3), then y's entries (eq. 3: t_i^{jk} =
@@ -239,7 +241,7 @@ static int minimise_from(alg_ctx *c, const double e0[6], double e[6])
 }
 
 int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
-                            double a4[3], double b4[3], double err[2])
+                            double a4[3], double b4[3])
 {
     alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
     double e0[6], e[6];
@@ -259,10 +261,34 @@ int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
         return rc;
     memcpy(a4, e, 3 * sizeof(double));
     memcpy(b4, e + 3, 3 * sizeof(double));
-    if (err && (rc = exact_error(&c, e0, &err[0])) == TFT_OK)
-        rc = exact_error(&c, e, &err[1]);
-    return err ? rc : TFT_OK;
+    return TFT_OK;
 }
+
+#ifndef TFT_MINIMAL
+/* Apart from the pipeline's entry: its recomputations deepen the stack,
+ * and only the tests and experiments ask for them (not in the minimal
+ * core). */
+int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
+                                double a4[3], double b4[3], double err[2])
+{
+    alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
+    double e0[6], e[6];
+    for (int i = 0; i < 3; i++) {
+        e0[i] = a4[i];
+        e0[3 + i] = b4[i];
+    }
+    tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
+    tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
+    int rc = tfti_algebraic_epipoles(ctx, s, a4, b4);
+    if (rc)
+        return rc;
+    memcpy(e, a4, 3 * sizeof(double));
+    memcpy(e + 3, b4, 3 * sizeof(double));
+    if ((rc = exact_error(&c, e0, &err[0])) == TFT_OK)
+        rc = exact_error(&c, e, &err[1]);
+    return rc;
+}
+#endif
 
 void tfti_algebraic_epipoles_workspace(tfti_wsum *w)
 {

@@ -49,7 +49,7 @@
 #include <string.h>
 #include "geom/degeneracy.h"
 
-#define GAP_EXACT 1e-9
+#define GAP_EXACT TFTI_GAP_EXACT
 #define GAP_GATE 1e-6
 #define RATIO_GATE 0.25
 #define KAPPA 6.0
@@ -259,7 +259,7 @@ int tfti_degeneracy_check(const tfti_ctx *c, const tfti_input *in,
                           const tfti_frames *f, const double t[27],
                           const double sv[27], tfti_diag *d)
 {
-    int rc = tfti_diag_measure(in, f, t, sv, needs_fits(sv), d);
+    int rc = tfti_diag_measure(c, in, f, t, sv, needs_fits(sv), d);
     if (rc)
         return tfti_fail(c->msg, rc, "degeneracy indicators");
     verdict r = judge(d, in->n, in->m);
@@ -272,11 +272,12 @@ int tfti_degeneracy_camera(const tfti_ctx *c, const tfti_input *in,
 {
     verdict r = {TFT_OK, 0, 0.0};
     double t[27], sv[27];
+    int m = TFT_OK;
     memcpy(t, d->t, sizeof t);
     memcpy(sv, d->sv, sizeof sv);
     if (rc == TFT_ERR_DEGENERATE && d->valid && !d->complete &&
-        tfti_diag_measure(in, f, t, sv, 1, d) != TFT_OK)
-        return tfti_fail(c->msg, TFT_ERR_LAPACK, "degeneracy indicators");
+        (m = tfti_diag_measure(c, in, f, t, sv, 1, d)) != TFT_OK)
+        return tfti_fail(c->msg, m, "degeneracy indicators");
     if (rc == TFT_ERR_DEGENERATE && d->valid)
         r = cause(d, in->n, noise_tol(d, in->n, in->m));
     if (r.code == TFT_OK)

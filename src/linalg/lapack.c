@@ -15,6 +15,7 @@
  * which at these sizes buys nothing: the instruction count of a 7-point
  * solve is the same with 896. */
 #define SMALL_WORK 160
+#define QR_COMPLEMENT_N 16 /* most columns of tfti_qr_complement */
 
 /* dgesvd's dbdsqr can loop for ever on a NaN or Inf (found by
  * tests/fuzz), so the SVDs refuse such input. */
@@ -58,6 +59,29 @@ int tfti_svd_small(int m, int n, double *A, double *s, double *U,
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
 }
 
+/* A = Q R (dgeqrf), then Q applied to [0; I] (dormqr): the last m - n
+ * columns of Q. They are the columns dgesvd's full U (jobu = 'A') carries
+ * after the first n, since dgesvd forms that U from the same QR, without
+ * the m x m array. */
+int tfti_qr_complement(int m, int n, double *A, double *Q)
+{
+    double tau[QR_COMPLEMENT_N], work[SMALL_WORK];
+    int k = m - n;
+    if (n < 1 || n > QR_COMPLEMENT_N || k < 1 || k > SMALL_WORK ||
+        !finite_matrix(m, n, A))
+        return TFT_ERR_LAPACK;
+    lapack_int info = LAPACKE_dgeqrf_work(LAPACK_COL_MAJOR, m, n, A, m, tau,
+                                          work, SMALL_WORK);
+    if (info != 0)
+        return TFT_ERR_LAPACK;
+    for (int c = 0; c < k; c++)
+        for (int r = 0; r < m; r++)
+            Q[r + m * c] = r == n + c ? 1.0 : 0.0;
+    info = LAPACKE_dormqr_work(LAPACK_COL_MAJOR, 'L', 'N', m, k, n, A, m, tau,
+                               Q, m, work, SMALL_WORK);
+    return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
+}
+
 /* Block size of the triangular-pentagonal QR update. */
 static int qr_nb(int n) { return n < 4 ? n : 4; }
 
@@ -77,19 +101,6 @@ int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
     lapack_int info = LAPACKE_dtpqrt_work(LAPACK_COL_MAJOR, b, n, 0, nb, R,
                                           n, B, ldb, T, nb, w);
     return info == 0 ? TFT_OK : TFT_ERR_LAPACK;
-}
-
-/* min |A x - b| (m >= n, full rank) by QR (dgels); x gets n values. */
-int tfti_lstsq_small(int m, int n, double *A, double *b, double *x)
-{
-    double work[SMALL_WORK];
-    lapack_int info = LAPACKE_dgels_work(LAPACK_COL_MAJOR, 'N', m, n, 1, A,
-                                         m, b, m, work, SMALL_WORK);
-    if (info != 0)
-        return TFT_ERR_LAPACK;
-    for (int i = 0; i < n; i++)
-        x[i] = b[i];
-    return TFT_OK;
 }
 
 /* Solve the n x n SPD system A x = b (A destroyed, b <- x) by Cholesky;

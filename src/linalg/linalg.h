@@ -22,6 +22,8 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3]);
 double tfti_det3(const double A[9]);
 int tfti_inv3(const double A[9], double Ainv[9]); /* 0 if singular */
 void tfti_skew(const double v[3], double S[9]);
+/* Orthonormal U[0], U[1] orthogonal to the non-zero u. */
+void tfti_perp_basis(const double u[3], double U[2][3]);
 /* SVD of the row-major 3x3 A (svd3.c, one-sided Jacobi): singular values
  * s descending, right singular vectors the columns of the row-major V.
  * TFT_ERR_LAPACK for NaN/Inf input. */
@@ -45,6 +47,10 @@ size_t tfti_svd_vt_lwork(int m, int n);
 /* Small version (m, n <= 18, m * n <= 512) with stack workspace. */
 int tfti_svd_small(int m, int n, double *A, double *s, double *U,
                    double *Vt);
+/* Orthonormal basis Q (m x (m - n), ld m) of the orthogonal complement of
+ * the columns of A (m x n, lda m, n <= 16, m - n <= 160; destroyed: R in
+ * its upper triangle), from A's Householder QR. */
+int tfti_qr_complement(int m, int n, double *A, double *Q);
 /* Upper Cholesky factor of the SPD n x n A in place (dpotrf). */
 int tfti_cholesky_upper(int n, double *A);
 /* C += A B^T for column-major A (m x k), B (n x k), C (m x n): BLAS dgemm. */
@@ -58,7 +64,5 @@ int tfti_spd_solve(int n, double *A, double *b);
 size_t tfti_qr_work_size(int n, int b);
 int tfti_qr_update(int n, int b, int ldb, double *R, double *B,
                    double *work);
-/* Least squares min |A x - b| for m x n (m >= n) full-rank A. */
-int tfti_lstsq_small(int m, int n, double *A, double *b, double *x);
 
 #endif

@@ -104,9 +104,10 @@ static int unit(double z[N])
     return 1;
 }
 
-int tfti_null_small(int m, double *A, double M[27 * 27], double x[27])
+int tfti_null_small(int m, double *A, double M[27 * 27], double x[27],
+                    double *W)
 {
-    double W[TFTI_NULL_MAX_ROWS * N], z[N];
+    double z[N];
     int perm[N];
     if (m < N - 1 || m > TFTI_NULL_MAX_ROWS)
         return TFT_ERR_INVALID_ARGUMENT;

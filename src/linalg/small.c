@@ -60,6 +60,7 @@ int tfti_unit_sign(double *x, size_t n)
     return 1;
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 void tfti_mat3_mul(const double A[9], const double B[9], double C[9])
 {
     double t[9];
@@ -70,6 +71,7 @@ void tfti_mat3_mul(const double A[9], const double B[9], double C[9])
     for (int i = 0; i < 9; i++)
         C[i] = t[i];
 }
+#endif
 
 void tfti_mat3_vec(const double A[9], const double x[3], double y[3])
 {
@@ -81,6 +83,7 @@ void tfti_mat3_vec(const double A[9], const double x[3], double y[3])
     y[2] = t[2];
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 /* y = A^T x */
 void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
 {
@@ -91,6 +94,7 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
     y[1] = t[1];
     y[2] = t[2];
 }
+#endif
 
 double tfti_det3(const double A[9])
 {
@@ -221,4 +225,20 @@ int tfti_chol_solve_small(int n, double *A, double *b)
         b[i] = s / A[i + n * i];
     }
     return TFT_OK;
+}
+
+/* Orthonormal U[0], U[1] spanning the plane orthogonal to u: the column
+ * space of [u]_x. */
+void tfti_perp_basis(const double u[3], double U[2][3])
+{
+    double a[3] = {0.0, 0.0, 0.0};
+    int k = 0;
+    for (int i = 1; i < 3; i++)
+        if (fabs(u[i]) < fabs(u[k]))
+            k = i;
+    a[k] = 1.0;
+    tfti_cross(u, a, U[0]);
+    tfti_scale(U[0], 3, 1.0 / tfti_norm(U[0], 3));
+    tfti_cross(u, U[0], U[1]);
+    tfti_scale(U[1], 3, 1.0 / tfti_norm(U[1], 3));
 }

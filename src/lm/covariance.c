@@ -124,14 +124,15 @@ void tfti_lm_cov_add(const tfti_lm_problem *lp, const tfti_lm_state *s,
 }
 
 /* S = Bc^T U24 Bc - R, full (symmetric), a column of U24 Bc at a time;
- * the terms fill U24's upper triangle only (point_terms.c). */
-static void reduced(const tfti_lm_cov_sum *a, const double *Bc,
-                    double S[18 * 18])
+ * the terms fill U24's upper triangle only (point_terms.c), so its lower
+ * one is copied from it first, in place (a copy would be 4.6 KB on the
+ * stack, beyond the 4 KiB frame bound of .ci/footprint.sh). */
+static void reduced(tfti_lm_cov_sum *a, const double *Bc, double S[18 * 18])
 {
-    double U[24 * 24];
+    double *U = a->U24;
     for (int r = 0; r < 24; r++)
-        for (int k = 0; k < 24; k++)
-            U[24 * r + k] = k >= r ? a->U24[24 * r + k] : a->U24[24 * k + r];
+        for (int k = 0; k < r; k++)
+            U[24 * r + k] = U[24 * k + r];
     for (int c = 0; c < 18; c++) {
         double t[24];
         for (int r = 0; r < 24; r++) {
@@ -149,10 +150,11 @@ static void reduced(const tfti_lm_cov_sum *a, const double *Bc,
     }
 }
 
-int tfti_lm_cov_cameras(const tfti_lm_cov_sum *a, const double *Bc,
+int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,
                         double C[18 * 18])
 {
-    double S[18 * 18], U[18 * 18], Vt[18 * 18], sv[18];
+    /* U and V^T in the sums' place once S is formed (off the stack) */
+    double *S = a->S, *U = a->U24, *Vt = a->R, sv[18];
     reduced(a, Bc, S);
     if (!tfti_all_finite(S, 18 * 18))
         return TFT_ERR_DEGENERATE;
@@ -175,11 +177,12 @@ int tfti_lm_cov_cameras(const tfti_lm_cov_sum *a, const double *Bc,
 
 int tfti_lm_cov_feature(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         size_t i, const double *Bc, const double C[18 * 18],
-                        double *Cii, double *Cic)
+                        double *Cii, double *Cic, double U24[24 * 24])
 {
     tfti_lm_block b;
-    double U24[24 * 24] = {0.0}, Vi[16], Z[18 * 4], WV[18 * 4];
-    terms(lp, s, i, Bc, U24, &b);
+    double Vi[16], Z[18 * 4], WV[18 * 4];
+    memset(U24, 0, 24 * 24 * sizeof(double));
+    terms(lp, s, i, Bc, U24, &b); /* its U is not needed here */
     int k = b.k;
     block_pinv(b.V, k, Vi);
     for (int r = 0; r < 18; r++)

@@ -59,10 +59,10 @@ static void tensor_map(const tfti_job *j, const tfti_cov *cv,
     }
 }
 
-void tfti_cov_tensor(const tfti_job *j, const tfti_cov *cv, double s2,
+void tfti_cov_tensor(const tfti_job *j, tfti_cov *cv, double s2,
                      double out[27 * 27])
 {
-    double A[27 * 18];
+    double *A = cv->work; /* 27 x 18 */
     tensor_map(j, cv, A);
     sandwich(A, 27, cv->C, s2, out);
 }
@@ -75,10 +75,10 @@ void tfti_cov_cameras(const tfti_job *j, const tfti_cov *cv, double s2,
     sandwich(Jp, 24, cv->C, s2, out);
 }
 
-int tfti_cov_epipole(const tfti_job *j, const tfti_cov *cv, int v,
+int tfti_cov_epipole(const tfti_job *j, tfti_cov *cv, int v,
                      double s2, double out[4])
 {
-    double Je[2 * 12], A[2 * 18], Jp[24 * 18];
+    double Je[2 * 12], A[2 * 18], *Jp = cv->work; /* 24 x 18 */
     if (!tfti_epipole_jac(j->res.P + 12 * v, Je))
         return 0;
     camera_map(j, cv, Jp);
@@ -122,7 +122,7 @@ static void point_sum(const double A[9], const double Cii[9], double s2,
         }
 }
 
-int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
+int tfti_cov_point(const tfti_job *j, tfti_cov *cv, size_t i,
                    double s2, double out[9])
 {
     tfti_lm_problem lp1;
@@ -135,7 +135,7 @@ int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
                             "no covariance of a point at infinity", "point",
                             i);
     tfti_cov_feature_view(j, cv, i, &lp1, &in1, &s1, Xn);
-    tfti_lm_cov_feature(&lp1, &s1, 0, cv->Bc, cv->C, Cii, Cic);
+    tfti_lm_cov_feature(&lp1, &s1, 0, cv->Bc, cv->C, Cii, Cic, cv->work);
     tfti_mat3_vec(cv->f.Ninv[0], Xn, Xh);
     Xh[3] = Xn[3];
     point_map(cv, Xn, Xh, A);
@@ -143,11 +143,11 @@ int tfti_cov_point(const tfti_job *j, const tfti_cov *cv, size_t i,
     return TFT_OK;
 }
 
-int tfti_cov_transfer(const tfti_job *j, const tfti_cov *cv, double s2,
+int tfti_cov_transfer(const tfti_job *j, tfti_cov *cv, double s2,
                       const double x1[2], const double x2[2],
                       const double *cov12, double x3[2], double out[4])
 {
-    double A[27 * 18], JT[2 * 27], Jx[2 * 4], JA[2 * 18];
+    double *A = cv->work, JT[2 * 27], Jx[2 * 4], JA[2 * 18]; /* A 27 x 18 */
     if (!tfti_transfer_point_jac(j->res.T, x1, x2, x3, JT, Jx))
         return 0;
     tensor_map(j, cv, A);

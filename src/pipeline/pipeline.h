@@ -47,8 +47,11 @@ int tfti_job_solve(tfti_job *j);
 int tfti_job_model(tfti_job *j, double P[36]);
 
 /* ---- frames.c ---- */
-/* Normalisations of the three views (TFT_ERR_COINCIDENT, with the view). */
+/* Normalisations of the three views (TFT_ERR_COINCIDENT, with the view),
+ * of the job's input or of in (described in c's message). */
 int tfti_job_frames(const tfti_job *j, tfti_frames *f);
+int tfti_input_frames(const tfti_ctx *c, const tfti_input *in,
+                      tfti_frames *f);
 
 /* ---- estimate.c: Sections 4-5 in the normalised frames ----
  * Linear tensor t, singular values (j->res.sv), diagnostics, epipoles and
@@ -101,6 +104,8 @@ int tfti_refine_setup(const tfti_job *j, const tfti_frames *f,
  * lines dominating), and whether the descent summarised by sum should. */
 int tfti_starts_possible(size_t n, size_t m);
 int tfti_starts_wanted(const tfti_job *j, const tfti_lm_summary *sum);
+/* Bytes of a linear start's work block (one at a time). */
+size_t tfti_starts_linear_bytes(void);
 /* Descents from the other starts; s and sum become the lowest minimum's
  * (counts summed over all descents). TFT_ERR_NOMEM is the only failure. */
 int tfti_refine_starts(const tfti_job *j, const tfti_frames *f,
@@ -118,5 +123,6 @@ int tfti_job_set_lines(tfti_job *j, const double *L);
 void tfti_solve_workspace(tfti_wsum *w, size_t n, size_t m);
 void tfti_results_workspace(tfti_wsum *w, size_t n, size_t m);
 void tfti_refine_workspace(tfti_wsum *w, size_t n, size_t m);
+void tfti_diagnostic_workspace(tfti_wsum *w); /* tfti_job_diagnostic */
 
 #endif

@@ -62,33 +62,53 @@ static int variant(const tfti_job *j, int k, tfti_linear_opts *o)
     return k == 2 || lines;
 }
 
+/* A linear start's work: a copy of the job with the start's options (the
+ * estimate writes its singular values and diagnostics), a quiet context,
+ * the views and the estimate. Allocated (2.6 KB): on the stack it would
+ * take the deepest chain, tft_solve_robust's, beyond 12 KiB
+ * (.ci/footprint.sh). */
+typedef struct linear_work {
+    tfti_job job;
+    tfti_ctx quiet;
+    tfti_views vw;
+    double t[27], Pn[3][12];
+} linear_work;
+
+size_t tfti_starts_linear_bytes(void)
+{
+    return sizeof(linear_work);
+}
+
 /* The LM state of the linear solution with options o (quiet: failures
  * are not described, the caller's message stays). */
 static int linear_start(const tfti_job *j, const tfti_frames *f,
                         const tfti_linear_opts *o, tfti_lm_state *s)
 {
-    tfti_ctx quiet = *j->c;
-    tfti_job alt = *j;
-    tfti_views vw;
-    double t[27], Pn[3][12];
-    quiet.msg = NULL;
-    alt.c = &quiet;
-    alt.lin = *o;
-    int rc = tfti_estimate(&alt, f, t, Pn, NULL, NULL);
-    if (rc)
-        return rc;
-    tfti_views_of(f, Pn, &vw);
-    memcpy(s->P, Pn, sizeof s->P);
-    for (int v = 1; v < 3; v++)
+    linear_work *w = tfti_alloc(j->c, sizeof *w);
+    if (!w)
+        return TFT_ERR_NOMEM;
+    w->job = *j;
+    w->quiet = *j->c;
+    w->quiet.msg = NULL;
+    w->job.c = &w->quiet;
+    w->job.lin = *o;
+    int rc = tfti_estimate(&w->job, f, w->t, w->Pn, NULL, NULL);
+    if (!rc) {
+        tfti_views_of(f, w->Pn, &w->vw);
+        memcpy(s->P, w->Pn, sizeof s->P);
+    }
+    for (int v = 1; v < 3 && !rc; v++)
         tfti_scale(s->P[v], 12, 1.0 / tfti_norm(s->P[v], 12));
     for (size_t i = 0; i < j->in.n && !rc; i++)
-        rc = tfti_triangulate(&j->in, f, &vw, i, o->tri_iters, s->X + 4 * i);
+        rc = tfti_triangulate(&j->in, f, &w->vw, i, o->tri_iters,
+                              s->X + 4 * i);
     for (size_t i = 0; i < j->in.m && !rc; i++) {
         double L[8];
-        rc = tfti_line3d(&j->in, f, &vw, i, L);
+        rc = tfti_line3d(&j->in, f, &w->vw, i, L);
         if (!rc && !tfti_line_basis(L, s->L + 8 * i))
             rc = TFT_ERR_DEGENERATE;
     }
+    tfti_free(j->c, w, sizeof *w);
     return rc;
 }
 

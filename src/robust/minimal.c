@@ -39,13 +39,14 @@ static int sample_rows(const tfti_input *in, const tfti_frames *f,
 }
 
 /* Cameras of the rows A: pixel frame through f, P1 = [I | 0]; M and
- * scratch are work arrays (27 x 27, TFTI_RECOMPUTE_SMALL_SCRATCH). */
+ * scratch are work arrays (27 x 27, then TFTI_NULL_SMALL_SCRATCH for the
+ * null vector, reused as TFTI_RECOMPUTE_SMALL_SCRATCH). */
 static int cameras_of_rows(int rows, double *A, const tfti_frames *f,
                            double *M, double *scratch, double P[36])
 {
     double t[27], tv[27], y[18], a4[3], b4[3], Pn[2][12];
     int rc;
-    if ((rc = tfti_null_small(rows, A, M, t)) != TFT_OK ||
+    if ((rc = tfti_null_small(rows, A, M, t, scratch)) != TFT_OK ||
         (rc = tfti_epipoles(t, a4, b4)) != TFT_OK ||
         (rc = tfti_recompute_small(M, a4, b4, scratch, tv, y)) != TFT_OK)
         return rc;

@@ -186,7 +186,7 @@ int tfti_ransac_run(tfti_ransac *r)
     update_eps(r);
     for (long k = 0; k < cap; k++) {
         tfti_mix mix;
-        double prob, P[3][36];
+        double prob, (*P)[36] = r->models;
         tfti_mix_choose(r, &mix, &prob);
         r->sum.required = required(r, mix, prob, cap);
         if (k >= r->sum.required)

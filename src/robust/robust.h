@@ -9,9 +9,13 @@
 #include "linalg/null_small.h"
 
 /* Doubles of a minimal linear model's work (minimal.c): the rows, their
- * triangle, the recomputation's scratch. */
+ * triangle, then one scratch for the null vector's work and, after it,
+ * the recomputation's. */
 #define TFTI_MINIMAL_SCRATCH                                                 \
-    (TFTI_NULL_MAX_ROWS * 27 + 27 * 27 + TFTI_RECOMPUTE_SMALL_SCRATCH)
+    (TFTI_NULL_MAX_ROWS * 27 + 27 * 27 +                                     \
+     (TFTI_NULL_SMALL_SCRATCH > TFTI_RECOMPUTE_SMALL_SCRATCH                 \
+          ? TFTI_NULL_SMALL_SCRATCH                                          \
+          : TFTI_RECOMPUTE_SMALL_SCRATCH))
 
 /* Settings (the public options 12-14) and report. */
 typedef struct tfti_robust_options {
@@ -111,6 +115,8 @@ typedef struct tfti_ransac {
     tfti_sprt sprt;
     double *pts;            /* sub-problem copies */
     double *minimal;        /* TFTI_MINIMAL_SCRATCH doubles (minimal.c) */
+    double (*models)[36];   /* a sample's up to 3 models (ransac.c; off
+                               the stack: its frame stays under 4 KiB) */
     tfti_line *lines;
     unsigned char *out;     /* the caller's inlier mask */
     double best_P[36];      /* best model, pixel cameras, P1 = [I | 0] */

@@ -31,11 +31,12 @@ static int resolve_sampler(const tfti_robust_options *o, const tfti_input *in)
 
 /* The buffers of one robust solve in one block, 8-byte items first: the
  * errors, the normalised copies (first-order errors), the sub-problem
- * copies, the minimal models' scratch, the index lists and the masks (best, scratch, sample marks,
- * the last local optimisation's inliers).
+ * copies, the minimal models' scratch, a sample's models, the index lists
+ * and the masks (best, scratch, sample marks, the last local
+ * optimisation's inliers).
  * Byte offsets into it, or the overflow flag of w. */
 typedef struct layout {
-    size_t err2, un, qn, pts, minimal, lines, idx, perm, mask, bytes;
+    size_t err2, un, qn, pts, minimal, models, lines, idx, perm, mask, bytes;
 } layout;
 
 static void layout_of(size_t n, size_t m, tfti_wsum *w, layout *l)
@@ -53,6 +54,8 @@ static void layout_of(size_t n, size_t m, tfti_wsum *w, layout *l)
     tfti_wsum_add(w, tfti_wsum_mul(w, n, 6 * sizeof(double)));
     l->minimal = w->v;
     tfti_wsum_add(w, TFTI_MINIMAL_SCRATCH * sizeof(double));
+    l->models = w->v;
+    tfti_wsum_add(w, 3 * 36 * sizeof(double));
     l->lines = w->v;
     tfti_wsum_add(w, tfti_wsum_mul(w, m, sizeof(tfti_line)));
     l->idx = w->v;
@@ -105,6 +108,7 @@ static void carve(tfti_ransac *r, char *b, const layout *l)
     r->qn = (double *)(void *)(b + l->qn);
     r->pts = (double *)(void *)(b + l->pts);
     r->minimal = (double *)(void *)(b + l->minimal);
+    r->models = (double (*)[36])(void *)(b + l->models);
     r->lines = (tfti_line *)(void *)(b + l->lines);
     r->idx = (size_t *)(void *)(b + l->idx);
     r->perm = (size_t *)(void *)(b + l->perm);

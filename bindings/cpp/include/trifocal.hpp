@@ -29,7 +29,8 @@
  *     invalid_argument_errors; planar_error, concurrent_error,
  *     coincident_centres_error and no_good_sample_error are
  *     degenerate_errors), so a handler of the older code catches them;
- *     every other code (also at_infinity_error) is its own family;
+ *     every other code (also at_infinity_error, unsupported_error) is
+ *     its own family;
  *     see "exceptions" below for the whole tree;
  *   - using a Problem that was moved from or close()d throws
  *     std::logic_error;
@@ -211,7 +212,8 @@ enum class status : int {
     bad_confidence = TFT_ERR_BAD_CONFIDENCE,
     no_good_sample = TFT_ERR_NO_GOOD_SAMPLE,
     out_of_range = TFT_ERR_OUT_OF_RANGE,
-    at_infinity = TFT_ERR_AT_INFINITY
+    at_infinity = TFT_ERR_AT_INFINITY,
+    unsupported = TFT_ERR_UNSUPPORTED
 };
 
 /* The family of a code (tft_status_base): a code that refines an older
@@ -431,7 +433,8 @@ inline const char *strerror(int code) noexcept { return tft_strerror(code); }
  *     nonfinite_error, zero_length_error, too_few_error, coincident_error,
  *     collinear_error, no_convergence_error, out_of_memory_error,
  *     lapack_error, misuse_error, not_solved_error, parse_error,
- *     at_infinity_error (no covariance of an epipole or point at infinity)
+ *     at_infinity_error (no covariance of an epipole or point at infinity),
+ *     unsupported_error (the minimal core leaves the feature out)
  */
 
 namespace detail {
@@ -511,6 +514,7 @@ TRIFOCAL_HPP_ERROR_(no_good_sample_error, degenerate_error,
 TRIFOCAL_HPP_ERROR_(out_of_range_error, invalid_argument_error,
                     TFT_ERR_OUT_OF_RANGE)
 TRIFOCAL_HPP_ERROR_(at_infinity_error, error, TFT_ERR_AT_INFINITY)
+TRIFOCAL_HPP_ERROR_(unsupported_error, error, TFT_ERR_UNSUPPORTED)
 #undef TRIFOCAL_HPP_ERROR_
 
 namespace detail {
@@ -541,6 +545,7 @@ namespace detail {
     case TFT_ERR_NO_GOOD_SAMPLE: throw no_good_sample_error(code, m, f, l);
     case TFT_ERR_OUT_OF_RANGE: throw out_of_range_error(code, m, f, l);
     case TFT_ERR_AT_INFINITY: throw at_infinity_error(code, m, f, l);
+    case TFT_ERR_UNSUPPORTED: throw unsupported_error(code, m, f, l);
     default: break;
     }
     /* A code this header does not know: a later 1.x library may add codes

@@ -61,6 +61,9 @@ pub enum Error {
     /// point) is at infinity, so it has no covariance in pixels or
     /// coordinates.
     AtInfinity(String),
+    /// `TFT_ERR_UNSUPPORTED`: not in this build (the minimal core of the
+    /// C library leaves the feature out).
+    Unsupported(String),
     /// A status code this version of the crate does not know.
     Unknown(i32, String),
 }
@@ -93,6 +96,7 @@ impl Error {
             Error::NoGoodSample(_) => sys::TFT_ERR_NO_GOOD_SAMPLE,
             Error::OutOfRange(_) => sys::TFT_ERR_OUT_OF_RANGE,
             Error::AtInfinity(_) => sys::TFT_ERR_AT_INFINITY,
+            Error::Unsupported(_) => sys::TFT_ERR_UNSUPPORTED,
             Error::Unknown(code, _) => *code,
         }
     }
@@ -121,6 +125,7 @@ impl Error {
             | Error::NoGoodSample(m)
             | Error::OutOfRange(m)
             | Error::AtInfinity(m)
+            | Error::Unsupported(m)
             | Error::Unknown(_, m) => m,
         }
     }
@@ -175,6 +180,7 @@ impl Error {
             sys::TFT_ERR_NO_GOOD_SAMPLE => Error::NoGoodSample(m),
             sys::TFT_ERR_OUT_OF_RANGE => Error::OutOfRange(m),
             sys::TFT_ERR_AT_INFINITY => Error::AtInfinity(m),
+            sys::TFT_ERR_UNSUPPORTED => Error::Unsupported(m),
             other => Error::Unknown(other, m),
         }
     }
