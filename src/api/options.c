@@ -4,47 +4,37 @@
 #include <math.h>
 #include "api/option_table.h"
 
-typedef struct text {
-    char buf[TFTI_MSG_SIZE];
-    size_t at;
-} text;
-
-static void put(text *t, const char *s)
-{
-    t->at = tfti_text_put(t->buf, sizeof t->buf, t->at, s);
-}
-
 #ifndef TFT_MINIMAL /* the minimal core's messages carry no numbers */
-static void num(text *t, double v)
+static void num(tfti_text *t, double v)
 {
     t->at = tfti_text_g(t->buf, sizeof t->buf, t->at, v);
 }
 
 /* "[min, max]", "(min, max]" or "one of 4, 9" / "0 (none), 1 (huber)". */
-static void allowed(text *t, const tfti_option_def *d)
+static void allowed(tfti_text *t, const tfti_option_def *d)
 {
     if (d->flags & TFT_OPTION_MIN_OR_MAX) {
-        put(t, "one of ");
+        tfti_put(t, "one of ");
         num(t, d->min);
-        put(t, ", ");
+        tfti_put(t, ", ");
         num(t, d->max);
         return;
     }
     if (d->values) {
-        put(t, "one of ");
+        tfti_put(t, "one of ");
         for (int v = (int)d->min; v <= (int)d->max; v++) {
             num(t, v);
-            put(t, " (");
-            put(t, d->values[v - (int)d->min]);
-            put(t, v < (int)d->max ? "), " : ")");
+            tfti_put(t, " (");
+            tfti_put(t, d->values[v - (int)d->min]);
+            tfti_put(t, v < (int)d->max ? "), " : ")");
         }
         return;
     }
-    put(t, d->flags & TFT_OPTION_MIN_EXCLUDED ? "(" : "[");
+    tfti_put(t, d->flags & TFT_OPTION_MIN_EXCLUDED ? "(" : "[");
     num(t, d->min);
-    put(t, ", ");
+    tfti_put(t, ", ");
     num(t, d->max);
-    put(t, isinf(d->max) ? ")" : "]");
+    tfti_put(t, isinf(d->max) ? ")" : "]");
 }
 #endif
 
@@ -53,16 +43,16 @@ static void allowed(text *t, const tfti_option_def *d)
 static int refuse(tft_problem *p, const tfti_option_def *d, double value,
                   int range)
 {
-    text t = {{0}, 0};
-    put(&t, "option ");
-    put(&t, d->name);
+    tfti_text t = {{0}, 0};
+    tfti_put(&t, "option ");
+    tfti_put(&t, d->name);
 #ifdef TFT_MINIMAL
     (void)value;
-    put(&t, range ? ": value out of range" : ": not an integer");
+    tfti_put(&t, range ? ": value out of range" : ": not an integer");
 #else
-    put(&t, ": ");
+    tfti_put(&t, ": ");
     num(&t, value);
-    put(&t, range ? " is out of range: it takes " : " is not an integer");
+    tfti_put(&t, range ? " is out of range: it takes " : " is not an integer");
     if (range)
         allowed(&t, d);
 #endif
@@ -107,18 +97,18 @@ int tft_set_option(tft_problem *p, int key, double value)
     if (rc)
         return rc;
     if (!d) {
-        text t = {{0}, 0};
-        put(&t, "unknown option key");
+        tfti_text t = {{0}, 0};
+        tfti_put(&t, "unknown option key");
 #ifndef TFT_MINIMAL
-        put(&t, " ");
+        tfti_put(&t, " ");
         num(&t, key);
 #endif
         return tfti_api_fail(p, TFT_ERR_INVALID_ARGUMENT, t.buf);
     }
     if (!isfinite(value)) {
-        text t = {{0}, 0};
-        put(&t, "option ");
-        put(&t, d->name);
+        tfti_text t = {{0}, 0};
+        tfti_put(&t, "option ");
+        tfti_put(&t, d->name);
         return tfti_api_fail(p, TFT_ERR_NONFINITE, t.buf);
     }
     if (d->type != TFT_OPTION_REAL && value != floor(value))
@@ -126,10 +116,10 @@ int tft_set_option(tft_problem *p, int key, double value)
     if (!in_range(d, value))
         return refuse(p, d, value, 1);
     if (!full_value(d, value)) {
-        text t = {{0}, 0};
-        put(&t, "option ");
-        put(&t, d->name);
-        put(&t, ": the minimal core takes its default only");
+        tfti_text t = {{0}, 0};
+        tfti_put(&t, "option ");
+        tfti_put(&t, d->name);
+        tfti_put(&t, ": the minimal core takes its default only");
         return tfti_api_fail(p, TFT_ERR_UNSUPPORTED, t.buf);
     }
     unsigned char *at = (unsigned char *)p + d->offset;

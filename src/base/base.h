@@ -39,6 +39,18 @@ size_t tfti_text_u64(char *buf, size_t cap, size_t at, uint64_t v);
  * significant digits, "inf" for infinities (text_num.c). */
 size_t tfti_text_g(char *buf, size_t cap, size_t at, double v);
 
+/* A message being written: its text and length so far (tfti_put). */
+typedef struct tfti_text {
+    char buf[TFTI_MSG_SIZE];
+    size_t at;
+} tfti_text;
+
+/* Append s to t (truncated at the buffer's end). */
+static inline void tfti_put(tfti_text *t, const char *s)
+{
+    t->at = tfti_text_put(t->buf, sizeof t->buf, t->at, s);
+}
+
 /* 1 if none of the n values is NaN or infinite. */
 int tfti_all_finite(const double *x, size_t n);
 

@@ -240,17 +240,24 @@ static int minimise_from(alg_ctx *c, const double e0[6], double e[6])
     return rc;
 }
 
-int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
-                            double a4[3], double b4[3])
+/* e0 = (a4, b4), each of unit norm. */
+static void unit_epipoles(const double a4[3], const double b4[3],
+                          double e0[6])
 {
-    alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
-    double e0[6], e[6];
     for (int i = 0; i < 3; i++) {
         e0[i] = a4[i];
         e0[3 + i] = b4[i];
     }
     tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
     tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
+}
+
+int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
+                            double a4[3], double b4[3])
+{
+    alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
+    double e0[6], e[6];
+    unit_epipoles(a4, b4, e0);
     if (!(c.J = tfti_alloc(ctx, WORK_DOUBLES * sizeof(double))))
         return TFT_ERR_NOMEM;
     c.N = c.J + 27 * NP;
@@ -273,12 +280,7 @@ int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
 {
     alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
     double e0[6], e[6];
-    for (int i = 0; i < 3; i++) {
-        e0[i] = a4[i];
-        e0[3 + i] = b4[i];
-    }
-    tfti_scale(e0, 3, 1.0 / tfti_norm(e0, 3));
-    tfti_scale(e0 + 3, 3, 1.0 / tfti_norm(e0 + 3, 3));
+    unit_epipoles(a4, b4, e0);
     int rc = tfti_algebraic_epipoles(ctx, s, a4, b4);
     if (rc)
         return rc;

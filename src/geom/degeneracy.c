@@ -173,75 +173,65 @@ static verdict judge(const tfti_diag *d, size_t n, size_t m)
 
 /* ---- messages ---- */
 
-typedef struct text {
-    char buf[TFTI_MSG_SIZE];
-    size_t at;
-} text;
-
-static void put(text *t, const char *s)
-{
-    t->at = tfti_text_put(t->buf, sizeof t->buf, t->at, s);
-}
-
-static void num(text *t, double v)
+static void num(tfti_text *t, double v)
 {
     t->at = tfti_text_num(t->buf, sizeof t->buf, t->at, v);
 }
 
-static void explain(text *t, const tfti_diag *d, verdict r)
+static void explain(tfti_text *t, const tfti_diag *d, verdict r)
 {
     const double *v = d->value;
     switch (r.code) {
     case TFT_ERR_COLLINEAR:
-        put(t, "view ");
+        tfti_put(t, "view ");
         t->at = tfti_text_uint(t->buf, sizeof t->buf, t->at,
                                (size_t)d->collinear_view + 1);
-        put(t, " (RMS ");
+        tfti_put(t, " (RMS ");
         num(t, v[TFT_DIAG_IMAGE_COLLINEARITY]);
         break;
     case TFT_ERR_PLANAR:
-        put(t, "homographies fit views 1-2, 1-3, 2-3 to ");
+        tfti_put(t, "homographies fit views 1-2, 1-3, 2-3 to ");
         for (int k = 0; k < 3; k++) {
             num(t, v[TFT_DIAG_HOMOGRAPHY_12 + k]);
-            put(t, k < 2 ? ", " : "");
+            tfti_put(t, k < 2 ? ", " : "");
         }
-        put(t, " px RMS (");
+        tfti_put(t, " px RMS (");
         break;
     case TFT_ERR_COINCIDENT_CENTRES:
-        put(t, "a homography fits views ");
-        put(t, pair_name[r.pair]);
-        put(t, " to ");
+        tfti_put(t, "a homography fits views ");
+        tfti_put(t, pair_name[r.pair]);
+        tfti_put(t, " to ");
         num(t, v[TFT_DIAG_HOMOGRAPHY_12 + r.pair]);
-        put(t, " px RMS (");
+        tfti_put(t, " px RMS (");
         break;
     case TFT_ERR_CONCURRENT:
-        put(t, "the lines meet in one point in every view (RMS ");
+        tfti_put(t, "the lines meet in one point in every view (RMS ");
         num(t, v[TFT_DIAG_LINE_CONCURRENCY]);
         break;
     default:
-        put(t, "too few independent equations (");
+        tfti_put(t, "too few independent equations (");
         break;
     }
     if (r.code == TFT_ERR_COLLINEAR || r.code == TFT_ERR_CONCURRENT)
-        put(t, " px; ");
-    put(t, "tolerance ");
+        tfti_put(t, " px; ");
+    tfti_put(t, "tolerance ");
     num(t, r.tol);
-    put(t, " px, s26/s1 ");
+    tfti_put(t, " px, s26/s1 ");
     num(t, v[TFT_DIAG_NULL_GAP]);
-    put(t, ", s27/s26 ");
+    tfti_put(t, ", s27/s26 ");
     num(t, v[TFT_DIAG_SV_RATIO]);
-    put(t, ")");
+    tfti_put(t, ")");
 }
 
 static int fail_with(const tfti_ctx *c, const tfti_diag *d, verdict r,
                      const char *what)
 {
-    text t = {{0}, 0};
+    tfti_text t = {{0}, 0};
     if (!c->msg)
         return r.code;
     if (what) {
-        put(&t, what);
-        put(&t, ": ");
+        tfti_put(&t, what);
+        tfti_put(&t, ": ");
     }
     explain(&t, d, r);
     return tfti_fail(c->msg, r.code, t.buf);

@@ -104,17 +104,27 @@ void tfti_moments_fold_pair(double pm[96], double mom[216])
         pm[k] = 0.0;
 }
 
-#ifndef TFT_MINIMAL /* the tests' unstaged form: not in the minimal core */
-void tfti_gram_line(const double q1[2][3], const double l2[3],
-                    const double l3[3], double w, double mom[216])
+/* A line's eq. 14 moments factor as a (x) b (x) c: view 1's two endpoints
+ * (weight w^2 each), the lines of views 2 and 3. */
+static void line_factors(const double q1[2][3], const double l2[3],
+                         const double l3[3], double w, double a[6],
+                         double b[6], double c[6])
 {
-    double a[6], a1[6], b[6], c[6];
+    double a1[6];
     outer6(q1[0], w * w, a);
     outer6(q1[1], w * w, a1);
     for (int k = 0; k < 6; k++)
         a[k] += a1[k];
     outer6(l2, 1.0, b);
     outer6(l3, 1.0, c);
+}
+
+#ifndef TFT_MINIMAL /* the tests' unstaged form: not in the minimal core */
+void tfti_gram_line(const double q1[2][3], const double l2[3],
+                    const double l3[3], double w, double mom[216])
+{
+    double a[6], b[6], c[6];
+    line_factors(q1, l2, l3, w, a, b, c);
     moments_add(mom, a, b, c);
 }
 #endif
@@ -167,13 +177,8 @@ void tfti_stage_point9(tfti_sys *s, const double u1[3], const double u2[3],
 void tfti_stage_line(tfti_sys *s, const double q1[2][3], const double l2[3],
                      const double l3[3], double w)
 {
-    double a[6], a1[6], b[6], c[6];
-    outer6(q1[0], w * w, a);
-    outer6(q1[1], w * w, a1);
-    for (int k = 0; k < 6; k++)
-        a[k] += a1[k];
-    outer6(l2, 1.0, b);
-    outer6(l3, 1.0, c);
+    double a[6], b[6], c[6];
+    line_factors(q1, l2, l3, w, a, b, c);
     stage9(s, a, b, c);
 }
 

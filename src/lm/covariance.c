@@ -123,31 +123,13 @@ void tfti_lm_cov_add(const tfti_lm_problem *lp, const tfti_lm_state *s,
         a->residuals += in->lines[i - in->n].count[v];
 }
 
-/* S = Bc^T U24 Bc - R, full (symmetric), a column of U24 Bc at a time;
- * the terms fill U24's upper triangle only (point_terms.c), so its lower
- * one is copied from it first, in place (a copy would be 4.6 KB on the
- * stack, beyond the 4 KiB frame bound of .ci/footprint.sh). */
+/* S = Bc^T U24 Bc - R, full (symmetric; R holds its lower triangle). */
 static void reduced(tfti_lm_cov_sum *a, const double *Bc, double S[18 * 18])
 {
-    double *U = a->U24;
-    for (int r = 0; r < 24; r++)
-        for (int k = 0; k < r; k++)
-            U[24 * r + k] = U[24 * k + r];
-    for (int c = 0; c < 18; c++) {
-        double t[24];
-        for (int r = 0; r < 24; r++) {
-            double acc = 0.0;
-            for (int k = 0; k < 24; k++)
-                acc += U[24 * r + k] * Bc[k + 24 * c];
-            t[r] = acc;
-        }
-        for (int r = c; r < 18; r++) {
-            double acc = 0.0;
-            for (int k = 0; k < 24; k++)
-                acc += Bc[k + 24 * r] * t[k];
-            S[18 * r + c] = S[18 * c + r] = acc - a->R[18 * r + c];
-        }
-    }
+    tfti_lm_project_u24(a->U24, Bc, S);
+    for (int c = 0; c < 18; c++)
+        for (int r = c; r < 18; r++)
+            S[18 * r + c] = S[18 * c + r] = S[18 * r + c] - a->R[18 * r + c];
 }
 
 int tfti_lm_cov_cameras(tfti_lm_cov_sum *a, const double *Bc,

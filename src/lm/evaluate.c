@@ -36,23 +36,16 @@ static void store_feature(const tfti_input *in, tfti_lm_normal *nrm,
            (size_t)k * sizeof(double));
 }
 
-/* U18 = Bc^T U24 Bc, gc18 = Bc^T gc24, one column of U24 Bc at a time
- * (the same sums in the same order as with the whole product, without its
- * 3.4 KB on the stack). The terms fill U24's upper triangle only; the
- * lower one is copied from it first (lm/covariance.c reads all of U24). */
-static void project_cameras(tfti_lm_normal *nrm)
+/* U18 = Bc^T U24 Bc (lm.h), one column of U24 Bc at a time (the same
+ * sums in the same order as with the whole product, without its 3.4 KB on
+ * the stack). The terms fill U24's upper triangle only; the lower one is
+ * copied from it first (in place: a copy would be 4.6 KB of stack). */
+void tfti_lm_project_u24(double U24[24 * 24], const double Bc[24 * 18],
+                         double U18[18 * 18])
 {
-    double *U24 = nrm->U24;
-    const double *Bc = nrm->Bc;
     for (int a = 0; a < 24; a++)
         for (int c = 0; c < a; c++)
             U24[24 * a + c] = U24[24 * c + a];
-    for (int r = 0; r < 18; r++) {
-        double acc = 0.0;
-        for (int a = 0; a < 24; a++)
-            acc += Bc[a + 24 * r] * nrm->g24[a];
-        nrm->gc[r] = acc;
-    }
     for (int c = 0; c < 18; c++) {
         double t[24];
         for (int a = 0; a < 24; a++) {
@@ -65,9 +58,22 @@ static void project_cameras(tfti_lm_normal *nrm)
             double u = 0.0;
             for (int a = 0; a < 24; a++)
                 u += Bc[a + 24 * r] * t[a];
-            nrm->U[18 * r + c] = u;
+            U18[18 * r + c] = u;
         }
     }
+}
+
+/* U18 and gc18 = Bc^T gc24 of the normal equations. */
+static void project_cameras(tfti_lm_normal *nrm)
+{
+    const double *Bc = nrm->Bc;
+    for (int r = 0; r < 18; r++) {
+        double acc = 0.0;
+        for (int a = 0; a < 24; a++)
+            acc += Bc[a + 24 * r] * nrm->g24[a];
+        nrm->gc[r] = acc;
+    }
+    tfti_lm_project_u24(nrm->U24, Bc, nrm->U);
 }
 
 double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,

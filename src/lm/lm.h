@@ -85,6 +85,11 @@ void tfti_loss(const tfti_lm_options *o, double s, double *rho, double *w);
 int tfti_lm_gauge_basis(const double P2[12], const double P3[12],
                         double Bc[24 * 18]);
 
+/* U18 = Bc^T U24 Bc (U row-major, full; Bc 24 x 18 column-major) of the
+ * camera block whose upper triangle the terms filled; U24's lower
+ * triangle is filled in. */
+void tfti_lm_project_u24(double U24[24 * 24], const double Bc[24 * 18],
+                         double U18[18 * 18]);
 /* Cost (robust, pixels^2); with nrm non-NULL also the normal equations. */
 double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         tfti_lm_normal *nrm);
