@@ -667,6 +667,55 @@ START_TEST(test_robust_in_buffer)
 }
 END_TEST
 
+/* An allocator that refuses any block over 1 MiB (so that a huge
+ * request never reaches malloc, which sanitizers would report) and counts
+ * what it refused. */
+static void *small_blocks(void *ud, void *ptr, size_t old_size,
+                          size_t new_size)
+{
+    (void)old_size;
+    if (new_size == 0) {
+        free(ptr);
+        return NULL;
+    }
+    if (new_size > (size_t)1 << 20) {
+        ++*(int *)ud;
+        return NULL;
+    }
+    return realloc(ptr, new_size);
+}
+
+/* Input reservations near the size_t limit (on 32-bit targets SIZE_MAX /
+ * 12 / sizeof(double) points already overflow the bytes of 6 doubles
+ * each): TFT_ERR_NOMEM, and the correspondences already there stay. */
+START_TEST(test_reserve_overflow)
+{
+    const size_t huge[] = {SIZE_MAX / 12 / sizeof(double),
+                           SIZE_MAX / (6 * sizeof(double)) + 1,
+                           SIZE_MAX / sizeof(tfti_line) + 1, SIZE_MAX / 2,
+                           SIZE_MAX};
+    const double xy[6] = {1, 2, 3, 4, 5, 6};
+    const double seg[12] = {0, 0, 1, 1, 0, 0, 2, 1, 0, 0, 1, 3};
+    int refused = 0;
+    size_t n = 0, m = 0;
+    tft_problem *p = NULL;
+    ck_assert_int_eq(tft_problem_create_with(small_blocks, &refused, &p),
+                     TFT_OK);
+    ck_assert_int_eq(tft_add_point(p, xy), TFT_OK);
+    ck_assert_int_eq(tft_add_line(p, seg), TFT_OK);
+    for (size_t k = 0; k < sizeof huge / sizeof huge[0]; k++) {
+        ck_assert_int_eq(tfti_reserve_points(p, huge[k]), TFT_ERR_NOMEM);
+        ck_assert_int_eq(tfti_reserve_lines(p, huge[k]), TFT_ERR_NOMEM);
+    }
+    ck_assert_int_eq(tft_point_count(p, &n), TFT_OK);
+    ck_assert_int_eq(tft_line_count(p, &m), TFT_OK);
+    ck_assert_uint_eq(n, 1);
+    ck_assert_uint_eq(m, 1);
+    ck_assert_int_eq(tft_add_point(p, xy), TFT_OK); /* still usable */
+    tft_problem_destroy(p);
+}
+END_TEST
+
 Suite *workspace_suite(void)
 {
     Suite *s = suite_create("workspace");
@@ -678,6 +727,7 @@ Suite *workspace_suite(void)
     tcase_add_test(tc, test_size_sweep);
     tcase_add_test(tc, test_bad_buffers);
     tcase_add_test(tc, test_size_arguments);
+    tcase_add_test(tc, test_reserve_overflow);
     tcase_add_test(tc, test_documented_bound);
     tcase_add_test(tc, test_reuse_buffer);
     tcase_add_test(tc, test_arena_blocks);
