@@ -20,7 +20,7 @@ def test_bench_overhead_smoke():
         pytest.skip("trifocal.h not found in %s" % INCLUDE_DIR)
     r = subprocess.run([sys.executable,
                         os.path.join(PKG_ROOT, "bench", "bench_overhead.py"),
-                        "--points", "20", "--lines", "5", "--iterations", "2",
+                        "--points", "30", "--lines", "5", "--iterations", "2",
                         "--batches", "2", "--include", INCLUDE_DIR],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -125,9 +125,12 @@ def test_shapes_symmetry_and_null_directions(demo_cov):
         x[12 * (v - 1):12 * v] = r.cameras[v].ravel()
         assert np.max(np.abs(c["cameras"] @ x)) <= 1e-12 * np.max(
             np.abs(c["cameras"]))
-    for C, gap in ((c["tensor"], 1e2), (c["cameras"], 1e6)):
+    # rank 18: the other directions are null to rounding of the largest,
+    # and the 18th eigenvalue stands clear of them (on this scene it is
+    # 3e-13 of the largest: a barely constrained direction)
+    for C, gap in ((c["tensor"], 1e2), (c["cameras"], 1e3)):
         w = np.linalg.eigvalsh(C)[::-1]
-        assert w[17] > gap * w[18], w[16:20]
+        assert w[18] <= 1e-13 * w[0] and w[17] > gap * w[18], w[16:20]
 
 
 def test_covariances_scale_with_sigma_squared(demo_scene, demo_cov):

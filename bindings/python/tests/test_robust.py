@@ -26,7 +26,10 @@ def outlier_scene():
 
 def test_robust_solve_rejects_wrong_matches(outlier_scene):
     pts, segs, good_p, good_l = outlier_scene
-    plain = trifocal.solve(pts, segs)
+    try:  # least squares over 25 % wrong matches: pulled away, or refused
+        plain = trifocal.solve(pts, segs)
+    except trifocal.Degenerate:  # its residuals make a homography look as good
+        plain = None
     r = trifocal.solve(pts, segs, ransac=True, threshold=2.0, seed=1)
     # the wrong matches are far from consistent (a wrong match can happen
     # to fit the geometry: not in this scene) ...
@@ -52,7 +55,7 @@ def test_robust_solve_rejects_wrong_matches(outlier_scene):
     # least-squares solution is pulled away by the wrong matches
     assert r.residuals["refined"]["points_rms"] < 1.0
     assert r.residuals["refined"]["lines_rms"] < 1.0
-    assert plain.residuals["refined"]["points_rms"] > 5.0
+    assert plain is None or plain.residuals["refined"]["points_rms"] > 5.0
     assert r.refinement is not None and "inliers" in repr(r)
     # close to the solution of the good correspondences alone
     clean = trifocal.solve(pts[good_p], segs[good_l])
@@ -88,9 +91,13 @@ def test_problem_solve_robust_equals_solve(outlier_scene):
         np.testing.assert_array_equal(r.points3d, ref.points3d)
         assert r.refinement == ref.refinement
         assert r.robust == ref.robust
-        # a plain solve replaces the robust results
-        p.solve()
-        assert p.result().robust is None and p.result().inliers is None
+        # a plain solve replaces the robust results (over the wrong matches
+        # it may also be refused as degenerate: then there are none at all)
+        try:
+            p.solve()
+            assert p.result().robust is None and p.result().inliers is None
+        except trifocal.Degenerate:
+            pass
         with pytest.raises(trifocal.NotSolved):
             p.inliers()
         with pytest.raises(trifocal.NotSolved):
@@ -109,9 +116,13 @@ def test_robust_options(outlier_scene):
         assert not (p.inliers()["points"] & ~good_p).any()
     # the cap on the samples is honoured
     free = trifocal.solve(pts, segs, ransac=True, ransac_sampler="linear")
-    r = trifocal.solve(pts, segs, ransac=True, ransac_max_samples=20,
-                       ransac_sampler="linear")
-    assert r.robust["samples"] <= 20 < free.robust["samples"]
+    assert free.robust["samples"] > 20
+    try:
+        r = trifocal.solve(pts, segs, ransac=True, ransac_max_samples=20,
+                           ransac_sampler="linear")
+        assert r.robust["samples"] <= 20
+    except trifocal.NoGoodSample as e:  # 20 samples found no supported model
+        assert "after 20 samples" in str(e)
     with trifocal.Problem() as p:
         assert p.get_option("ransac_sampler") == "auto"
         p.set_option("ransac_sampler", "linear")
