@@ -134,9 +134,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/trifocal.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 
 # The API reference (Doxygen, docs/Doxyfile.in): `cmake --build B --target
-# docs` writes B/docs/c/html; any Doxygen warning fails it.
+# docs` writes B/docs/c/html; any Doxygen warning fails it. Not in the
+# Python sdist's copy of the sources (no docs/ there).
 find_package(Doxygen QUIET)
-if(DOXYGEN_FOUND)
+if(DOXYGEN_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/docs/Doxyfile.in)
   set(TFT_DOCS_DIR "${CMAKE_CURRENT_BINARY_DIR}/docs/c")
   configure_file(docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(docs
