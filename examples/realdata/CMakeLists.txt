@@ -20,7 +20,8 @@ if(EXISTS "${TFT_DATA_DIR}")
            ${TFT_DATA_DIR})
   add_test(NAME vgg_discover COMMAND sh
            ${CMAKE_CURRENT_SOURCE_DIR}/check_discover.sh
-           $<TARGET_FILE:vgg_triples> ${TFT_DATA_DIR})
+           $<TARGET_FILE:vgg_triples> ${TFT_DATA_DIR}
+           ${CMAKE_CROSSCOMPILING_EMULATOR})
 endif()
 
 # robust_house: tft_solve_robust on Model House 000-001-002.
