@@ -22,18 +22,31 @@ static void split(double v, int *digits, int *e)
     }
 }
 
+/* NaN and infinities written out ("nan", "inf", "-inf"), a minus sign
+ * put and v made positive: 1 when v is written, else 0. */
+static int sign_and_special(char *buf, size_t cap, size_t *at, double *v)
+{
+    if (isnan(*v)) {
+        *at = tfti_text_put(buf, cap, *at, "nan");
+        return 1;
+    }
+    if (*v < 0.0) {
+        *at = tfti_text_put(buf, cap, *at, "-");
+        *v = -*v;
+    }
+    if (isinf(*v)) {
+        *at = tfti_text_put(buf, cap, *at, "inf");
+        return 1;
+    }
+    return 0;
+}
+
 size_t tfti_text_num(char *buf, size_t cap, size_t at, double v)
 {
     char s[16];
     int k = 0, digits, e;
-    if (isnan(v))
-        return tfti_text_put(buf, cap, at, "nan");
-    if (v < 0.0) {
-        at = tfti_text_put(buf, cap, at, "-");
-        v = -v;
-    }
-    if (isinf(v))
-        return tfti_text_put(buf, cap, at, "inf");
+    if (sign_and_special(buf, cap, &at, &v))
+        return at;
     if (v == 0.0)
         return tfti_text_put(buf, cap, at, "0");
     split(v, &digits, &e);
@@ -80,14 +93,8 @@ static size_t fixed6(char *buf, size_t cap, size_t at, double v)
 
 size_t tfti_text_g(char *buf, size_t cap, size_t at, double v)
 {
-    if (isnan(v))
-        return tfti_text_put(buf, cap, at, "nan");
-    if (v < 0.0) {
-        at = tfti_text_put(buf, cap, at, "-");
-        v = -v;
-    }
-    if (isinf(v))
-        return tfti_text_put(buf, cap, at, "inf");
+    if (sign_and_special(buf, cap, &at, &v))
+        return at;
     if (v == floor(v) && v < 1e15)
         return tfti_text_u64(buf, cap, at, (uint64_t)v);
     if (v >= 1e-4 && v < 1e6)
