@@ -511,7 +511,8 @@ TFT_API int tft_option_count(void);
 TFT_API int tft_option_info(int key, const char **name, int *type,
                             int *flags, double *min, double *max,
                             double *default_value);
-/** One line of help for option key.
+/** One line of help for option key (the empty string in the minimal
+ * core, which carries no help texts).
  * @param key a tft_option
  * @return static storage; NULL for an unknown key */
 TFT_API const char *tft_option_help(int key);
@@ -665,6 +666,8 @@ TFT_API int tft_get_refine_count(const tft_problem *p, int key, int *value);
  * @retval TFT_ERR_COINCIDENT all points of one image are identical
  * @retval TFT_ERR_NOMEM
  * @retval TFT_ERR_MISUSE p is not a live handle
+ * @retval TFT_ERR_UNSUPPORTED in the minimal core (TFT_MINIMAL), which
+ *         takes no start from the caller (nor do the two below)
  */
 TFT_API int tft_set_cameras(tft_problem *p, const double P[36]);
 /** Replace the 3D points by n x 4 homogeneous points.

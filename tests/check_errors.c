@@ -171,8 +171,8 @@ START_TEST(test_null_empty_outputs)
     ts_solve(p);
     ck_assert_int_eq(tft_get_lines(p, NULL), TFT_OK);
     ck_assert_int_eq(tft_get_lines_h(p, NULL), TFT_OK);
-    ck_assert_int_eq(tft_set_lines_h(p, NULL), TFT_OK);
-    ck_assert_int_eq(tft_set_points_h(p, NULL), EINV);
+    ck_assert_int_eq(tft_set_lines_h(p, NULL), TS_LEFT_OUT(TFT_OK));
+    ck_assert_int_eq(tft_set_points_h(p, NULL), TS_LEFT_OUT(EINV));
     tft_problem_destroy(p);
     tfs_scene_free(&s);
     ts_scene(&s, 0, 14, 4);
@@ -180,10 +180,10 @@ START_TEST(test_null_empty_outputs)
     ts_solve(p);
     ck_assert_int_eq(tft_get_points(p, NULL, NULL), TFT_OK);
     ck_assert_int_eq(tft_get_points_h(p, NULL), TFT_OK);
-    ck_assert_int_eq(tft_set_points_h(p, NULL), TFT_OK);
+    ck_assert_int_eq(tft_set_points_h(p, NULL), TS_LEFT_OUT(TFT_OK));
     ck_assert_int_eq(tft_get_lines(p, NULL), EINV);
     ck_assert_int_eq(tft_get_lines_h(p, NULL), EINV);
-    ck_assert_int_eq(tft_set_lines_h(p, NULL), EINV);
+    ck_assert_int_eq(tft_set_lines_h(p, NULL), TS_LEFT_OUT(EINV));
     ck_assert_int_eq(tft_get_lines(p, b), TFT_OK);
     tft_problem_destroy(p);
     tfs_scene_free(&s);

@@ -66,6 +66,24 @@ static int all_finite(const double *x, size_t n)
     return 1;
 }
 
+/* Points 0-3 at infinity (w ~ 0, unit direction), the others finite. */
+static void assert_four_at_infinity(const tft_problem *p)
+{
+    double xyz[20 * 3], Xh[20 * 4];
+    unsigned char finite[20];
+    ck_assert_int_eq(tft_get_points(p, xyz, finite), TFT_OK);
+    ck_assert_int_eq(tft_get_points_h(p, Xh), TFT_OK);
+    ck_assert(all_finite(xyz, 60) && all_finite(Xh, 80));
+    for (int i = 0; i < 4; i++) {
+        ck_assert_int_eq(finite[i], 0);
+        ck_assert_double_lt(fabs(Xh[4 * i + 3]), 1e-9);
+        ck_assert_double_lt(fabs(hypot(hypot(xyz[3 * i], xyz[3 * i + 1]),
+                                       xyz[3 * i + 2]) - 1.0), 1e-12);
+    }
+    for (int i = 4; i < 20; i++)
+        ck_assert_int_eq(finite[i], 1);
+}
+
 START_TEST(test_points_at_infinity)
 {
     tfs_scene s;
@@ -85,19 +103,12 @@ START_TEST(test_points_at_infinity)
               all_finite(lines, 30) && all_finite(res, 20));
     ck_assert_double_lt(pr, 1e-8);
     ck_assert_double_lt(lr, 1e-8);
-    /* the true cameras (P1 = [I | 0]): the points triangulate at w = 0 */
-    ck_assert_int_eq(tft_set_cameras(p, s.P), TFT_OK);
-    ck_assert_int_eq(tft_get_points(p, xyz, finite), TFT_OK);
-    ck_assert_int_eq(tft_get_points_h(p, Xh), TFT_OK);
-    ck_assert(all_finite(xyz, 60) && all_finite(Xh, 80));
-    for (int i = 0; i < 4; i++) { /* at infinity: w ~ 0, unit direction */
-        ck_assert_int_eq(finite[i], 0);
-        ck_assert_double_lt(fabs(Xh[4 * i + 3]), 1e-9);
-        ck_assert_double_lt(fabs(hypot(hypot(xyz[3 * i], xyz[3 * i + 1]),
-                                       xyz[3 * i + 2]) - 1.0), 1e-12);
-    }
-    for (int i = 4; i < 20; i++)
-        ck_assert_int_eq(finite[i], 1);
+    /* the true cameras (P1 = [I | 0]): the points triangulate at w = 0
+     * (the minimal core takes no cameras from the caller: it refines the
+     * linear solution, in its own projective frame) */
+    ck_assert_int_eq(tft_set_cameras(p, s.P), TS_LEFT_OUT(TFT_OK));
+    if (TS_FULL)
+        assert_four_at_infinity(p);
     ck_assert_int_eq(tft_refine(p), TFT_OK);
     ck_assert_int_eq(tft_get_residuals(p, TFT_RESIDUALS_REFINED, &pr, &lr),
                      TFT_OK);

@@ -1,7 +1,8 @@
 /*
  * check_minimal.c - what the build has. The minimal core (TFT_MINIMAL,
  * src/minimal.txt) returns TFT_ERR_UNSUPPORTED from every entry point of a
- * feature it leaves out (after the handle check), flags the options of
+ * feature it leaves out (after the handle check), carries no option help
+ * texts (check_options.c), flags the options of
  * those features TFT_OPTION_DEFAULT_ONLY and takes their default only,
  * measures the singular values' indicators alone, and refuses an
  * undetermined tensor with TFT_ERR_DEGENERATE; the full library has all
@@ -104,8 +105,15 @@ START_TEST(test_left_out_entries)
     ck_assert_int_eq(tft_epipoles_from_tensor(T, x, P), TS_LEFT_OUT(TFT_OK));
     ck_assert_int_eq(tft_fundamental_from_tensor(T, F, P),
                      TS_LEFT_OUT(TFT_OK));
+    ck_assert_int_eq(tft_set_cameras(p, s.P), TS_LEFT_OUT(TFT_OK));
+    ck_assert_int_eq(tft_set_points_h(p, s.X), TS_LEFT_OUT(TFT_OK));
+    ck_assert_int_eq(tft_set_lines_h(p, s.L), TS_LEFT_OUT(TFT_OK));
+    if (!TS_FULL)
+        ck_assert_str_ne(tft_errmsg(p), "");
     memset(&dead, 0, sizeof dead);
     dead.magic = TFTI_DEAD;
+    ck_assert_int_eq(tft_set_cameras(&dead, s.P), TFT_ERR_MISUSE);
+    ck_assert_int_eq(tft_set_points_h(&dead, s.X), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_solve_robust(&dead, 1.0, 0.99, 1), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_get_inliers(&dead, mask), TFT_ERR_MISUSE);
     ck_assert_int_eq(tft_add_text(&dead, "", 0, &line), TFT_ERR_MISUSE);

@@ -45,7 +45,9 @@ START_TEST(test_table_matches_header)
         ck_assert_str_eq(name, keys[k].name);
         ck_assert(type >= TFT_OPTION_INT && type <= TFT_OPTION_ENUM);
         ck_assert(lo <= def && def <= hi);
+        /* a line of help; none in the minimal core (no help texts) */
         ck_assert_ptr_nonnull(tft_option_help(keys[k].key));
+        ck_assert_int_eq(strlen(tft_option_help(keys[k].key)) > 10, TS_FULL);
         ck_assert_int_eq(tft_option_key(keys[k].name, &key), TFT_OK);
         ck_assert_int_eq(key, keys[k].key);
     }

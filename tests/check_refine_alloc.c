@@ -111,7 +111,8 @@ Suite *refine_alloc_suite(void)
     Suite *s = suite_create("refine_alloc");
     TCase *tc = tcase_create("failing allocator");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_fail_kth_allocation, 0, 2);
+    /* the minimal core has no tft_set_cameras */
+    tcase_add_loop_test(tc, test_fail_kth_allocation, 0, TS_FULL ? 2 : 1);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -19,7 +19,10 @@ int main(void)
         six_point_suite, degeneracy_suite,
 #endif
         vectors_suite, refine_suite, refine_api_suite,
-        refine_start_suite, refine_stats_suite, refine_jac_suite,
+#ifndef TFT_MINIMAL
+        refine_start_suite,
+#endif
+        refine_stats_suite, refine_jac_suite,
         lm_trust_suite, refine_alloc_suite, infinity_suite, workspace_suite,
         algebraic_suite, options_suite, messages_suite, cameras_suite,
 #ifndef TFT_MINIMAL

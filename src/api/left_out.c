@@ -2,9 +2,9 @@
  * left_out.c - built in the minimal core only (TFT_MINIMAL; src/minimal.txt):
  * the public entry points of what it leaves out return TFT_ERR_UNSUPPORTED
  * (after the handle check, so a dead handle is still MISUSE): robust
- * estimation, the text parser, lines given by many points, the
- * covariances and the free functions on raw arrays (include/trifocal.h
- * lists them).
+ * estimation, the text parser, lines given by many points, the start
+ * from the caller's cameras and structure, the covariances and the free
+ * functions on raw arrays (include/trifocal.h lists them).
  */
 #include "api/handle.h"
 
@@ -56,6 +56,24 @@ int tft_add_line_points(tft_problem *p, const double *xy, const size_t n[3])
 {
     (void)xy, (void)n;
     return left_out(p, "lines given by points");
+}
+
+int tft_set_cameras(tft_problem *p, const double P[36])
+{
+    (void)P;
+    return left_out(p, "a start from the caller's cameras");
+}
+
+int tft_set_points_h(tft_problem *p, const double *X)
+{
+    (void)X;
+    return left_out(p, "a start from the caller's structure");
+}
+
+int tft_set_lines_h(tft_problem *p, const double *L)
+{
+    (void)L;
+    return left_out(p, "a start from the caller's structure");
 }
 
 int tft_tensor_from_cameras(const double P1[12], const double P2[12],

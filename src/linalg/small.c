@@ -96,6 +96,7 @@ void tfti_mat3_tvec(const double A[9], const double x[3], double y[3])
 }
 #endif
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 double tfti_det3(const double A[9])
 {
     return A[0] * (A[4] * A[8] - A[5] * A[7]) -
@@ -119,6 +120,7 @@ int tfti_inv3(const double A[9], double Ainv[9])
         Ainv[i] = adj[i] / d;
     return 1;
 }
+#endif
 
 /* [v]_x, so that [v]_x w = v x w */
 void tfti_skew(const double v[3], double S[9])
