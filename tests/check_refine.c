@@ -25,13 +25,15 @@ static void make_scene(tfs_scene *s, int which, unsigned long seed)
 }
 
 /* Noise-free data: the linear solution is already optimal; refinement
- * must keep the residuals below 1e-8 px and leave the tensor in place. */
+ * must keep the residuals below 1e-8 px, leave the tensor in place and
+ * say it converged (four seeds of each scene: at the rounding floor of
+ * the cost that used to depend on the rounding). */
 START_TEST(test_noise_free_stays)
 {
     tfs_scene s;
     tft_problem *p;
     double T0[27], T1[27], pr, lr;
-    make_scene(&s, _i, 700 + (unsigned long)_i);
+    make_scene(&s, _i % 5, 700 + (unsigned long)_i);
     p = ts_problem(&s);
     ts_solve(p);
     ck_assert_int_eq(tft_get_tensor(p, T0), TFT_OK);
@@ -191,7 +193,7 @@ Suite *refine_suite(void)
     Suite *s = suite_create("refine");
     TCase *tc = tcase_create("behaviour");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    tcase_add_loop_test(tc, test_noise_free_stays, 0, 5);
+    tcase_add_loop_test(tc, test_noise_free_stays, 0, 20);
     tcase_add_loop_test(tc, test_costs_agree, 0, 5);
     tcase_add_test(tc, test_refine_twice);
     if (TS_FULL) /* one camera method in the minimal core */

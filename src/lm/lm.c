@@ -26,8 +26,8 @@
  *     convergence: rate q = delta_k / delta_(k-1) < 1/2 and q delta_k /
  *     (1 - q) <= ftol, so no iteration is spent only to observe it); less
  *     than 1000 ftol gained over the last STALL_WINDOW steps (creeping
- *     towards the cost's singular set); a decrease at rounding level
- *     rejected.
+ *     towards the cost's singular set); a rejected step shorter than ptol
+ *     or changing the cost at rounding level only.
  */
 #include <math.h>
 #include <string.h>
@@ -161,14 +161,19 @@ static int trial(const tfti_lm_problem *lp, const tfti_lm_state *s,
     return TFT_OK;
 }
 
+/* The last step is shorter than ptol (|x| + ptol). */
+static int short_step(const tfti_lm_problem *lp, const lm_iter *t)
+{
+    return t->step_norm <= lp->opt.ptol * (param_norm(lp->in) + lp->opt.ptol);
+}
+
 /* Convergence after an accepted step with relative decrease rel. */
 static int converged(const tfti_lm_problem *lp, const lm_iter *t, double rel,
                      double rho, int accepted)
 {
     const tfti_lm_options *o = &lp->opt;
     double q = t->last_rel > 0.0 ? rel / t->last_rel : 1.0;
-    if (rel <= o->ftol ||
-        t->step_norm <= o->ptol * (param_norm(lp->in) + o->ptol))
+    if (rel <= o->ftol || short_step(lp, t))
         return 1;
     /* the sum of the next steps' decreases, predicted from the rate of a
      * Gauss-Newton step (inside the region) the model foretold well */
@@ -182,12 +187,17 @@ static int converged(const tfti_lm_problem *lp, const lm_iter *t, double rel,
                1e3 * o->ftol * t->cost;
 }
 
-/* A rejected step: shrink the region; 1 when the loop must end. */
-static int rejected(lm_iter *t, double tc, int solve_rc,
-                    tfti_lm_summary *sum)
+/* A rejected step: shrink the region; 1 when the loop must end. A step
+ * shorter than ptol ends it as an accepted one would: on exact data the
+ * cost sits at its rounding floor (residuals of 1e-13 px, their rounding
+ * far above 1e-14 of the cost), where no step lowers it and the region
+ * would shrink to nothing, reported as a failure. */
+static int rejected(const tfti_lm_problem *lp, lm_iter *t, double tc,
+                    int solve_rc, tfti_lm_summary *sum)
 {
     sum->unsuccessful++;
-    if (!solve_rc && fabs(tc - t->cost) <= 1e-14 * t->cost) {
+    if (!solve_rc &&
+        (fabs(tc - t->cost) <= 1e-14 * t->cost || short_step(lp, t))) {
         sum->termination = TFT_TERM_CONVERGENCE; /* rounding level */
         return 1;
     }
@@ -227,7 +237,7 @@ static int loop(const tfti_lm_problem *lp, tfti_lm_state *s, lm_work *w,
             return src;
         double rho = !src && t->pred > 0.0 ? (t->cost - tc) / t->pred : -1.0;
         if (src || !(tc < t->cost)) {
-            if (rejected(t, tc, src, sum))
+            if (rejected(lp, t, tc, src, sum))
                 break;
             continue;
         }
