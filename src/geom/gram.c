@@ -231,42 +231,38 @@ static void cross(const double u[3], const double v[3], double c[3])
     c[2] = u[0] * v[1] - u[1] * v[0];
 }
 
+/* B = [u]_x A (row-major 3 x 3): its columns are u x A_c. */
+static void skew_mul(const double u[3], const double A[9], double B[9])
+{
+    for (int c = 0; c < 3; c++) {
+        double col[3] = {A[c], A[3 + c], A[6 + c]}, x[3];
+        cross(u, col, x);
+        B[c] = x[0];
+        B[3 + c] = x[1];
+        B[6 + c] = x[2];
+    }
+}
+
 /* g += A_i^T (A_i t) for the point's 9 rows; returns |A_i t|^2. With
  * M = sum_i u1_i T_i the residuals of the 9 equations are
  * E = [u2]_x M [u3]_x^T, and A_i^T E = u1 (x) ([u2]_x^T E [u3]_x): formed
  * from the residuals themselves, so |A_i t|^2 >= 0 is accurate to rounding
  * of the rows, not of their products. Every product with a [u]_x is a
  * cross product: the columns of [u2]_x M are u2 x M_c, the rows of
- * (.) [u3]_x^T are u3 x (.)_r, E [u3]_x has rows -(u3 x E_r), and
- * [u2]_x^T (.) = -[u2]_x (.) columns -(u2 x (.)_c). */
+ * (.) [u3]_x^T are u3 x (.)_r, and with [u]_x^T = -[u]_x the two signs
+ * of [u2]_x^T E [u3]_x cancel: it is [u2]_x F, F's rows u3 x E_r. */
 double tfti_normal_point9(const double u1[3], const double u2[3],
                           const double u3[3], const double t[27], double g[27])
 {
-    double M[9], SM[9], E[9], F[9], Q[9], col[3], x[3], e = 0.0;
+    double M[9], SM[9], E[9], F[9], Q[9], e = 0.0;
     for (int jk = 0; jk < 9; jk++)
         M[jk] = u1[0] * t[jk] + u1[1] * t[9 + jk] + u1[2] * t[18 + jk];
-    for (int c = 0; c < 3; c++) { /* SM = [u2]_x M, by columns */
-        col[0] = M[c];
-        col[1] = M[3 + c];
-        col[2] = M[6 + c];
-        cross(u2, col, x);
-        SM[c] = x[0];
-        SM[3 + c] = x[1];
-        SM[6 + c] = x[2];
-    }
-    for (int r = 0; r < 3; r++) { /* E = SM [u3]_x^T, F = E [u3]_x */
+    skew_mul(u2, M, SM);
+    for (int r = 0; r < 3; r++) { /* E = SM [u3]_x^T, F = -E [u3]_x */
         cross(u3, SM + 3 * r, E + 3 * r);
-        cross(E + 3 * r, u3, F + 3 * r);
+        cross(u3, E + 3 * r, F + 3 * r);
     }
-    for (int c = 0; c < 3; c++) { /* Q = [u2]_x^T F, by columns */
-        col[0] = F[c];
-        col[1] = F[3 + c];
-        col[2] = F[6 + c];
-        cross(col, u2, x);
-        Q[c] = x[0];
-        Q[3 + c] = x[1];
-        Q[6 + c] = x[2];
-    }
+    skew_mul(u2, F, Q);
     for (int jk = 0; jk < 9; jk++) {
         e += E[jk] * E[jk];
         for (int i = 0; i < 3; i++)
