@@ -9,6 +9,7 @@
 #include "suites.h"
 #include "geom/cameras.h"
 
+#ifndef TFT_MINIMAL /* the direct method and V' are not in the minimal core */
 static double lcg(unsigned long *s)
 {
     *s = *s * 6364136223846793005UL + 1442695040888963407UL;
@@ -53,14 +54,16 @@ START_TEST(test_direct_least_squares)
                      TFT_ERR_DEGENERATE);
 }
 END_TEST
+#endif
 
 Suite *cameras_suite(void)
 {
     Suite *s = suite_create("cameras");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
-    if (TS_FULL) /* the direct method: not in the minimal core */
-        tcase_add_loop_test(tc, test_direct_least_squares, 0, 8);
+#ifndef TFT_MINIMAL
+    tcase_add_loop_test(tc, test_direct_least_squares, 0, 8);
+#endif
     suite_add_tcase(s, tc);
     return s;
 }

@@ -13,7 +13,8 @@ void tfti_h_apply(const double a4[3], const double b4[3], const double y[18],
                   double t[27]);
 void tfti_cameras_from_y(const double a4[3], const double b4[3],
                          const double y[18], double P2[12], double P3[12]);
-/* V' (18 x 15, column-major): basis of {y : sum_j a_i^j a_4^j = 0}. */
+/* V' (18 x 15, column-major): basis of {y : sum_j a_i^j a_4^j = 0}
+ * (direct.c; not in the minimal core). */
 int tfti_constraint_basis(const double a4[3], double Vp[18 * 15]);
 
 /* Section 5.2 on the system s (its triangle R, refined against the
@@ -25,9 +26,11 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
 /* Bytes tfti_cameras_recompute holds. */
 void tfti_recompute_workspace(tfti_wsum *w);
 /* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|: a QR
- * triangle, or one with its columns permuted back): the unit-norm valid tensor t(a4, b4) minimising |R t| (unit
- * epipoles) and the cameras' coefficients y, t = H y (tfti_h_apply);
- * scratch holds TFTI_RECOMPUTE_SMALL_SCRATCH doubles. */
+ * triangle, or one with its columns permuted back), stack memory only:
+ * the unit-norm valid tensor t(a4, b4) minimising |R t| (unit epipoles)
+ * and the cameras' coefficients y, t = H y (tfti_h_apply); the solution
+ * of tfti_cameras_recompute without its refinement against the
+ * equations. scratch holds TFTI_RECOMPUTE_SMALL_SCRATCH doubles. */
 #define TFTI_RECOMPUTE_SMALL_SCRATCH (27 * 15 + 15 * 15 + 120 + 15 * 15 + 15)
 int tfti_recompute_small(const double R[27 * 27], const double a4[3],
                          const double b4[3], double *scratch, double t[27],

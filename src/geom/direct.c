@@ -17,6 +17,28 @@ static int unit(const double v[3], double u[3])
     return 1;
 }
 
+/* Section 5.2 steps 4-5: C (3 x 18) says column i of P2 is orthogonal to
+ * a4, and V' is an orthonormal basis of C's null space; the basis of
+ * recompute.c (two unit vectors orthogonal to a4 per column of P2, P3's 9
+ * coefficients as they are), written out as a matrix. */
+int tfti_constraint_basis(const double a4[3], double Vp[18 * 15])
+{
+    double U[2][3], n = tfti_norm(a4, 3), a[3];
+    if (!(n > 0.0))
+        return TFT_ERR_DEGENERATE;
+    for (int j = 0; j < 3; j++)
+        a[j] = a4[j] / n;
+    tfti_perp_basis(a, U);
+    for (int k = 0; k < 18 * 15; k++)
+        Vp[k] = 0.0;
+    for (int c = 0; c < 6; c++)
+        for (int j = 0; j < 3; j++)
+            Vp[3 * (c / 2) + j + 18 * c] = U[c % 2][j];
+    for (int c = 6; c < 15; c++)
+        Vp[3 + c + 18 * c] = 1.0;
+    return TFT_OK;
+}
+
 int tfti_cameras_direct(const double t[27], const double a4[3],
                         const double b4[3], double P2[12], double P3[12])
 {
