@@ -36,16 +36,14 @@
 #     (.ci/lapack_stack.c, host only).
 #
 # Bounds (the README's embedded section states them): FRAME_BOUND 4 KiB,
-# CHAIN_BOUND 12 KiB, MINIMAL_TEXT_BOUND 44 KiB; override in the
-# environment. The goal for the minimal core is 40 KiB; it measures
-# 44 093 B since the refinement's trust region and line re-fit, so the
-# bound holds it there until it is cut. Without an ARM cross compiler the script installs
+# CHAIN_BOUND 12 KiB, MINIMAL_TEXT_BOUND 40 KiB (issue 14's goal); override
+# in the environment. Without an ARM cross compiler the script installs
 # gcc-arm-linux-gnueabihf (apt-get) or fails: the armhf figures are goals.
 set -euo pipefail
 
 FRAME_BOUND=${FRAME_BOUND:-4096}
 CHAIN_BOUND=${CHAIN_BOUND:-12288}
-MINIMAL_TEXT_BOUND=${MINIMAL_TEXT_BOUND:-45056}
+MINIMAL_TEXT_BOUND=${MINIMAL_TEXT_BOUND:-40960}
 CC=${CC:-cc}
 ARM_CC=${ARM_CC:-arm-linux-gnueabihf-gcc}
 ARM_FLAGS=(-mthumb -march=armv7-a -mfpu=vfpv3-d16 -mfloat-abi=hard)
