@@ -12,7 +12,8 @@ file(GLOB TFT_TEST_SOURCES CONFIGURE_DEPENDS
 # test; run_all.c leaves them out there too, and the other suites skip
 # their tests of left-out features (#ifndef TFT_MINIMAL).
 set(TFT_FULL_ONLY_SUITES six_point degeneracy robust refine_robust parse
-    line_points covariance covariance_api covariance_mc first_order sprt)
+    line_points covariance covariance_api covariance_mc covariance_sum
+    first_order sprt)
 if(TFT_MINIMAL)
   foreach(suite ${TFT_FULL_ONLY_SUITES})
     list(REMOVE_ITEM TFT_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/check_${suite}.c)

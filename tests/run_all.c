@@ -24,6 +24,7 @@ int main(void)
         algebraic_suite, options_suite, messages_suite, cameras_suite,
 #ifndef TFT_MINIMAL
         covariance_suite, covariance_api_suite, covariance_mc_suite,
+        covariance_sum_suite,
 #endif
         linalg_suite, files_suite, minimal_suite,
 #ifndef TFT_MINIMAL

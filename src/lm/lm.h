@@ -93,6 +93,17 @@ void tfti_lm_project_u24(double U24[24 * 24], const double Bc[24 * 18],
 /* Cost (robust, pixels^2); with nrm non-NULL also the normal equations. */
 double tfti_lm_evaluate(const tfti_lm_problem *lp, const tfti_lm_state *s,
                         tfti_lm_normal *nrm);
+/* The residuals of one feature in views 2 and 3 as they are (two in each,
+ * view 2's first; P1 is fixed), for the covariance to eliminate the
+ * feature from their exact products (lm/cov.h) rather than from the sums
+ * U and W. */
+typedef struct tfti_lm_rows {
+    double w[4];      /* loss weights */
+    double jf[4][4];  /* feature Jacobians (k entries) */
+    double jc[4][12]; /* camera Jacobians over the camera's 12 entries; a
+                         point's as the 3 of a in a (x) X (point_terms.c) */
+} tfti_lm_rows;
+
 /* Contribution of point i / line i; accumulates into local blocks. */
 typedef struct tfti_lm_block {
     double *U, *gc; /* shared 24 x 24 and 24 accumulators of all features */
@@ -117,6 +128,12 @@ double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                            size_t i, tfti_lm_block *b);
 double tfti_lm_line_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                           size_t i, tfti_lm_block *b);
+/* The feature's own terms V, g into b (whose Bc must be NULL) and its
+ * residuals in views 2 and 3 into rows (lm/cov.h); the cost. */
+double tfti_lm_point_rows(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                          size_t i, tfti_lm_block *b, tfti_lm_rows *rows);
+double tfti_lm_line_rows(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                         size_t i, tfti_lm_block *b, tfti_lm_rows *rows);
 
 /* Damped solve by the Schur complement on the camera block; step holds
  * 18 camera coordinates, then 3 per point and 4 per line. */

@@ -1,7 +1,8 @@
 /*
  * point_terms.c - one point's residuals (pixels) in the three views and
  * their Jacobians: r_e = (x_e / x_3 - u_e) / s_v with x = P_v X, u the
- * measured point in view v's normalised frame and s_v its scale.
+ * measured point in view v's normalised frame and s_v its scale. The
+ * LM's terms and the covariance's rows (lm.h) share view_terms.
  */
 #include <string.h>
 #include "lm/lm.h"
@@ -102,6 +103,41 @@ static void point_cameras(tfti_lm_block *b, int cam, const double X[4],
     }
 }
 
+/* A point's two residuals in view v: res, the loss's rho and weight w,
+ * the projection pe (normalised frame), c = 1 / (s_v x_3) and, with the
+ * tangent basis B of X, their feature Jacobians jf. */
+typedef struct point_view {
+    double res[2], rho, w, pe[2], c, jf[2][3];
+} point_view;
+
+static inline void view_terms(const tfti_lm_problem *lp,
+                              const tfti_lm_state *s, size_t i, int v,
+                              const double *B, point_view *o)
+{
+    const double *P = s->P[v], *X = s->X + 4 * i;
+    double u[3], x[3];
+    tfti_norm_point(lp->in, lp->f, i, v, u);
+    for (int r = 0; r < 3; r++)
+        x[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] +
+               P[4 * r + 2] * X[2] + P[4 * r + 3] * X[3];
+    double is = 1.0 / lp->scale[v], iw = 1.0 / x[2];
+    o->pe[0] = x[0] * iw;
+    o->pe[1] = x[1] * iw;
+    o->res[0] = (o->pe[0] - u[0]) * is;
+    o->res[1] = (o->pe[1] - u[1]) * is;
+    tfti_loss(&lp->opt, o->res[0] * o->res[0] + o->res[1] * o->res[1],
+              &o->rho, &o->w);
+    o->c = is * iw;
+    for (int e = 0; e < 2 && B; e++) {
+        double g4[4];
+        for (int c = 0; c < 4; c++)
+            g4[c] = o->c * (P[4 * e + c] - o->pe[e] * P[8 + c]);
+        for (int a = 0; a < 3; a++)
+            o->jf[e][a] = g4[0] * B[a] + g4[1] * B[3 + a] +
+                          g4[2] * B[6 + a] + g4[3] * B[9 + a];
+    }
+}
+
 double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
                            size_t i, tfti_lm_block *b)
 {
@@ -112,17 +148,9 @@ double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
         tfti_point_tangent(X, B);
     }
     for (int v = 0; v < 3; v++) {
-        const double *P = s->P[v];
-        double u[3], x[3], rho, w;
-        tfti_norm_point(lp->in, lp->f, i, v, u);
-        for (int r = 0; r < 3; r++)
-            x[r] = P[4 * r] * X[0] + P[4 * r + 1] * X[1] +
-                   P[4 * r + 2] * X[2] + P[4 * r + 3] * X[3];
-        double is = 1.0 / lp->scale[v], iw = 1.0 / x[2];
-        double pe[2] = {x[0] * iw, x[1] * iw};
-        double res[2] = {(pe[0] - u[0]) * is, (pe[1] - u[1]) * is};
-        tfti_loss(&lp->opt, res[0] * res[0] + res[1] * res[1], &rho, &w);
-        cost += rho;
+        point_view o;
+        view_terms(lp, s, i, v, b ? B : NULL, &o);
+        cost += o.rho;
         if (!b)
             continue;
         double Y[3 * 18];
@@ -130,19 +158,41 @@ double tfti_lm_point_terms(const tfti_lm_problem *lp, const tfti_lm_state *s,
         if (cam >= 0)
             tfti_lm_project_rows(b->Bc, cam, X, Y);
         for (int e = 0; e < 2; e++) {
-            double g4[4], jf[3], jc18[18];
+            double jc18[18];
             for (int j = 0; j < 18 && cam >= 0; j++)
-                jc18[j] = is * iw * (Y[18 * e + j] - pe[e] * Y[36 + j]);
-            for (int c = 0; c < 4; c++)
-                g4[c] = is * iw * (P[4 * e + c] - pe[e] * P[8 + c]);
-            for (int a = 0; a < 3; a++)
-                jf[a] = g4[0] * B[a] + g4[1] * B[3 + a] + g4[2] * B[6 + a] +
-                        g4[3] * B[9 + a];
-            tfti_lm_accumulate_feature(b, cam >= 0 ? jc18 : NULL, jf,
-                                       res[e], w);
+                jc18[j] = o.c * (Y[18 * e + j] - o.pe[e] * Y[36 + j]);
+            tfti_lm_accumulate_feature(b, cam >= 0 ? jc18 : NULL, o.jf[e],
+                                       o.res[e], o.w);
         }
         if (cam >= 0)
-            point_cameras(b, cam, X, pe, is * iw, res, w);
+            point_cameras(b, cam, X, o.pe, o.c, o.res, o.w);
     }
     return cost;
 }
+
+#ifndef TFT_MINIMAL /* its user is left out of the minimal core */
+double tfti_lm_point_rows(const tfti_lm_problem *lp, const tfti_lm_state *s,
+                          size_t i, tfti_lm_block *b, tfti_lm_rows *rows)
+{
+    double B[12], cost = 0.0;
+    tfti_lm_block_reset(b, 3);
+    tfti_point_tangent(s->X + 4 * i, B);
+    for (int v = 0; v < 3; v++) {
+        point_view o;
+        view_terms(lp, s, i, v, B, &o);
+        cost += o.rho;
+        for (int e = 0; e < 2; e++) {
+            accumulate_feature(b, 3, NULL, o.jf[e], o.res[e], o.w);
+            if (v == 0)
+                continue;
+            int j = 2 * (v - 1) + e; /* a_e of point_cameras */
+            rows->w[j] = o.w;
+            rows->jc[j][0] = e == 0 ? o.c : 0.0;
+            rows->jc[j][1] = e == 1 ? o.c : 0.0;
+            rows->jc[j][2] = -o.c * o.pe[e];
+            memcpy(rows->jf[j], o.jf[e], 3 * sizeof(double));
+        }
+    }
+    return cost;
+}
+#endif

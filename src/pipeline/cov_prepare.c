@@ -69,7 +69,7 @@ static int camera_blocks(const tfti_job *j, const unsigned char *mask,
     for (size_t i = 0; !rc && i < j->in.n + j->in.m; i++)
         if (!mask || mask[i])
             if (!(rc = one_feature(j, cv, i, &in1, &s1, buf)))
-                tfti_lm_cov_add(&lp1, &s1, 0, cv->Bc, sum);
+                tfti_lm_cov_add(&lp1, &s1, 0, sum);
     if (!rc) {
         cv->cost = sum->cost;
         cv->redundancy = sum->residuals - sum->params;

@@ -36,7 +36,7 @@ typedef struct tfti_cov {
 /* Form cv from j's refined solution over the features whose byte in
  * mask (n + m, points first) is set, or all when mask is NULL; cv->lm
  * must hold the refinement's options. One pass over the features (about
- * one linearisation of the refinement); its sums (10 KB) through j's
+ * one linearisation of the refinement); its sums (12 KB) through j's
  * allocator, freed on return. Codes: TFT_OK, DEGENERATE, LAPACK,
  * COINCIDENT, NOMEM (with a message). */
 int tfti_cov_prepare(const tfti_job *j, const unsigned char *mask,

@@ -57,6 +57,7 @@ Suite *linalg_suite(void);
 Suite *covariance_suite(void);
 Suite *covariance_api_suite(void);
 Suite *covariance_mc_suite(void);
+Suite *covariance_sum_suite(void);
 Suite *files_suite(void);
 Suite *first_order_suite(void);
 Suite *sprt_suite(void);
