@@ -100,19 +100,35 @@ static int exact_error(alg_ctx *c, const double e[6], double *err)
 }
 #endif
 
-/* dt/dp_q (raw, before normalising t) for parameter q: a4's tangent
- * directions (q 0, 1), b4's (2, 3), then y's entries (eq. 3: t_i^{jk} =
- * a_i^j b4^k - a4^j b_i^k). */
-static void tensor_direction(const alg_state *x, int q, double D[27])
+/* dt/dp_q (raw, before normalising t) for an epipole's parameter q: a4's
+ * tangent directions (q 0, 1), b4's (2, 3) (eq. 3: t_i^{jk} = a_i^j b4^k
+ * - a4^j b_i^k). */
+static void epipole_direction(const alg_state *x, int q, double D[27])
 {
-    double U[2][3], dy[18] = {0.0}, z[3] = {0.0, 0.0, 0.0};
-    if (q >= 4) {
-        dy[q - 4] = 1.0;
-        tfti_h_apply(x->e, x->e + 3, dy, D);
-        return;
-    }
+    double U[2][3], z[3] = {0.0, 0.0, 0.0};
     tfti_perp_basis(x->e + (q < 2 ? 0 : 3), U);
     tfti_h_apply(q < 2 ? U[q % 2] : z, q < 2 ? z : U[q % 2], x->y, D);
+}
+
+/* The column of J for y's entry p: dt/dy_p has three entries (b4^k at
+ * t_i^{jk}, k = 0..2, for a_i^j = y_p, p < 9; -a4^j at t_i^{jk}, j = 0..2,
+ * for b_i^k = y_p), so R dt/dy_p is three columns of R, and
+ * R (I - t t^T) d = R d - (t . d) r. */
+static void y_column(const alg_ctx *c, const alg_state *x, int p,
+                     double Jq[27])
+{
+    int at[3], i = (p % 9) / 3, jk = p % 3;
+    double val[3], td = 0.0;
+    for (int m = 0; m < 3; m++) {
+        at[m] = p < 9 ? 9 * i + 3 * jk + m : 9 * i + 3 * m + jk;
+        val[m] = p < 9 ? x->e[3 + m] : -x->e[m];
+        td += x->t[at[m]] * val[m];
+    }
+    for (int r = 0; r < 27; r++)
+        Jq[r] = -td * x->r[r];
+    for (int m = 0; m < 3; m++) /* R upper triangular: rows <= at[m] */
+        for (int r = 0; r <= at[m]; r++)
+            Jq[r] += val[m] * c->R[r + 27 * at[m]];
 }
 
 /* J (27 x NP, column-major) of R t / |t|: R (I - t t^T) dt/dp; then
@@ -120,26 +136,23 @@ static void tensor_direction(const alg_state *x, int q, double D[27])
 static void normal_eq(const alg_ctx *c, const alg_state *x, double g[NP])
 {
     double *J = c->J, *N = c->N;
-    for (int q = 0; q < NP; q++) {
+    for (int q = 0; q < 4; q++) {
         double D[27], td = 0.0;
-        tensor_direction(x, q, D);
+        epipole_direction(x, q, D);
         for (int k = 0; k < 27; k++)
             td += x->t[k] * D[k];
         for (int k = 0; k < 27; k++)
             D[k] -= td * x->t[k];
         apply(c, D, J + 27 * q);
     }
+    for (int q = 4; q < NP; q++)
+        y_column(c, x, q - 4, J + 27 * q);
     for (int a = 0; a < NP; a++) {
         g[a] = 0.0;
         for (int i = 0; i < 27; i++)
             g[a] += J[i + 27 * a] * x->r[i];
-        for (int b = 0; b <= a; b++) {
-            double acc = 0.0;
-            for (int i = 0; i < 27; i++)
-                acc += J[i + 27 * a] * J[i + 27 * b];
-            N[a + NP * b] = N[b + NP * a] = acc;
-        }
     }
+    tfti_gram_tn(NP, 27, J, 27, N, NP);
 }
 
 /* The step's state: epipoles retracted, y moved, then settled. */

@@ -11,9 +11,9 @@ static int intersect_planes(const tfti_input *in, const tfti_frames *f,
                             const tfti_views *vw, size_t i, double A[4],
                             double B[4])
 {
-    double G[16] = {0.0}, V[16], w[4];
+    double M[12]; /* rows: the unit planes */
     for (int v = 0; v < 3; v++) {
-        double q[2][3], l[3], pi[4];
+        double q[2][3], l[3], *pi = M + 4 * v;
         tfti_norm_line(in, f, i, v, q, l);
         for (int c = 0; c < 4; c++)
             pi[c] = vw->P[v][c] * l[0] + vw->P[v][4 + c] * l[1] +
@@ -21,17 +21,10 @@ static int intersect_planes(const tfti_input *in, const tfti_frames *f,
         double n2 = pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] + pi[3] * pi[3];
         if (!(n2 > 0.0))
             return TFT_ERR_DEGENERATE;
-        for (int r = 0; r < 4; r++) /* G = sum of unit pi pi^T */
-            for (int c = 0; c < 4; c++)
-                G[4 * r + c] += pi[r] * pi[c] / n2;
+        tfti_scale(pi, 4, 1.0 / sqrt(n2));
     }
-    /* the two smallest eigenvectors of G = the two smallest right singular
-     * vectors of [pi_1; pi_2; pi_3] */
-    tfti_sym4_eigen(G, V, w);
-    for (int c = 0; c < 4; c++) {
-        A[c] = V[4 * c];
-        B[c] = V[4 * c + 1];
-    }
+    /* the two smallest right singular vectors of [pi_1; pi_2; pi_3] */
+    tfti_null34(M, A, B);
     return TFT_OK;
 }
 

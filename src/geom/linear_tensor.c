@@ -35,17 +35,20 @@ static int null_vector(const tfti_ctx *c, const tfti_sys *s, double t[27],
     return rc;
 }
 
-static int build(tfti_sys *s, const double *t)
-{
-    int rc = tfti_add_line_rows(s, t);
-    return rc ? rc : tfti_sys_flush(s);
-}
-
-/* The point rows (weighted by tp, or not) and the flush that completes
- * them. */
-static int add_points(tfti_sys *s, const double *tp)
+/* The point rows (weighted by tp, or not), the line rows (by tl), and the
+ * flush that completes them: the normal matrix is factored once. QR
+ * folds the points' rows before the lines' (one Householder update more
+ * than needed): each update flips the signs of R's rows, and with them
+ * the sign dgesvd gives t and the recomputed tensor, which the reported
+ * cameras and points follow (P2's last column, the points' fourth
+ * coordinate: an equivalent reconstruction, but not the same numbers). */
+static int build(tfti_sys *s, const double *tp, const double *tl)
 {
     int rc = tfti_add_point_rows(s, tp);
+    if (!rc && s->mode == TFTI_SYS_QR)
+        rc = tfti_sys_flush(s);
+    if (!rc)
+        rc = tfti_add_line_rows(s, tl);
     return rc ? rc : tfti_sys_flush(s);
 }
 
@@ -70,9 +73,8 @@ static int solve_in(const tfti_ctx *c, const tfti_linear_opts *o,
             memcpy(tp, t, sizeof tp);
         if (k > 0)
             tfti_sys_clear(s);
-        rc = add_points(s, k > 0 && np > 0 ? tp : NULL);
-        if (!rc)
-            rc = build(s, k > 0 && nl > 0 ? tl : NULL);
+        rc = build(s, k > 0 && np > 0 ? tp : NULL,
+                   k > 0 && nl > 0 ? tl : NULL);
         if (!rc)
             rc = null_vector(c, s, t, sv);
     }

@@ -134,6 +134,18 @@ size_t tfti_svd_vt_lwork(int m, int n)
     return (size_t)(a > b ? a : b);
 }
 
+/* C = A^T A (column-major; A k x n, C n x n, both triangles): dsyrk. */
+void tfti_gram_tn(int n, int k, const double *A, int lda, double *C, int ldc)
+{
+    if (n <= 0)
+        return;
+    cblas_dsyrk(CblasColMajor, CblasLower, CblasTrans, n, k, 1.0, A, lda,
+                0.0, C, ldc);
+    for (int c = 1; c < n; c++)
+        for (int r = 0; r < c; r++)
+            C[r + (size_t)ldc * c] = C[c + (size_t)ldc * r];
+}
+
 /* C += A B^T (column-major; A m x k, B n x k): one BLAS-3 call. */
 void tfti_gemm_nt(int m, int n, int k, const double *A, int lda,
                   const double *B, int ldb, double *C, int ldc)

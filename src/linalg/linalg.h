@@ -30,6 +30,9 @@ void tfti_perp_basis(const double u[3], double U[2][3]);
 int tfti_svd3(const double A[9], double s[3], double V[9]);
 /* Symmetric 4x4 (row-major, destroyed): w ascending, V columns. */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
+/* The right singular vectors A (smallest singular value) and B (the next)
+ * of the row-major 3 x 4 M (null34.c); NaN for a non-finite M. */
+void tfti_null34(const double M[12], double A[4], double B[4]);
 /* A x = b for SPD n x n A (column-major, lower triangle; destroyed),
  * b <- x, by a plain Cholesky; TFT_ERR_DEGENERATE if not PD. */
 int tfti_chol_solve_small(int n, double *A, double *b);
@@ -56,6 +59,9 @@ int tfti_cholesky_upper(int n, double *A);
 /* C += A B^T for column-major A (m x k), B (n x k), C (m x n): BLAS dgemm. */
 void tfti_gemm_nt(int m, int n, int k, const double *A, int lda,
                   const double *B, int ldb, double *C, int ldc);
+/* C = A^T A for column-major A (k x n), C (n x n, both triangles set):
+ * BLAS dsyrk. */
+void tfti_gram_tn(int n, int k, const double *A, int lda, double *C, int ldc);
 /* A x = b for n x n SPD A by Cholesky (dposv; n <= 32 by
  * tfti_chol_solve_small); A destroyed, b <- x. */
 int tfti_spd_solve(int n, double *A, double *b);

@@ -18,10 +18,16 @@ double tfti_dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* Scaled sum of squares: no overflow for huge entries. */
+/* The plain sum of squares where it can neither overflow nor lose digits
+ * to underflow (nearly always: one square root, no division per entry),
+ * else the scaled one; the two agree to rounding. */
 double tfti_norm(const double *x, size_t n)
 {
-    double scale = 0.0, ssq = 1.0;
+    double plain = 0.0, scale = 0.0, ssq = 1.0;
+    for (size_t i = 0; i < n; i++)
+        plain += x[i] * x[i];
+    if (plain >= 0x1p-900 && plain <= 0x1p900) /* false for NaN, Inf */
+        return sqrt(plain);
     for (size_t i = 0; i < n; i++) {
         double a = fabs(x[i]);
         if (a == 0.0)
@@ -130,10 +136,11 @@ void tfti_skew(const double v[3], double S[9])
     S[6] = -v[1]; S[7] = v[0];  S[8] = 0.0;
 }
 
+#ifndef TFT_MINIMAL /* its users are left out of the minimal core */
 /*
  * Eigen-decomposition of a symmetric 4x4 matrix by cyclic Jacobi rotations
  * (A row-major, destroyed): w ascending, V's columns the eigenvectors. Used
- * for the per-line least-squares problems, where LAPACK's per-call
+ * for 4 x 4 problems solved once per point, where LAPACK's per-call
  * overhead would cost ten times the arithmetic.
  */
 void tfti_sym4_eigen(double A[16], double V[16], double w[4])
@@ -191,6 +198,7 @@ void tfti_sym4_eigen(double A[16], double V[16], double w[4])
     for (int i = 0; i < 16; i++)
         V[i] = Vs[i];
 }
+#endif
 
 /* A x = b for the SPD n x n A (column-major, lower triangle read, A
  * overwritten by its Cholesky factor), b <- x. For the small systems of
@@ -199,6 +207,9 @@ void tfti_sym4_eigen(double A[16], double V[16], double w[4])
  * dposv, whose argument checks and blocking dominate at this size. */
 int tfti_chol_solve_small(int n, double *A, double *b)
 {
+    double inv[32]; /* 1 / L_jj: one division per column, not per entry */
+    if (n > 32)
+        return TFT_ERR_INVALID_ARGUMENT;
     for (int j = 0; j < n; j++) {
         double d = A[j + n * j];
         for (int k = 0; k < j; k++)
@@ -207,24 +218,25 @@ int tfti_chol_solve_small(int n, double *A, double *b)
             return TFT_ERR_DEGENERATE;
         d = sqrt(d);
         A[j + n * j] = d;
+        inv[j] = 1.0 / d;
         for (int i = j + 1; i < n; i++) {
             double s = A[i + n * j];
             for (int k = 0; k < j; k++)
                 s -= A[i + n * k] * A[j + n * k];
-            A[i + n * j] = s / d;
+            A[i + n * j] = s * inv[j];
         }
     }
     for (int i = 0; i < n; i++) { /* L y = b */
         double s = b[i];
         for (int k = 0; k < i; k++)
             s -= A[i + n * k] * b[k];
-        b[i] = s / A[i + n * i];
+        b[i] = s * inv[i];
     }
     for (int i = n - 1; i >= 0; i--) { /* L^T x = y */
         double s = b[i];
         for (int k = i + 1; k < n; k++)
             s -= A[k + n * i] * b[k];
-        b[i] = s / A[i + n * i];
+        b[i] = s * inv[i];
     }
     return TFT_OK;
 }
