@@ -84,10 +84,10 @@ END_TEST
 
 /* Case k of three unit planes: random; through one line; through one
  * line up to 1e-3; two of them nearly equal (the power iteration's
- * fallback); all three equal. */
+ * fallback); all three equal, exactly or to rounding. */
 static void make_planes(int k, unsigned long seed, double M[12])
 {
-    double a[4], b[4];
+    double a[4], b[4], jitter = seed % 2 ? 1e-15 : 0.0;
     for (int i = 0; i < 4; i++) {
         a[i] = lcg(&seed);
         b[i] = lcg(&seed);
@@ -99,8 +99,8 @@ static void make_planes(int k, unsigned long seed, double M[12])
             M[4 * v + i] = k == 0 ? lcg(&seed) : x * a[i] + y * b[i] + e;
             if (k == 3 && v == 2)
                 M[8 + i] = M[4 + i] + 1e-4 * lcg(&seed);
-            if (k == 4 && v > 0)
-                M[4 * v + i] = M[i];
+            if (k == 4 && v > 0) /* and up to rounding (seed odd) */
+                M[4 * v + i] = M[i] + jitter * lcg(&seed);
             n += M[4 * v + i] * M[4 * v + i];
         }
         for (int i = 0; i < 4; i++)
@@ -129,10 +129,18 @@ START_TEST(test_null34_matches_lapack)
         ck_assert_double_le(fabs(dot4(A, 1, A, 1) - 1.0), 4e-15);
         ck_assert_double_le(fabs(dot4(B, 1, B, 1) - 1.0), 4e-15);
         ck_assert_double_le(fabs(dot4(A, 1, B, 1)), 4e-15);
+        /* A in M's null space, B no further from it than s[2] */
+        for (int r = 0; r < 3; r++)
+            ck_assert_double_le(fabs(dot4(M + 4 * r, 1, A, 1)), 1e-14 * s[0]);
+        double mb = 0.0;
+        for (int r = 0; r < 3; r++)
+            mb += dot4(M + 4 * r, 1, B, 1) * dot4(M + 4 * r, 1, B, 1);
+        ck_assert_double_le(sqrt(mb), s[2] + 1e-14 * s[0]);
         /* the span, to rounding over the gap below s[1] */
         for (int i = 0; i < 4; i++)
             for (int j = 0; j < 4; j++) {
-                double p = A[i] * A[j] + B[i] * B[j] - Vt[2 + 4 * i] * Vt[2 + 4 * j] -
+                double p = A[i] * A[j] + B[i] * B[j] -
+                           Vt[2 + 4 * i] * Vt[2 + 4 * j] -
                            Vt[3 + 4 * i] * Vt[3 + 4 * j];
                 P += p * p;
             }
