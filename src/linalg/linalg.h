@@ -34,7 +34,8 @@ void tfti_sym4_eigen(double A[16], double V[16], double w[4]);
  * of the row-major 3 x 4 M (null34.c); NaN for a non-finite M. */
 void tfti_null34(const double M[12], double A[4], double B[4]);
 /* A x = b for SPD n x n A (column-major, lower triangle; destroyed),
- * b <- x, by a plain Cholesky; TFT_ERR_DEGENERATE if not PD. */
+ * b <- x, by a plain Cholesky; TFT_ERR_DEGENERATE if not PD,
+ * TFT_ERR_INVALID_ARGUMENT for n > 32. */
 int tfti_chol_solve_small(int n, double *A, double *b);
 
 /* ---- LAPACK (lapack.c) ----
