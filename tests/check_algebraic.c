@@ -197,7 +197,7 @@ START_TEST(test_exact_stays_exact)
     for (int e = 0; e < 2; e++)
         for (int eq = 4; eq <= 9; eq += 5)
             for (int w = 0; w < (TS_FULL ? 4 : 1); w++) /* point weights */
-                for (int l = 0; l <= 2; l += 2) {
+                for (int l = 0; l <= (TS_FULL ? 2 : 0); l += 2) {
                     int o[5] = {e, eq, w ? 2 : 0, w ? w - 1 : 0, l};
                     assert_exact(&s, o);
                 }
@@ -357,9 +357,10 @@ START_TEST(test_paths_agree)
         tfti_sys sys;
         double sv[27];
         ts_option(p, TFT_OPT_EQUATIONS_PER_POINT, eq);
-        if (TS_FULL) /* no point re-weighting in the minimal core */
+        if (TS_FULL) { /* no re-weighting in the minimal core */
             ts_option(p, TFT_OPT_POINT_REWEIGHT, 2);
-        ts_option(p, TFT_OPT_LINE_REWEIGHT, 1);
+            ts_option(p, TFT_OPT_LINE_REWEIGHT, 1);
+        }
         p->job.lin.point_weight_kind = kind;
         ck_assert_int_eq(tfti_job_frames(&p->job, &f), TFT_OK);
         ck_assert_int_eq(tfti_linear_tensor(&p->ctx, &p->job.in, &f,

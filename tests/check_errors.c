@@ -413,7 +413,7 @@ START_TEST(test_options)
     try_option(p, TFT_OPT_CAMERA_METHOD, -1, E);
     try_option(p, TFT_OPT_CAMERA_METHOD, 0.5, E);
     try_option(p, TFT_OPT_CAMERA_METHOD, INFINITY, NF);
-    try_option(p, TFT_OPT_LINE_REWEIGHT, 5, TFT_OK);
+    try_option(p, TFT_OPT_LINE_REWEIGHT, 5, TS_LEFT_OUT(TFT_OK));
     try_option(p, TFT_OPT_LINE_REWEIGHT, -1, E);
     try_option(p, TFT_OPT_LINE_REWEIGHT, 1.25, E);
     try_option(p, TFT_OPT_LINE_REWEIGHT, 1e12, E); /* no int holds it */
@@ -432,7 +432,7 @@ START_TEST(test_options)
     ck_assert_int_eq(tft_problem_clear(p), TFT_OK);
     ck_assert(option(p, TFT_OPT_CAMERA_METHOD) ==
               (TS_FULL ? TFT_CAMERAS_DIRECT : TFT_CAMERAS_RECOMPUTE));
-    ck_assert(option(p, TFT_OPT_LINE_REWEIGHT) == 5.0);
+    ck_assert(option(p, TFT_OPT_LINE_REWEIGHT) == (TS_FULL ? 5.0 : 0.0));
     tft_problem_destroy(p);
 }
 END_TEST

@@ -20,6 +20,7 @@
 static int left_out_option(int key)
 {
     return key == TFT_OPT_CAMERA_METHOD || key == TFT_OPT_POINT_REWEIGHT ||
+           key == TFT_OPT_LINE_REWEIGHT ||
            key == TFT_OPT_RANSAC_MAX_SAMPLES ||
            key == TFT_OPT_RANSAC_SAMPLER || key == TFT_OPT_RANSAC_LOCAL_ROUNDS;
 }

@@ -328,7 +328,8 @@ Suite *solve_suite(void)
     tcase_set_timeout(tc, TFT_TEST_TIMEOUT);
     tcase_add_loop_test(tc, test_exact_mixes, 0, N_MIXES * N_SEEDS);
     tcase_add_loop_test(tc, test_exact_modes, 0, 4 * TS_CAMERA_METHODS);
-    tcase_add_loop_test(tc, test_exact_reweight, 0, 4);
+    if (TS_FULL) /* no re-weighting in the minimal core */
+        tcase_add_loop_test(tc, test_exact_reweight, 0, 4);
     tcase_add_loop_test(tc, test_exact_house, 0, 3);
     tcase_add_test(tc, test_resolve);
     suite_add_tcase(s, tc);

@@ -39,16 +39,14 @@ static const double opt_sets[][14] = {
      TFT_EPIPOLES_ALGEBRAIC, TFT_OPT_POINT_REWEIGHT, 2,
      TFT_OPT_LINE_REWEIGHT, 1, TFT_OPT_LOSS, TFT_LOSS_CAUCHY, 0},
 };
-#else /* the minimal core: one camera method, no point re-weighting */
+#else /* the minimal core: one camera method, no re-weighting */
 static const double opt_sets[][14] = {
     {0},
     {TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OPT_EPIPOLES, TFT_EPIPOLES_PAPER,
      TFT_OPT_TRIANGULATION_ITERATIONS, 0, 0},
-    {TFT_OPT_EQUATIONS_PER_POINT, 4, TFT_OPT_LINE_REWEIGHT, 2, TFT_OPT_LOSS,
-     TFT_LOSS_HUBER, 0},
+    {TFT_OPT_EQUATIONS_PER_POINT, 4, TFT_OPT_LOSS, TFT_LOSS_HUBER, 0},
     {TFT_OPT_EQUATIONS_PER_POINT, 9, TFT_OPT_EPIPOLES,
-     TFT_EPIPOLES_ALGEBRAIC, TFT_OPT_LINE_REWEIGHT, 1, TFT_OPT_LOSS,
-     TFT_LOSS_CAUCHY, 0},
+     TFT_EPIPOLES_ALGEBRAIC, TFT_OPT_LOSS, TFT_LOSS_CAUCHY, 0},
 };
 #endif
 #define N_OPTS (int)(sizeof opt_sets / sizeof opt_sets[0])

@@ -33,7 +33,7 @@ static const tfti_option_def defs[] = {
      AT(job.lin.camera_method), cameras,
      HELP("cameras from the tensor: recomputation (Section 5.2), closed form "
           "(Appendix B) or direct least squares (Section 5.1)")},
-    {TFT_OPT_LINE_REWEIGHT, "line_reweight", INT, 0, 0, 100, 0,
+    {TFT_OPT_LINE_REWEIGHT, "line_reweight", INT, FULL, 0, 100, 0,
      AT(job.lin.line_reweight), NULL,
      HELP("passes of the Section 4 re-weighting of the line equations")},
     {TFT_OPT_TRIANGULATION_ITERATIONS, "triangulation_iterations", INT, 0, 0,

@@ -8,7 +8,8 @@
  *    are left out, and tft_get_diagnostic has the singular values' two;
  *  - closed_form.c, direct.c, point_weights.c: the variants of the linear
  *    method the option table takes only the default of there (camera
- *    method recompute, no point re-weighting), so these are never reached.
+ *    method recompute, no point or line re-weighting; linear_tensor.c
+ *    has no re-weighting passes there), so these are never reached.
  */
 #include <string.h>
 #include "geom/cameras.h"

@@ -59,6 +59,15 @@ static int build(tfti_sys *s, const double *tp, const double *tl)
  * last weights. Each pass rebuilds the system from the zero state (no
  * snapshot of it is kept: the memory a re-weighting would need otherwise
  * is counted by every workspace bound, re-weighting or not). */
+#ifdef TFT_MINIMAL /* no re-weighting: its option table takes 0 only */
+static int solve_in(const tfti_ctx *c, const tfti_linear_opts *o,
+                    tfti_sys *s, double t[27], double sv[27])
+{
+    (void)o;
+    int rc = build(s, NULL, NULL);
+    return rc ? rc : null_vector(c, s, t, sv);
+}
+#else
 static int solve_in(const tfti_ctx *c, const tfti_linear_opts *o,
                     tfti_sys *s, double t[27], double sv[27])
 {
@@ -80,6 +89,7 @@ static int solve_in(const tfti_ctx *c, const tfti_linear_opts *o,
     }
     return rc;
 }
+#endif
 
 /* The normal matrix is used while eps * cond(A)^2 stays below 1e-12, the
  * accuracy the refinement then reaches (large, well spread inputs: cond

@@ -58,6 +58,7 @@ static void apply_q(const double W[3][4], const double tau[3], double x[4])
         reflect(W[k], tau[k], k, x);
 }
 
+#ifndef TFT_MINIMAL /* the minimal core takes the smaller Jacobi path */
 static double unit3(double y[3])
 {
     double n = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]), in = 1.0 / n;
@@ -106,6 +107,8 @@ static int power(const double C[9], double y[3])
     return 0;
 }
 
+#endif
+
 /* The smallest left singular vector of R (Jacobi SVD of R^T). */
 static int jacobi(const double R[9], double y[3])
 {
@@ -122,13 +125,18 @@ static int jacobi(const double R[9], double y[3])
 
 void tfti_null34(const double M[12], double A[4], double B[4])
 {
-    double W[3][4], tau[3], R[9], C[9], y[3];
+    double W[3][4], tau[3], R[9], y[3];
     for (int j = 0; j < 3; j++) /* columns of M^T */
         for (int i = 0; i < 4; i++)
             W[j][i] = M[4 * j + i];
     factor(W, tau, R);
+#ifdef TFT_MINIMAL
+    if (!jacobi(R, y))
+#else
+    double C[9];
     adjugate_gram(R, C);
     if (!power(C, y) && !jacobi(R, y))
+#endif
         y[0] = y[1] = y[2] = NAN; /* non-finite M */
     for (int i = 0; i < 4; i++) {
         A[i] = i == 3 ? 1.0 : 0.0;

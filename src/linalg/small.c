@@ -19,19 +19,16 @@ double tfti_dot3(const double a[3], const double b[3])
 }
 
 /* The plain sum of squares where it can neither overflow nor lose digits
- * to underflow (nearly always: one square root, no division per entry;
- * four partial sums, whose additions do not wait on each other), else the
- * scaled one; the two agree to rounding. */
+ * to underflow (nearly always: one square root, no division per entry),
+ * else the scaled one; the two agree to rounding. (Four partial sums cut
+ * the additions' dependent chain but cost 112 B of the minimal core's
+ * text for a few nanoseconds a solve.) */
 double tfti_norm(const double *x, size_t n)
 {
-    double p[4] = {0.0, 0.0, 0.0, 0.0}, scale = 0.0, ssq = 1.0;
-    size_t i = 0;
-    for (; i + 4 <= n; i += 4)
-        for (int k = 0; k < 4; k++)
-            p[k] += x[i + k] * x[i + k];
-    for (; i < n; i++)
-        p[0] += x[i] * x[i];
-    double plain = (p[0] + p[1]) + (p[2] + p[3]);
+    double plain = 0.0, scale = 0.0, ssq = 1.0;
+    size_t i;
+    for (i = 0; i < n; i++)
+        plain += x[i] * x[i];
     if (plain >= 0x1p-900 && plain <= 0x1p900) /* false for NaN, Inf */
         return sqrt(plain);
     for (i = 0; i < n; i++) {

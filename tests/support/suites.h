@@ -13,8 +13,8 @@
  * src/minimal.txt), which leaves out robust estimation, the six-point
  * solver, the degeneracy indicators, the text parser, lines given by
  * points, the start from the caller's cameras and structure, the free
- * functions and the camera methods but recomputation and the point
- * re-weighting: the tests of those are skipped there
+ * functions, the camera methods but recomputation and the point and line
+ * re-weightings: the tests of those are skipped there
  * (check_minimal.c asserts TFT_ERR_UNSUPPORTED instead). */
 #ifdef TFT_MINIMAL
 #define TS_FULL 0
