@@ -58,14 +58,18 @@ endif()
 
 # The ctest time limits (TIMEOUT) are for native runs. Under an emulator
 # (a cross build's CMAKE_CROSSCOMPILING_EMULATOR: qemu-user runs the
-# tests 20 to 30 times slower) they are multiplied by this factor.
+# tests 20 to 30 times slower) they are multiplied by this factor, and
+# under the sanitizers (a Debug build with ASan + UBSan or TSan checks:
+# the unit suite took 10 minutes on a loaded 2-core machine) by 3.
 if(CMAKE_CROSSCOMPILING_EMULATOR)
   set(TFT_TIMEOUT_FACTOR_DEFAULT 5)
+elseif(TFT_SANITIZE OR TFT_TSAN)
+  set(TFT_TIMEOUT_FACTOR_DEFAULT 3)
 else()
   set(TFT_TIMEOUT_FACTOR_DEFAULT 1)
 endif()
 set(TFT_TEST_TIMEOUT_FACTOR ${TFT_TIMEOUT_FACTOR_DEFAULT} CACHE STRING
-    "Multiplier of the ctest time limits (5 under an emulator, else 1)")
+    "Multiplier of the ctest time limits (5 under an emulator, 3 under the sanitizers, else 1)")
 
 enable_testing()
 add_subdirectory(src)
