@@ -370,7 +370,8 @@ typedef enum tft_option {
     /** Refinement (tft_refine): iteration limit of a descent (default
      * 500). */
     TFT_OPT_MAX_ITERATIONS = 5,
-    /** Stop when the cost decreases by less than this fraction (1e-12). */
+    /** Stop when the cost decreases by less than this fraction (1e-12),
+     *  or by less than 10^6 times it over the last 20 steps. */
     TFT_OPT_FUNCTION_TOLERANCE = 6,
     /** Stop when |step| < tol * (|x| + tol) (1e-12). */
     TFT_OPT_PARAMETER_TOLERANCE = 7,
@@ -585,12 +586,14 @@ TFT_API int tft_solve(tft_problem *p);
  * the new cameras before a step. Starts from the last tft_solve() or from
  * tft_set_cameras(). Where the cost has many local minima (fewer than 100
  * correspondences, or lines dominating) and the descent needed more than
- * 10 iterations, it also descends from the cheap linear variants (at most
- * 100 iterations each) and keeps a minimum lower by more than 1e-6 of the
- * cost: the cameras then come in that start's projective frame. The
- * counts of tft_get_refine_count add up every descent (so may exceed
- * TFT_OPT_MAX_ITERATIONS, which bounds each); the termination is the kept
- * descent's. Afterwards every getter returns the refined solution;
+ * 10 iterations, it also descends (at most 100 iterations each) from the
+ * cheap linear variants, from the same start with a cautious first step,
+ * from Section 5.1's cameras and, below 100 correspondences, from cameras
+ * that translate without rotating, and keeps a minimum lower by more than
+ * 1e-6 of the cost: the cameras then come in that start's projective
+ * frame. The counts of tft_get_refine_count add up every descent (so
+ * may exceed TFT_OPT_MAX_ITERATIONS, which bounds each); the termination
+ * is the kept descent's. Afterwards every getter returns the refined solution;
  * the linear residuals stay readable (TFT_RESIDUALS_LINEAR). Reaching the
  * iteration limit is not an error:
  * tft_get_refine_count(TFT_INFO_TERMINATION) tells.

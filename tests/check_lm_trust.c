@@ -9,10 +9,17 @@
  *   - a noisy mid-sized scene converges in few iterations (the bound is
  *     derived from the measured counts, below);
  *   - tft_refine, which may descend from other starts, never ends higher
- *     than the single descent from its start.
+ *     than the single descent from its start;
+ *   - the translation start's cameras (geom/translation.c) are exact for
+ *     views that translate only, and refused when undetermined;
+ *   - on minimal scenes of the study whose linear solution leads into
+ *     another basin, the refinement reaches the minimum of the scene's own
+ *     basin (the one reached from the true cameras).
  */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
+#include "geom/cameras.h"
 #include "suites.h"
 #include "tlm.h"
 #include "trefine.h"
@@ -143,6 +150,120 @@ START_TEST(test_starts_never_higher)
 }
 END_TEST
 
+#ifndef TFT_MINIMAL /* no other starts in the minimal core */
+/* x = [I | t] X, homogeneous with x[2] = 1. */
+static void project_t(const double t[3], const double X[4], double x[3])
+{
+    double z = X[2] + t[2] * X[3];
+    x[0] = (X[0] + t[0] * X[3]) / z;
+    x[1] = (X[1] + t[1] * X[3]) / z;
+    x[2] = 1.0;
+}
+
+static void random_point(tfs_rng *r, double X[4])
+{
+    X[0] = tfs_rng_range(r, -1.0, 1.0);
+    X[1] = tfs_rng_range(r, -1.0, 1.0);
+    X[2] = tfs_rng_range(r, 3.0, 6.0);
+    X[3] = 1.0;
+}
+
+/* Noise-free images by P1 = [I | 0], P2 = [I | t2], P3 = [I | t3] of n
+ * points and m lines, with identity normalisations (so the normalised
+ * frames are the images' own): the cameras are found exactly, up to the
+ * common scale and sign of (t2, t3). */
+START_TEST(test_translation_exact)
+{
+    static const size_t nm[3][2] = {{7, 0}, {0, 13}, {3, 7}};
+    static const double t[3][3] = {{0.0, 0.0, 0.0},
+                                   {0.31, -0.12, 0.05},
+                                   {-0.22, 0.27, -0.08}};
+    size_t n = nm[_i][0], m = nm[_i][1];
+    double pts[7 * 6], P2[12], P3[12], x[3];
+    tfti_line ln[13];
+    tfti_frames f;
+    tfs_rng r;
+    tfs_rng_seed(&r, 2100u + (unsigned)_i);
+    memset(&f, 0, sizeof f);
+    memset(ln, 0, sizeof ln);
+    for (int v = 0; v < 3; v++)
+        f.N[v][0] = f.N[v][4] = f.N[v][8] = f.Ninv[v][0] = f.Ninv[v][4] =
+            f.Ninv[v][8] = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        double X[4];
+        random_point(&r, X);
+        for (int v = 0; v < 3; v++) {
+            project_t(t[v], X, x);
+            pts[6 * i + 2 * v] = x[0];
+            pts[6 * i + 2 * v + 1] = x[1];
+        }
+    }
+    for (size_t i = 0; i < m; i++)
+        for (int e = 0; e < 2; e++) {
+            double X[4];
+            random_point(&r, X);
+            for (int v = 0; v < 3; v++)
+                project_t(t[v], X, ln[i].q[v][e]);
+        }
+    tfti_input in = {pts, n, ln, m};
+    ck_assert_int_eq(tfti_cameras_translation(&in, &f, P2, P3), TFT_OK);
+    double got[6], want[6], dot = 0.0, ng = 0.0, nw = 0.0;
+    for (int k = 0; k < 3; k++) {
+        got[k] = P2[4 * k + 3];
+        got[3 + k] = P3[4 * k + 3];
+        want[k] = t[1][k];
+        want[3 + k] = t[2][k];
+        for (int c = 0; c < 3; c++) { /* the left blocks: I */
+            ck_assert_double_eq(P2[4 * k + c], k == c ? 1.0 : 0.0);
+            ck_assert_double_eq(P3[4 * k + c], k == c ? 1.0 : 0.0);
+        }
+    }
+    for (int k = 0; k < 6; k++) {
+        dot += got[k] * want[k];
+        ng += got[k] * got[k];
+        nw += want[k] * want[k];
+    }
+    ck_assert_double_lt(1.0 - fabs(dot) / sqrt(ng * nw), 1e-12);
+    /* one point gives four independent equations: t is not determined */
+    in.n = 1;
+    in.m = 0;
+    ck_assert_int_eq(tfti_cameras_translation(&in, &f, P2, P3),
+                     TFT_ERR_DEGENERATE);
+}
+END_TEST
+
+/* Minimal scenes of examples/experiments/minima (tft demo's: seed and
+ * noise as there) where every descent from the linear solutions ended in
+ * another basin than the scene's own (cost 44 % to 12x higher, TRF and
+ * Ceres alike or worse): the refinement reaches the minimum that the
+ * refinement from the true cameras reaches. */
+START_TEST(test_starts_reach_scene_minimum)
+{
+    static const struct {
+        size_t n, m;
+        double sigma;
+        unsigned seed;
+    } sc[3] = {{0, 13, 0.5, 60013u}, {0, 13, 2.0, 52013u},
+               {3, 7, 1.0, 54037u}};
+    tfs_scene s;
+    ts_scene(&s, sc[_i].n, sc[_i].m, sc[_i].seed);
+    tfs_scene_add_noise(&s, sc[_i].sigma, sc[_i].seed);
+    tft_problem *p = ts_problem(&s), *q = ts_problem(&s);
+    ts_solve(p);
+    tr_refine(p);
+    ck_assert_int_eq(tft_set_cameras(q, s.P), TFT_OK);
+    tr_refine(q);
+    double c = tr_info(p, TFT_INFO_FINAL_COST);
+    double own = tr_info(q, TFT_INFO_FINAL_COST);
+    ck_assert_msg(c <= own * (1.0 + 1e-6), "scene %d: refined %.10g, from "
+                  "the true cameras %.10g", _i, c, own);
+    tft_problem_destroy(p);
+    tft_problem_destroy(q);
+    tfs_scene_free(&s);
+}
+END_TEST
+#endif
+
 Suite *lm_trust_suite(void)
 {
     Suite *s = suite_create("lm_trust");
@@ -152,6 +273,10 @@ Suite *lm_trust_suite(void)
     tcase_add_loop_test(tc, test_refit_lowers, 0, 2);
     tcase_add_loop_test(tc, test_iteration_bound, 0, 2);
     tcase_add_loop_test(tc, test_starts_never_higher, 0, 2);
+#ifndef TFT_MINIMAL
+    tcase_add_loop_test(tc, test_translation_exact, 0, 3);
+    tcase_add_loop_test(tc, test_starts_reach_scene_minimum, 0, 3);
+#endif
     suite_add_tcase(s, tc);
     return s;
 }

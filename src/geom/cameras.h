@@ -49,5 +49,11 @@ int tfti_cameras_closed_form(const double t[27], const double a4[3],
                              double P3[12]);
 int tfti_cameras_direct(const double t[27], const double a4[3],
                         const double b4[3], double P2[12], double P3[12]);
+/* Not from the tensor: P2 = [I | t2], P3 = [I | t3] (normalised frames)
+ * of views that do not rotate there, fitted to every correspondence
+ * (translation.c); a start for the refinement. TFT_ERR_DEGENERATE when
+ * (t2, t3) is not determined or two centres coincide. */
+int tfti_cameras_translation(const tfti_input *in, const tfti_frames *f,
+                             double P2[12], double P3[12]);
 
 #endif

@@ -25,15 +25,25 @@
  *     next step predicted below ftol from the last two (linear
  *     convergence: rate q = delta_k / delta_(k-1) < 1/2 and q delta_k /
  *     (1 - q) <= ftol, so no iteration is spent only to observe it); less
- *     than 1000 ftol gained over the last STALL_WINDOW steps (creeping
- *     towards the cost's singular set); a decrease at rounding level
- *     rejected.
+ *     than STALL_GAIN ftol gained over the last STALL_WINDOW steps
+ *     (creeping; seen where a line nears a camera centre, the cost's
+ *     singular set: the normal equations' entries grow as the inverse
+ *     square of the distance, the reduced camera system formed from them
+ *     loses its small eigenvalues to rounding and is not positive definite
+ *     below some lambda, so the steps stay far inside the region); a
+ *     decrease at rounding level rejected.
  */
 #include <math.h>
 #include <string.h>
 #include "lm/lm.h"
 
 #define STALL_WINDOW 20
+/* x ftol (1e-6 with the default ftol): at that pace the rest of the
+ * default budget of 500 iterations would gain at most 2.5e-5 of the cost.
+ * Measured on the 385 cases of examples/experiments/minima: 1e-6 (against
+ * 1e-9 before) ends every case within 3e-7 of its cost with the old rule
+ * and saves 13 % of the iterations; 1e-5 loses 3.5e-4 on one. */
+#define STALL_GAIN 1e6
 
 typedef struct lm_work {
     tfti_lm_normal nrm;
@@ -179,7 +189,7 @@ static int converged(const tfti_lm_problem *lp, const lm_iter *t, double rel,
      * the oldest, before step accepted + 1 - STALL_WINDOW, sits next */
     return accepted >= STALL_WINDOW &&
            t->hist[(accepted + 1) % STALL_WINDOW] - t->cost <=
-               1e3 * o->ftol * t->cost;
+               STALL_GAIN * o->ftol * t->cost;
 }
 
 /* A rejected step: shrink the region; 1 when the loop must end. */

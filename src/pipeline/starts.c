@@ -4,17 +4,28 @@
  * residuals for 4 unknowns) - a descent that struggles (more than
  * TFTI_HARD_ITERATIONS iterations) often ends in a poor one, and another
  * start often reaches a lower one. Such a refinement also descends
- *   - from the same start without the structure re-fit (the joint step
- *     alone takes another path),
  *   - from the linear solutions of the cheap variants of the linear
  *     method: with the Section 4 re-weighting of the line equations (when
  *     there are lines), and with the other of the two methods (the
  *     paper's 9 equations per point and Proposition 2's epipoles, or the
- *     default 4 equations and the algebraic epipoles), re-weighted too,
+ *     default 4 equations and the algebraic epipoles), re-weighted too;
+ *   - from the same start with a cautious first step (100 times the
+ *     initial damping): from a poor linear start the first, nearly
+ *     Gauss-Newton step decides the basin, and a shorter one takes
+ *     another path;
+ *   - from the cameras of Section 5.1 (the least-squares t = H y of the
+ *     linear tensor itself) instead of Section 5.2's re-computed ones;
+ *   - with fewer than TFTI_SMALL_FEATURES correspondences, from the
+ *     cameras of views that translate without rotating
+ *     (geom/translation.c): six unknowns where the linear tensor has 26,
+ *     so better determined by few correspondences when the views rotate
+ *     little (with many, the general solution is good and the start
+ *     took the most iterations, measured),
  * and keeps the lowest minimum. Measured in examples/experiments/minima
  * (results.md there: the candidates and their figures).
  */
 #include <string.h>
+#include "geom/cameras.h"
 #include "pipeline/pipeline.h"
 
 #define TFTI_HARD_ITERATIONS 10
@@ -29,6 +40,10 @@
  * caps of 100 and 150 keep every lower minimum found with 500 and cut
  * the iterations by 40 % and more; 50 loses some. */
 #define TFTI_START_ITERATIONS 100
+/* The cautious start's factor on the initial damping: in the study,
+ * added to the other starts, 100 lowered 3 minima (one by 38 %); 10 and
+ * 300 as many, other ones. */
+#define TFTI_CAUTIOUS 100.0
 
 int tfti_starts_possible(size_t n, size_t m)
 {
@@ -44,22 +59,39 @@ int tfti_starts_wanted(const tfti_job *j, const tfti_lm_summary *sum)
            tfti_starts_possible(j->in.n, j->in.m);
 }
 
-/* The linear options of start k (1: re-weighted, 2: the other method,
- * 3: both), 0 when it has none. */
+/* The other starts, in the order they run. */
+enum {
+    START_REWEIGHTED,       /* Section 4's line re-weighting */
+    START_OTHER,            /* the other linear method */
+    START_OTHER_REWEIGHTED, /* both */
+    START_CAUTIOUS,         /* the same start, a cautious first step */
+    START_CAMERAS,          /* Section 5.1's cameras */
+    START_TRANSLATION,      /* views that translate only */
+    START_KINDS
+};
+
+/* The linear options of start k; 0 when it does not run (the same as
+ * another, or the translation start with many correspondences). */
 static int variant(const tfti_job *j, int k, tfti_linear_opts *o)
 {
     int lines = j->in.m > 0 && j->lin.line_reweight == 0;
     *o = j->lin;
-    if (k >= 2) { /* the other linear method */
+    if (k == START_OTHER || k == START_OTHER_REWEIGHTED) {
         int paper = o->eq_per_point == 9 &&
                     o->epipole_method == TFT_EPIPOLES_PAPER;
         o->eq_per_point = paper ? 4 : 9;
         o->epipole_method = paper ? TFT_EPIPOLES_ALGEBRAIC
                                   : TFT_EPIPOLES_PAPER;
     }
-    if (k == 1 || k == 3)
+    if (k == START_REWEIGHTED || k == START_OTHER_REWEIGHTED)
         o->line_reweight = TFTI_LINE_REWEIGHT;
-    return k == 2 || lines;
+    if (k == START_CAMERAS) /* the job's own method is 5.1: 5.2 instead */
+        o->camera_method = o->camera_method == TFT_CAMERAS_DIRECT
+                               ? TFT_CAMERAS_RECOMPUTE
+                               : TFT_CAMERAS_DIRECT;
+    if (k == START_TRANSLATION) /* see the header */
+        return j->in.n + j->in.m < TFTI_SMALL_FEATURES;
+    return k == START_OTHER || k == START_CAMERAS || lines;
 }
 
 /* A linear start's work: a copy of the job with the start's options (the
@@ -79,10 +111,12 @@ size_t tfti_starts_linear_bytes(void)
     return sizeof(linear_work);
 }
 
-/* The LM state of the linear solution with options o (quiet: failures
- * are not described, the caller's message stays). */
+/* The LM state of the linear solution with options o, or of the
+ * translating views' cameras (quiet: failures are not described, the
+ * caller's message stays). */
 static int linear_start(const tfti_job *j, const tfti_frames *f,
-                        const tfti_linear_opts *o, tfti_lm_state *s)
+                        const tfti_linear_opts *o, int translation,
+                        tfti_lm_state *s)
 {
     linear_work *w = tfti_alloc(j->c, sizeof *w);
     if (!w)
@@ -92,7 +126,9 @@ static int linear_start(const tfti_job *j, const tfti_frames *f,
     w->quiet.msg = NULL;
     w->job.c = &w->quiet;
     w->job.lin = *o;
-    int rc = tfti_estimate(&w->job, f, w->t, w->Pn, NULL, NULL);
+    int rc = translation
+                 ? tfti_cameras_translation(&j->in, f, w->Pn[1], w->Pn[2])
+                 : tfti_estimate(&w->job, f, w->t, w->Pn, NULL, NULL);
     if (!rc) {
         tfti_views_of(f, w->Pn, &w->vw);
         memcpy(s->P, w->Pn, sizeof s->P);
@@ -120,14 +156,13 @@ static int descend(const tfti_job *j, const tfti_frames *f,
     tfti_lm_problem q = *lp;
     tfti_linear_opts o;
     tfti_lm_summary sum;
-    if (k == 0) {
-        q.refit = 0;
+    if (k == START_CAUTIOUS) {
         *rc = tfti_refine_setup(j, f, &q, a) ? TFT_ERR_DEGENERATE : TFT_OK;
-        q.refit = 0; /* tfti_refine_setup reset it */
+        q.opt.damping *= TFTI_CAUTIOUS; /* after: the setup resets q */
     } else if (!variant(j, k, &o)) {
         return 0;
     } else {
-        *rc = linear_start(j, f, &o, a);
+        *rc = linear_start(j, f, &o, k == START_TRANSLATION, a);
     }
     if (q.opt.max_iterations > TFTI_START_ITERATIONS)
         q.opt.max_iterations = TFTI_START_ITERATIONS;
@@ -156,7 +191,7 @@ int tfti_refine_starts(const tfti_job *j, const tfti_frames *f,
 {
     tfti_lm_state a;
     int rc = tfti_lm_state_alloc(j->c, &j->in, &a);
-    for (int k = 0; k <= 3 && rc == TFT_OK; k++)
+    for (int k = 0; k < START_KINDS && rc == TFT_OK; k++)
         if (descend(j, f, lp, k, &a, sum, &rc))
             tfti_lm_state_copy(&j->in, &a, s);
     tfti_lm_state_free(j->c, &j->in, &a);

@@ -73,6 +73,19 @@ def solve_and_refine(pts: np.ndarray, segs: np.ndarray,
     return run
 
 
+def refine_from_cameras(pts: np.ndarray, segs: np.ndarray,
+                        P: np.ndarray) -> Dict[str, object]:
+    """tft_refine from the given cameras (tft_set_cameras; the structure
+    triangulated from them): from a synthetic scene's true cameras, the
+    minimum of the scene's own basin.  Its refine info (plus 'error')."""
+    with _problem(pts, segs, {}) as p:
+        try:
+            p.set_cameras(P)
+            return dict(p.refine())
+        except trifocal.TrifocalError as exc:
+            return {"error": "%s: %s" % (type(exc).__name__, exc)}
+
+
 def refine_from(pts: np.ndarray, segs: np.ndarray, s: State) -> Dict[str, object]:
     """tft_refine started at the given pixel-frame state (tft_set_cameras,
     tft_set_points_h, tft_set_lines_h); returns its refine info (plus

@@ -29,7 +29,7 @@ CSV_FIELDS = [
     "ceres_iterations", "ceres_termination", "ceres_start_rel",
     "cross_initial", "cross_final", "cross_iterations", "cross_start_rel",
     "cross_change", "lib_singular", "trf_singular", "best_other", "ratio",
-    "error"]
+    "own_cost", "error"]
 
 
 def _num(rec: Record, key: str) -> float:
@@ -207,6 +207,34 @@ def others_table(recs: Sequence[Record]) -> List[str]:
     return lines
 
 
+#: the tolerance of "reaches the scene's own minimum"
+OWN_TOL = 1.001
+
+
+def _own_row(label: str, recs: List[Record]) -> str:
+    recs = [r for r in recs if math.isfinite(_num(r, "own_cost"))]
+    cells = [label, str(len(recs))]
+    for who in ("lib_final", "trf_cost", "ceres_cost"):
+        q = np.array([_num(r, who) / _num(r, "own_cost") for r in recs])
+        q = q[np.isfinite(q)]
+        cells.append("%d / %d" % (np.sum(q <= OWN_TOL), q.size))
+    q = _vals(recs, "lib_final") / _vals(recs, "own_cost")
+    cells.append(_ratio_fmt(float(np.max(q))) if q.size else "")
+    return "| " + " | ".join(cells) + " |"
+
+
+def own_table(recs: Sequence[Record]) -> List[str]:
+    recs = [r for r in recs if math.isfinite(_num(r, "own_cost"))]
+    if not recs:
+        return ["No synthetic scenes in this run."]
+    lines = ["| family, start | cases | library <= %g x own | TRF | Ceres | "
+             "max library / own |" % OWN_TOL, "|---|---|---|---|---|---|"]
+    for (fam, start), rs in groups(recs).items():
+        lines.append(_own_row("%s, %s" % (fam, start), rs))
+    lines.append(_own_row("**all**", list(recs)))
+    return lines
+
+
 def failures(recs: Sequence[Record]) -> List[str]:
     bad = [r for r in recs if r.get("error")]
     if not bad:
@@ -232,6 +260,11 @@ def markdown(recs: Sequence[Record], header: Sequence[str]) -> str:
             "lies within %g of the cost's singular set (a point at a camera "
             "centre or a line through one, where the residual is 0/0)."
             % SINGULAR, ""] + others_table(recs)
+    out += ["", "## The scene's own minimum (synthetic scenes)", "",
+            "*own*: tft_refine started at the scene's true cameras (`tft demo` "
+            "knows them), the minimum of the scene's own basin; a yardstick "
+            "that does not depend on a reference's path. Counted: cases whose "
+            "final cost is at most %g x own." % OWN_TOL, ""] + own_table(recs)
     out += ["", "## Linear estimate (the starts): median RMS residuals", ""]
     out += rms_table(recs)
     out += ["", "## Errors", ""] + failures(recs)

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import subprocess
 from dataclasses import dataclass
-from typing import Dict, List, Sequence
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -33,6 +33,7 @@ class Case:
     name: str
     pts: np.ndarray   # (n, 6)
     segs: np.ndarray  # (m, 12)
+    truth: Optional[np.ndarray] = None  # (3, 12) true cameras (synthetic)
 
 
 def feasible(n: int, m: int) -> bool:
@@ -70,19 +71,22 @@ def vgg_cases(triples: Sequence[data.Triple], seeds: Sequence[int],
 # ------------------------------------------------------------- synthetic --
 
 def demo_scene(tft: str, seed: int, n: int, m: int, noise: float):
-    """(pts, segs) of `tft demo` scene: seeded, with N(0, noise^2) noise on
-    every image coordinate."""
+    """(pts, segs, true cameras (3, 12)) of `tft demo` scene: seeded, with
+    N(0, noise^2) noise on every image coordinate."""
     out = subprocess.run([tft, "demo", "--seed", str(seed), "--points", str(n),
                           "--lines", str(m), "--noise", repr(noise),
                           "--dump", "-"], capture_output=True, text=True,
                          check=True).stdout
     rows: Dict[str, list] = {"p": [], "l": []}
+    cams = []
     for line in out.splitlines():
         f = line.split()
         if f and f[0] in rows:
             rows[f[0]].append([float(x) for x in f[1:]])
+        elif line.startswith("# true camera"):
+            cams.append([float(x) for x in line.split(":", 1)[1].split()])
     return (np.array(rows["p"]).reshape(-1, 6),
-            np.array(rows["l"]).reshape(-1, 12))
+            np.array(rows["l"]).reshape(-1, 12), np.array(cams).reshape(3, 12))
 
 
 def synthetic_cases(tft: str, points: Sequence[int], lines: Sequence[int],
@@ -94,10 +98,10 @@ def synthetic_cases(tft: str, points: Sequence[int], lines: Sequence[int],
             for sigma in noises:
                 for s in seeds:
                     seed = 1000 * s + 100 * n + m  # distinct scenes per config
-                    pts, segs = demo_scene(tft, seed, n, m, sigma)
+                    pts, segs, P = demo_scene(tft, seed, n, m, sigma)
                     out.append(Case("synthetic line-heavy",
                                     "%d points + %d lines, %g px, seed %d"
-                                    % (n, m, sigma, seed), pts, segs))
+                                    % (n, m, sigma, seed), pts, segs, P))
     return out
 
 
@@ -113,7 +117,7 @@ def minimal_cases(tft: str, noises: Sequence[float],
         for sigma in noises:
             for s in seeds:
                 seed = 50000 + 1000 * s + 10 * n + m
-                pts, segs = demo_scene(tft, seed, n, m, sigma)
+                pts, segs, P = demo_scene(tft, seed, n, m, sigma)
                 out.append(Case(family, "%g px, seed %d" % (sigma, seed),
-                                pts, segs))
+                                pts, segs, P))
     return out

@@ -15,7 +15,10 @@ default options, and with the paper's options) the record holds
 * ratio = library final cost / min(TRF, Ceres);
 * how near the library's and TRF's optima are to the cost's singular set
   (cost.singularity): an optimum there is ill-conditioned, so the
-  cross-check's cost equality can only hold to far above rounding.
+  cross-check's cost equality can only hold to far above rounding;
+* for the synthetic scenes (true cameras known), own_cost: tft_refine
+  started at the true cameras, the minimum of the scene's own basin - a
+  yardstick that does not depend on a reference's path.
 """
 
 from __future__ import annotations
@@ -116,6 +119,12 @@ def run_case(case: Case, ceres: Optional[str]) -> List[Dict[str, object]]:
                        ceres_iterations=c.iterations,
                        ceres_termination=c.termination)
             rec["ceres_start_rel"] = _rel(c.initial, rec["np_start"])
+    own = (library.refine_from_cameras(case.pts, case.segs, case.truth)
+           if case.truth is not None else {})
     for rec in recs:
         _ratio(rec)
+        if "final_cost" in own:
+            rec["own_cost"] = own["final_cost"]
+        elif "error" in own:
+            rec["error"] += " own minimum: %s" % own["error"]
     return recs
