@@ -13,7 +13,7 @@ the cases and never above 1.01 x.
 
     python run.py [--quick] [--check] [--data DIR] [--build DIR]
                   [--out FILE] [--csv FILE] [--only TEXT[,TEXT...]]
-                  [--no-ceres] [--merge CSV...]
+                  [--no-ceres] [--merge CSV...] [--against CSV]
 
 Needs numpy, scipy and the Python binding (pip install bindings/python);
 the library is build/src/libtrifocal.so unless TRIFOCAL_LIBRARY says
@@ -25,6 +25,9 @@ minute) prints the report only.  --check exits 1 if the cost checks fail
 (numpy vs library, Ceres's start, the cross-check's start) - harness
 integrity, not the LM goal.  --merge builds the report (and one CSV) from
 the CSVs of several runs, e.g. of families run in parallel with --only.
+--against CSV re-runs the library alone and takes TRF's and Ceres's
+figures from the records of CSV (a full run), where the start is the same
+(numpy cost within 1e-9): a candidate LM against the references in seconds.
 """
 
 from __future__ import annotations
@@ -59,6 +62,8 @@ def parse_args(argv):
     ap.add_argument("--no-ceres", action="store_true", help="TRF only")
     ap.add_argument("--merge", nargs="+", metavar="CSV",
                     help="report the cases of these CSVs instead of running")
+    ap.add_argument("--against", metavar="CSV",
+                    help="re-run the library only; references from CSV")
     a = ap.parse_args(argv)
     if not a.quick:
         a.out = a.out or os.path.join(HERE, "results.md")
@@ -121,6 +126,14 @@ def header(a, n_cases, have_data, ceres, seconds):
         "ratio = library cost / min(TRF, Ceres); goal: <= 1.001 in >= 99 % "
         "of cases, never > 1.01. README.md beside run.py gives the method.",
     ]
+    if a.against:
+        lines += ["", "Library-only run (`--against %s`): tft_refine re-run "
+                  "from the same starts; TRF's, Ceres's and the cross-check's "
+                  "figures are those of that reference run's records, used "
+                  "where the start agrees with the reference's to %g (the "
+                  "others are listed under Errors); the total time above "
+                  "is the references' plus this run's library time."
+                  % (os.path.relpath(a.against, ROOT), TOL)]
     if not have_data:
         lines += ["", "VGG data folder %s absent: the real-data families are "
                   "skipped." % a.data]
@@ -182,9 +195,12 @@ def main(argv=None):
     if a.merge:
         return merge(a, ceres, t0)
     cases, have_data = build_cases(a, tft)
+    refs = ({(r["family"], r["case"], r["start"]): r
+             for r in report.read_csv(a.against)} if a.against else None)
     recs = []
     for k, case in enumerate(cases):
-        rs = study.run_case(case, ceres)
+        rs = (study.run_case_against(case, refs, TOL) if refs is not None
+              else study.run_case(case, ceres))
         recs += rs
         print("[%d/%d] %s / %s: ratio %s" % (
             k + 1, len(cases), case.family, case.name,

@@ -128,3 +128,46 @@ def run_case(case: Case, ceres: Optional[str]) -> List[Dict[str, object]]:
         elif "error" in own:
             rec["error"] += " own minimum: %s" % own["error"]
     return recs
+
+
+#: the fields a library-only run takes from its reference record
+REFERENCE_FIELDS = [k for k in (
+    "trf_cost", "trf_seconds", "trf_nfev", "trf_status", "trf_solver",
+    "trf_rounds", "trf_singular", "ceres_cost", "ceres_seconds",
+    "ceres_iterations", "ceres_termination", "ceres_start_rel",
+    "cross_initial", "cross_final", "cross_iterations", "cross_start_rel",
+    "cross_change")]
+
+
+def run_case_against(case: Case, refs: Dict[tuple, Dict[str, object]],
+                     tol: float) -> List[Dict[str, object]]:
+    """The records of one case with the library re-run only: TRF's and
+    Ceres's figures come from refs (records of a full run keyed by family,
+    case and start), valid only if the start is the reference's (its
+    numpy cost within tol), else the record says why it has no ratio."""
+    pb = Problem(case.pts, case.segs)
+    recs = []
+    for start in library.STARTS:
+        rec = _base(case, start)
+        recs.append(rec)
+        run = library.solve_and_refine(case.pts, case.segs, start)
+        if isinstance(run, str):
+            rec["error"] = "linear solve failed: " + run
+            continue
+        _library_part(rec, pb, run)
+        ref = refs.get((case.family, case.name, start))
+        if ref is None:
+            rec["error"] += " no reference record"
+            continue
+        if _rel(rec["np_start"], ref.get("np_start")) > tol:
+            rec["error"] += " start differs from the reference's (%.3g)" % (
+                _rel(rec["np_start"], ref.get("np_start")))
+            continue
+        rec.update({k: ref[k] for k in REFERENCE_FIELDS if k in ref})
+    own = (library.refine_from_cameras(case.pts, case.segs, case.truth)
+           if case.truth is not None else {})
+    for rec in recs:
+        _ratio(rec)
+        if "final_cost" in own:
+            rec["own_cost"] = own["final_cost"]
+    return recs
