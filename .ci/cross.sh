@@ -2,8 +2,9 @@
 # cross.sh ARCH - cross-build libtrifocal for ARCH (armhf: 32-bit ARM
 # hard-float, Thumb-2; arm64: AArch64) and run its tests under qemu-user.
 #
-#  1. install (idempotent, Debian multiarch): the cross compiler, qemu-user
-#     and ARCH's libc6-dev, libopenblas-dev, liblapacke-dev and check;
+#  1. install (.ci/cross_packages.sh, idempotent, Debian multiarch): the
+#     cross compiler, qemu-user and ARCH's libc6-dev, libopenblas-dev,
+#     liblapacke-dev and check;
 #  2. configure build-ARCH with cmake/toolchain-ARCH.cmake (Release,
 #     -Werror, no benchmarks, no fuzzers) and build it;
 #  3. armhf: no object of the build may call the 32-bit-offset form of a
@@ -73,26 +74,7 @@ START=$(now)
 
 echo "== cross $ARCH: packages"
 t=$(now)
-PKGS="gcc-$TRIPLET qemu-user libc6-dev:$ARCH libopenblas-dev:$ARCH
-      liblapacke-dev:$ARCH check:$ARCH"
-sh .ci/setup # cmake, pkg-config, make, python3 (this machine's)
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-if ! dpkg --print-foreign-architectures | grep -qx "$ARCH"; then
-  $SUDO dpkg --add-architecture "$ARCH"
-fi
-missing=""
-for p in $PKGS; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" ||
-    missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "installing:$missing"
-  $SUDO apt-get update -qq -o DPkg::Lock::Timeout=600
-  # shellcheck disable=SC2086
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
-    -o DPkg::Lock::Timeout=600 --no-install-recommends $missing >/dev/null
-fi
+bash .ci/cross_packages.sh "$ARCH"
 done_phase install "$t"
 
 echo "== cross $ARCH: configure and build ($BUILD)"

@@ -37,8 +37,9 @@
 #
 # Bounds (the README's embedded section states them): FRAME_BOUND 4 KiB,
 # CHAIN_BOUND 12 KiB, MINIMAL_TEXT_BOUND 40 KiB (issue 14's goal); override
-# in the environment. Without an ARM cross compiler the script installs
-# gcc-arm-linux-gnueabihf (apt-get) or fails: the armhf figures are goals.
+# in the environment. With the default ARM_CC the script installs the
+# cross compiler and the armhf headers (.ci/cross_packages.sh armhf); it
+# fails without them: the armhf figures are goals.
 set -euo pipefail
 
 FRAME_BOUND=${FRAME_BOUND:-4096}
@@ -55,24 +56,13 @@ CORE_DIRS="base mem linalg geom lm pipeline robust api"
 JOBS=$(nproc 2>/dev/null || echo 2)
 fail=0
 
-if ! command -v "$ARM_CC" >/dev/null 2>&1; then
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
-    gcc-arm-linux-gnueabihf >/dev/null || true
+# The armhf headers (cblas.h is per architecture) and the cross compiler
+# come from Debian multiarch, as for the cross tests.
+if [ "$ARM_CC" = arm-linux-gnueabihf-gcc ]; then
+  bash "$ROOT/.ci/cross_packages.sh" armhf >/dev/null
 fi
 command -v "$ARM_CC" >/dev/null 2>&1 || {
   echo "FAIL: no $ARM_CC (apt-get install gcc-arm-linux-gnueabihf)"; exit 1; }
-
-# lapacke.h is architecture-independent; the cross compiler finds it in
-# /usr/include on Debian, else through a folder holding only its headers.
-ARM_INC=()
-if ! echo '#include <lapacke.h>' | "$ARM_CC" "${ARM_FLAGS[@]}" -E - \
-     >/dev/null 2>&1; then
-  mkdir -p "$OUT/lapacke-include"
-  ln -sf /usr/include/lapack*.h "$OUT/lapacke-include/"
-  ARM_INC=(-idirafter "$OUT/lapacke-include")
-fi
 read -r -a LAPACKE_CFLAGS <<< "$(pkg-config --cflags lapacke 2>/dev/null || true)"
 
 # The sources of the full core (no left_out.c) or of the minimal one.
@@ -185,7 +175,7 @@ for kind in full minimal; do
   for opt in -Os -O3; do
     build "x86-64-$kind$opt" "$CC" "$opt" "$kind" ${LAPACKE_CFLAGS[@]+"${LAPACKE_CFLAGS[@]}"}
     check "x86-64-$kind$opt" nm "$kind" "$opt"
-    build "armhf-$kind$opt" "$ARM_CC" "$opt" "$kind" "${ARM_FLAGS[@]}" ${ARM_INC[@]+"${ARM_INC[@]}"}
+    build "armhf-$kind$opt" "$ARM_CC" "$opt" "$kind" "${ARM_FLAGS[@]}"
     check "armhf-$kind$opt" "$ARM_NM" "$kind" "$opt"
   done
 done
@@ -209,7 +199,7 @@ note() {
 note x86-64 "$CC" "" ${LAPACKE_CFLAGS[@]+"${LAPACKE_CFLAGS[@]}"}
 # qemu-arm without -L: the multiarch armhf loader serves (issue 14).
 if command -v qemu-arm >/dev/null 2>&1; then
-  note armhf "$ARM_CC" qemu-arm "${ARM_FLAGS[@]}" ${ARM_INC[@]+"${ARM_INC[@]}"}
+  note armhf "$ARM_CC" qemu-arm "${ARM_FLAGS[@]}"
 else
   echo "== note: no qemu-arm, OpenBLAS's armhf stack not measured"
 fi
