@@ -94,18 +94,42 @@ def _ratio(rec: Dict[str, object]) -> None:
                     else NAN)
 
 
-def run_case(case: Case, ceres: Optional[str]) -> List[Dict[str, object]]:
-    """The records of one case, one per start."""
-    pb = Problem(case.pts, case.segs)
-    recs, ceres_jobs = [], []
+def _library_runs(case: Case, pb: Problem):
+    """(record, run) per start: the linear solve and tft_refine from it;
+    run is None where the linear solve failed (the record says why)."""
+    out = []
     for start in library.STARTS:
         rec = _base(case, start)
-        recs.append(rec)
         run = library.solve_and_refine(case.pts, case.segs, start)
         if isinstance(run, str):
             rec["error"] = "linear solve failed: " + run
+            run = None
+        else:
+            _library_part(rec, pb, run)
+        out.append((rec, run))
+    return out
+
+
+def _finish(case: Case, recs: List[Dict[str, object]]) -> None:
+    """The ratios, and the scene's own minimum where the truth is known."""
+    own = (library.refine_from_cameras(case.pts, case.segs, case.truth)
+           if case.truth is not None else {})
+    for rec in recs:
+        _ratio(rec)
+        if "final_cost" in own:
+            rec["own_cost"] = own["final_cost"]
+        elif "error" in own:
+            rec["error"] += " own minimum: %s" % own["error"]
+
+
+def run_case(case: Case, ceres: Optional[str]) -> List[Dict[str, object]]:
+    """The records of one case, one per start."""
+    pb = Problem(case.pts, case.segs)
+    runs = _library_runs(case, pb)
+    ceres_jobs = []
+    for rec, run in runs:
+        if run is None:
             continue
-        _library_part(rec, pb, run)
         _trf_part(rec, case, pb, run)
         ceres_jobs.append((rec, (pb, run.start, rec.get("lib_initial", 0.0),
                                  rec.get("lib_final", 0.0))))
@@ -119,24 +143,18 @@ def run_case(case: Case, ceres: Optional[str]) -> List[Dict[str, object]]:
                        ceres_iterations=c.iterations,
                        ceres_termination=c.termination)
             rec["ceres_start_rel"] = _rel(c.initial, rec["np_start"])
-    own = (library.refine_from_cameras(case.pts, case.segs, case.truth)
-           if case.truth is not None else {})
-    for rec in recs:
-        _ratio(rec)
-        if "final_cost" in own:
-            rec["own_cost"] = own["final_cost"]
-        elif "error" in own:
-            rec["error"] += " own minimum: %s" % own["error"]
+    recs = [rec for rec, _ in runs]
+    _finish(case, recs)
     return recs
 
 
 #: the fields a library-only run takes from its reference record
-REFERENCE_FIELDS = [k for k in (
+REFERENCE_FIELDS = (
     "trf_cost", "trf_seconds", "trf_nfev", "trf_status", "trf_solver",
     "trf_rounds", "trf_singular", "ceres_cost", "ceres_seconds",
     "ceres_iterations", "ceres_termination", "ceres_start_rel",
     "cross_initial", "cross_final", "cross_iterations", "cross_start_rel",
-    "cross_change")]
+    "cross_change")
 
 
 def run_case_against(case: Case, refs: Dict[tuple, Dict[str, object]],
@@ -145,29 +163,21 @@ def run_case_against(case: Case, refs: Dict[tuple, Dict[str, object]],
     Ceres's figures come from refs (records of a full run keyed by family,
     case and start), valid only if the start is the reference's (its
     numpy cost within tol), else the record says why it has no ratio."""
-    pb = Problem(case.pts, case.segs)
-    recs = []
-    for start in library.STARTS:
-        rec = _base(case, start)
-        recs.append(rec)
-        run = library.solve_and_refine(case.pts, case.segs, start)
-        if isinstance(run, str):
-            rec["error"] = "linear solve failed: " + run
+    runs = _library_runs(case, Problem(case.pts, case.segs))
+    for rec, run in runs:
+        if run is None:
             continue
-        _library_part(rec, pb, run)
-        ref = refs.get((case.family, case.name, start))
+        ref = refs.get((case.family, case.name, rec["start"]))
         if ref is None:
             rec["error"] += " no reference record"
             continue
-        if _rel(rec["np_start"], ref.get("np_start")) > tol:
-            rec["error"] += " start differs from the reference's (%.3g)" % (
-                _rel(rec["np_start"], ref.get("np_start")))
+        rel = _rel(rec["np_start"], ref.get("np_start"))
+        if rel > tol:
+            rec["error"] += " start differs from the reference's (%.3g)" % rel
             continue
         rec.update({k: ref[k] for k in REFERENCE_FIELDS if k in ref})
-    own = (library.refine_from_cameras(case.pts, case.segs, case.truth)
-           if case.truth is not None else {})
-    for rec in recs:
-        _ratio(rec)
-        if "final_cost" in own:
-            rec["own_cost"] = own["final_cost"]
+        if "trf_cost" not in ref and "ceres_cost" not in ref:
+            rec["error"] += " the reference record has no TRF or Ceres cost"
+    recs = [rec for rec, _ in runs]
+    _finish(case, recs)
     return recs
