@@ -224,9 +224,10 @@ START_TEST(test_translation_exact)
         nw += want[k] * want[k];
     }
     ck_assert_double_lt(1.0 - fabs(dot) / sqrt(ng * nw), 1e-12);
-    /* one point gives four independent equations: t is not determined */
-    in.n = 1;
-    in.m = 0;
+    /* one point gives four independent equations, one line two: t is not
+     * determined */
+    in.n = n > 0;
+    in.m = n > 0 ? 0 : 1;
     ck_assert_int_eq(tfti_cameras_translation(&in, &f, P2, P3),
                      TFT_ERR_DEGENERATE);
 }

@@ -61,7 +61,7 @@ START_TEST(test_left_out_entries)
     tfs_scene s;
     double T[27], P[36], x[3], F[9], H[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     const double l2[3] = {0.3, -0.7, 100.0}, l3[3] = {0.5, 0.2, -80.0};
-    double xy[12];
+    double xy[12], Xh[41 * 4], Lh[3 * 8];
     const size_t n[3] = {2, 2, 2};
     unsigned char mask[42]; /* 40 points, 2 lines */
     size_t line = 0, k = 0, bytes = 1;
@@ -107,8 +107,13 @@ START_TEST(test_left_out_entries)
     ck_assert_int_eq(tft_fundamental_from_tensor(T, F, P),
                      TS_LEFT_OUT(TFT_OK));
     ck_assert_int_eq(tft_set_cameras(p, s.P), TS_LEFT_OUT(TFT_OK));
-    ck_assert_int_eq(tft_set_points_h(p, s.X), TS_LEFT_OUT(TFT_OK));
-    ck_assert_int_eq(tft_set_lines_h(p, s.L), TS_LEFT_OUT(TFT_OK));
+    /* the full build added a point (the text) and a line (its points) */
+    memcpy(Xh, s.X, 40 * 4 * sizeof(double));
+    memcpy(Xh + 40 * 4, s.X, 4 * sizeof(double));
+    memcpy(Lh, s.L, 2 * 8 * sizeof(double));
+    memcpy(Lh + 2 * 8, s.L, 8 * sizeof(double));
+    ck_assert_int_eq(tft_set_points_h(p, Xh), TS_LEFT_OUT(TFT_OK));
+    ck_assert_int_eq(tft_set_lines_h(p, Lh), TS_LEFT_OUT(TFT_OK));
     if (!TS_FULL)
         ck_assert_str_ne(tft_errmsg(p), "");
     memset(&dead, 0, sizeof dead);
