@@ -30,4 +30,5 @@ if [ -n "$missing" ]; then
   # shellcheck disable=SC2086
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
     -o DPkg::Lock::Timeout=600 --no-install-recommends $missing >/dev/null
+  sh .ci/setup # the install may have rebuilt the locale archive (see there)
 fi
