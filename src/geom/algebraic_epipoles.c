@@ -88,7 +88,7 @@ static int settle(const alg_ctx *c, alg_state *x)
 static int exact_error(alg_ctx *c, const double e[6], double *err)
 {
     double P2[12], P3[12], t[27], r[27];
-    int rc = tfti_cameras_recompute(c->c, c->s, e, e + 3, P2, P3);
+    int rc = tfti_cameras_recompute(c->c, c->s, e, e + 3, NULL, P2, P3);
     if (rc)
         return rc;
     tfti_tensor_of_cameras_I(P2, P3, t);
@@ -239,16 +239,23 @@ static double scale_of(const alg_ctx *c)
 #define GAIN 1e-9
 
 /* The minimisation from e0 (unit epipoles) into e; TFT_ERR_NOMEM, or a
- * failed start (then e = e0). */
-static int minimise_from(alg_ctx *c, const double e0[6], double e[6])
+ * failed start (then e = e0). With start_svd, the start's SVD, before the
+ * minimisation overwrites it (see cameras.h). */
+static int minimise_from(alg_ctx *c, const double e0[6], double e[6],
+                         double *start_svd, int *moved)
 {
     alg_state x;
     int rc = start_at(c, e0, &x);
     double phi0 = x.phi, tiny = 1e-12 * scale_of(c);
+    if (!rc && start_svd) /* cameras.h */
+        memcpy(start_svd, c->J + TFTI_RECOMPUTE_SMALL_VT,
+               TFTI_RECOMPUTE_SMALL_SVD * sizeof(double));
     if (!rc && phi0 > tiny * tiny) /* exact data: nothing to gain */
         minimise(c, &x);
-    if (rc || !(x.phi < (1.0 - GAIN) * phi0)) /* keep Proposition 2's */
+    int kept = rc || !(x.phi < (1.0 - GAIN) * phi0);
+    if (kept) /* keep Proposition 2's */
         memcpy(x.e, e0, 6 * sizeof(double));
+    *moved = !kept;
     memcpy(e, x.e, 6 * sizeof(double));
     return rc;
 }
@@ -266,7 +273,8 @@ static void unit_epipoles(const double a4[3], const double b4[3],
 }
 
 int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
-                            double a4[3], double b4[3])
+                            double a4[3], double b4[3], double *start_svd,
+                            int *moved)
 {
     alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
     double e0[6], e[6];
@@ -275,7 +283,7 @@ int tfti_algebraic_epipoles(const tfti_ctx *ctx, const tfti_sys *s,
         return TFT_ERR_NOMEM;
     c.N = c.J + 27 * NP;
     c.A = c.N + NP * NP;
-    int rc = minimise_from(&c, e0, e);
+    int rc = minimise_from(&c, e0, e, start_svd, moved);
     tfti_free(ctx, c.J, WORK_DOUBLES * sizeof(double));
     if (rc == TFT_ERR_NOMEM)
         return rc;
@@ -294,7 +302,7 @@ int tfti_algebraic_epipoles_err(const tfti_ctx *ctx, const tfti_sys *s,
     alg_ctx c = {ctx, s, tfti_sys_matrix(s), NULL, NULL, NULL};
     double e0[6], e[6];
     unit_epipoles(a4, b4, e0);
-    int rc = tfti_algebraic_epipoles(ctx, s, a4, b4);
+    int moved, rc = tfti_algebraic_epipoles(ctx, s, a4, b4, NULL, &moved);
     if (rc)
         return rc;
     memcpy(e, a4, 3 * sizeof(double));

@@ -19,10 +19,12 @@ int tfti_constraint_basis(const double a4[3], double Vp[18 * 15]);
 
 /* Section 5.2 on the system s (its triangle R, refined against the
  * equations when s holds the normal matrix): cameras of the valid tensor
- * nearest the equations for the epipoles a4, b4. */
+ * nearest the equations for the epipoles a4, b4 (unit length). svd: NULL,
+ * or the SVD of R H V' at a4, b4 that tfti_recompute_small left (below):
+ * then no SVD is computed, and c is not used. */
 int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
                            const double a4[3], const double b4[3],
-                           double P2[12], double P3[12]);
+                           const double *svd, double P2[12], double P3[12]);
 /* Bytes tfti_cameras_recompute holds. */
 void tfti_recompute_workspace(tfti_wsum *w);
 /* Section 5.2 on a 27 x 27 R (column-major, |R t| = |A t|: a QR
@@ -35,14 +37,23 @@ void tfti_recompute_workspace(tfti_wsum *w);
 int tfti_recompute_small(const double R[27 * 27], const double a4[3],
                          const double b4[3], double *scratch, double t[27],
                          double y[18]);
+/* tfti_recompute_small leaves the SVD of R H V' in its scratch from
+ * TFTI_RECOMPUTE_SMALL_VT on (V^T, 15 x 15, then the singular values:
+ * TFTI_RECOMPUTE_SMALL_SVD doubles), for tfti_cameras_recompute. */
+#define TFTI_RECOMPUTE_SMALL_VT (27 * 15 + 15 * 15 + 120)
+#define TFTI_RECOMPUTE_SMALL_SVD (15 * 15 + 15)
 /* Hartley & Zisserman Algorithm 16.2: a4, b4 (Proposition 2's on entry)
  * replaced by the epipoles minimising the algebraic error |A t| of the
  * tensor t recomputed from them (Section 5.2) over the system s. The
- * error never increases. TFT_OK, or TFT_ERR_NOMEM. The _err variant also
+ * error never increases. TFT_OK, or TFT_ERR_NOMEM. *moved says whether
+ * the epipoles moved; with start_svd non-NULL (TFTI_RECOMPUTE_SMALL_SVD
+ * doubles) it gets the SVD of the minimisation's first recomputation, at
+ * the entry epipoles (for tfti_cameras_recompute). The _err variant also
  * gives err, |A t| of the pipeline's tensor before and after (two more
  * recomputations: for tests), and their codes. */
 int tfti_algebraic_epipoles(const tfti_ctx *c, const tfti_sys *s,
-                            double a4[3], double b4[3]);
+                            double a4[3], double b4[3], double *start_svd,
+                            int *moved);
 int tfti_algebraic_epipoles_err(const tfti_ctx *c, const tfti_sys *s,
                                 double a4[3], double b4[3], double err[2]);
 /* Bytes tfti_algebraic_epipoles holds (freed before its recomputations). */

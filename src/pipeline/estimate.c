@@ -14,7 +14,7 @@ static int cameras(tfti_job *j, const tfti_sys *s, const double t[27],
     case TFT_CAMERAS_DIRECT:
         return tfti_cameras_direct(t, a4, b4, Pn[1], Pn[2]);
     default:
-        return tfti_cameras_recompute(j->c, s, a4, b4, Pn[1], Pn[2]);
+        return tfti_cameras_recompute(j->c, s, a4, b4, NULL, Pn[1], Pn[2]);
     }
 }
 
@@ -28,11 +28,43 @@ static int want_alternative(const tfti_job *j)
            j->in.n + j->in.m <= TFTI_COMPARE_MAX;
 }
 
+/* The start's SVD the default's alternative is computed from. */
+#define SVD_BYTES (TFTI_RECOMPUTE_SMALL_SVD * sizeof(double))
+
+/* The alternative: the cameras of Proposition 2's epipoles e0 where the
+ * minimisation moved the epipoles to a4, b4; with svd (the cameras are
+ * recomputed) from the minimisation's start, else by the job's method. */
+static int alternative(tfti_job *j, const tfti_sys *s, const double t[27],
+                       const double e0[6], const double a4[3],
+                       const double b4[3], const double *svd, int moved,
+                       double (*alt)[12], int *has_alt)
+{
+    if (svd) {
+        if (moved)
+            (void)tfti_cameras_recompute(NULL, s, e0, e0 + 3, svd, alt[1],
+                                         alt[2]);
+        *has_alt = moved;
+        return TFT_OK;
+    }
+#ifdef TFT_MINIMAL /* its cameras are always recomputed (minimal.txt) */
+    (void)j, (void)t, (void)e0, (void)a4, (void)b4;
+    return TFT_OK;
+#else
+    if (!memcmp(e0, a4, 3 * sizeof(double)) &&
+        !memcmp(e0 + 3, b4, 3 * sizeof(double)))
+        return TFT_OK;
+    int rc = cameras(j, s, t, e0, e0 + 3, alt);
+    *has_alt = rc == TFT_OK;
+    return rc == TFT_ERR_NOMEM ? tfti_fail(j->c->msg, rc, "camera matrices")
+                               : TFT_OK;
+#endif
+}
+
 int tfti_estimate(tfti_job *j, const tfti_frames *f, double t[27],
                   double Pn[3][12], double (*alt)[12], int *has_alt)
 {
     tfti_sys s;
-    double a4[3], b4[3], a0[3], b0[3];
+    double a4[3], b4[3], e0[6], *svd = NULL;
     tfti_msg *m = j->c->msg;
     if (has_alt)
         *has_alt = 0;
@@ -46,22 +78,22 @@ int tfti_estimate(tfti_job *j, const tfti_frames *f, double t[27],
         rc = tfti_degeneracy_camera(j->c, &j->in, f, &j->diag, rc,
                                     "epipoles (Proposition 2)");
     if (!rc) {
-        memcpy(a0, a4, sizeof a0);
-        memcpy(b0, b4, sizeof b0);
+        memcpy(e0, a4, sizeof a4);
+        memcpy(e0 + 3, b4, sizeof b4);
     }
+    int want = !rc && alt && has_alt && want_alternative(j), moved = 0;
+    if (want && j->lin.camera_method == TFT_CAMERAS_RECOMPUTE &&
+        !(svd = tfti_alloc(j->c, SVD_BYTES)))
+        rc = tfti_fail(m, TFT_ERR_NOMEM, "camera matrices");
     if (!rc && j->lin.epipole_method == TFT_EPIPOLES_ALGEBRAIC &&
-        (rc = tfti_algebraic_epipoles(j->c, &s, a4, b4)) != TFT_OK)
+        (rc = tfti_algebraic_epipoles(j->c, &s, a4, b4, svd, &moved)))
         rc = tfti_fail(m, rc, "epipoles (algebraic minimisation)");
     if (!rc && (rc = cameras(j, &s, t, a4, b4, Pn)) != TFT_OK)
         rc = tfti_degeneracy_camera(j->c, &j->in, f, &j->diag, rc,
                                     "camera matrices");
-    if (!rc && alt && has_alt && want_alternative(j) &&
-        (memcmp(a0, a4, sizeof a0) || memcmp(b0, b4, sizeof b0))) {
-        int ra = cameras(j, &s, t, a0, b0, alt);
-        *has_alt = ra == TFT_OK;
-        if (ra == TFT_ERR_NOMEM)
-            rc = tfti_fail(m, ra, "camera matrices");
-    }
+    if (!rc && want)
+        rc = alternative(j, &s, t, e0, a4, b4, svd, moved, alt, has_alt);
+    tfti_free(j->c, svd, SVD_BYTES);
     tfti_sys_free(j->c, &s);
     return rc;
 }

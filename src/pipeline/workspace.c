@@ -9,23 +9,26 @@
 
 /* tfti_job_solve's temporaries, all freed before the results are
  * allocated: the system (sized by the rows of 9 equations per point, the
- * most), and on top of it one of: the tensor's SVD, the degeneracy
- * indicators' sums, the algebraic epipoles' minimisation, the
- * recomputation (also run by the algebraic epipoles, after freeing their
- * own memory, while the system is alive). */
+ * most), and on top of it the tensor's SVD, or (estimate.c) the SVD the
+ * alternative cameras come from (up to TFTI_COMPARE_MAX correspondences;
+ * 2 KB, counted for all) and on it one of: the degeneracy indicators'
+ * sums, the algebraic epipoles' minimisation, the recomputation (also run
+ * by the algebraic epipoles, after freeing their own memory, while the
+ * system is alive). */
 void tfti_solve_workspace(tfti_wsum *w, size_t n, size_t m)
 {
     tfti_wsum tensor = {0, 0}, rec = {0, 0}, alg = {0, 0}, diag = {0, 0};
-    tfti_wsum most = {0, 0}, other = {0, 0};
+    tfti_wsum most = {0, 0}, later = {0, 0};
     size_t rows = tfti_wsum_mul(w, n, 9);
     tfti_sys_workspace(w, rows + tfti_wsum_mul(w, m, 2), n + m);
     tfti_linear_tensor_workspace(&tensor);
     tfti_recompute_workspace(&rec);
     tfti_algebraic_epipoles_workspace(&alg);
     tfti_diag_measure_workspace(&diag);
-    tfti_wsum_add_max(&most, &tensor, &rec);
-    tfti_wsum_add_max(&other, &alg, &diag);
-    tfti_wsum_add_max(w, &most, &other);
+    tfti_wsum_block(&later, TFTI_RECOMPUTE_SMALL_SVD * sizeof(double));
+    tfti_wsum_add_max(&most, &alg, &diag);
+    tfti_wsum_add_max(&later, &most, &rec);
+    tfti_wsum_add_max(w, &tensor, &later);
 }
 
 /* tft_get_diagnostic after a solve: the indicators' sums on top of the
