@@ -241,6 +241,11 @@ static int loop(const tfti_lm_problem *lp, tfti_lm_state *s, lm_work *w,
             sum->termination = TFT_TERM_CONVERGENCE;
             break;
         }
+#ifndef TFT_MINIMAL /* for the other starts only (starts.c) */
+        if (lp->give_up_after > 0 && sum->iterations >= lp->give_up_after &&
+            t->cost > lp->give_up_above)
+            break; /* NO_CONVERGENCE */
+#endif
         sum->iterations++;
         double tc = HUGE_VAL;
         int src = trial(lp, s, w, t, &tc, sum);

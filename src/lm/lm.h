@@ -67,6 +67,8 @@ struct tfti_lm_problem {
     void *step_ctx;  /* for solve_step */
     int refit;       /* steps of each feature's re-fit after a step (0:
                         the joint step alone); TFTI_LM_REFIT by default */
+    int give_up_after;    /* iterations (0: never): then a descent whose */
+    double give_up_above; /* cost is above this ends (NO_CONVERGENCE) */
 };
 
 #define TFTI_LM_REFIT 5

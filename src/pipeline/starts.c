@@ -21,6 +21,14 @@
  *     so better determined by few correspondences when the views rotate
  *     little (with many, the general solution is good and the start
  *     took the most iterations, measured),
+ *   - with lines only, when the first descent ran into the iteration
+ *     limit, from the other method's tensor with the other cameras: the
+ *     cameras of Sections 5.1 and 5.2 differ most where the tensor is
+ *     fitted to lines alone; in the study it took a minimum 53 % lower
+ *     than every other start's (Model House 003-004-005, lines only). Run
+ *     on every lines-only problem it lowered two more paper-start minima
+ *     (by 11-14 %, both already below TRF's and Ceres's) for 12 % more
+ *     time; on the other families it lowered none (measured),
  * and keeps the lowest minimum. Measured in examples/experiments/minima
  * (results.md there: the candidates and their figures).
  */
@@ -40,6 +48,16 @@
  * caps of 100 and 150 keep every lower minimum found with 500 and cut
  * the iterations by 40 % and more; 50 loses some. */
 #define TFTI_START_ITERATIONS 100
+/* Another descent still above TFTI_GIVE_UP_ABOVE times the lowest minimum
+ * so far after TFTI_GIVE_UP_AFTER iterations ends there. Measured on the
+ * study's 770 runs (mean iterations of the default start, with every
+ * other descent run to its cap: 87.4): 40 and 4 lose no lower minimum
+ * (80.5 iterations), nor do 30 and 3 or 4, 50 and 2 (77.2-80.6); 25 and
+ * 4, 30 and 2, 20 and 2 or 5 lose one (a 3 points + 7 lines scene whose
+ * paper-start minimum rises 6 %), 10 and 3 or 20 and 1.5 more (with the
+ * lines-only start on every lines-only problem). */
+#define TFTI_GIVE_UP_AFTER 40
+#define TFTI_GIVE_UP_ABOVE 4.0
 /* The cautious start's factor on the initial damping: in the study,
  * added to the other starts, 100 lowered 3 minima (one by 38 %); 10 and
  * 300 as many, other ones. */
@@ -67,16 +85,18 @@ enum {
     START_CAUTIOUS,         /* the same start, a cautious first step */
     START_CAMERAS,          /* Section 5.1's cameras */
     START_TRANSLATION,      /* views that translate only */
+    START_OTHER_CAMERAS,    /* see the header: other method, other cameras */
     START_KINDS
 };
 
 /* The linear options of start k; 0 when it does not run (the same as
  * another, or the translation start with many correspondences). */
-static int variant(const tfti_job *j, int k, tfti_linear_opts *o)
+static int variant(const tfti_job *j, int k, int limit, tfti_linear_opts *o)
 {
     int lines = j->in.m > 0 && j->lin.line_reweight == 0;
     *o = j->lin;
-    if (k == START_OTHER || k == START_OTHER_REWEIGHTED) {
+    if (k == START_OTHER || k == START_OTHER_REWEIGHTED ||
+        k == START_OTHER_CAMERAS) {
         int paper = o->eq_per_point == 9 &&
                     o->epipole_method == TFT_EPIPOLES_PAPER;
         o->eq_per_point = paper ? 4 : 9;
@@ -85,12 +105,15 @@ static int variant(const tfti_job *j, int k, tfti_linear_opts *o)
     }
     if (k == START_REWEIGHTED || k == START_OTHER_REWEIGHTED)
         o->line_reweight = TFTI_LINE_REWEIGHT;
-    if (k == START_CAMERAS) /* the job's own method is 5.1: 5.2 instead */
+    /* the other cameras (the job's own are 5.1's: 5.2's instead) */
+    if (k == START_CAMERAS || k == START_OTHER_CAMERAS)
         o->camera_method = o->camera_method == TFT_CAMERAS_DIRECT
                                ? TFT_CAMERAS_RECOMPUTE
                                : TFT_CAMERAS_DIRECT;
     if (k == START_TRANSLATION) /* see the header */
         return j->in.n + j->in.m < TFTI_SMALL_FEATURES;
+    if (k == START_OTHER_CAMERAS) /* see the header */
+        return j->in.n == 0 && limit;
     return k == START_OTHER || k == START_CAMERAS || lines;
 }
 
@@ -150,8 +173,8 @@ static int linear_start(const tfti_job *j, const tfti_frames *f,
 
 /* One more descent from start k into a; 1 if it found a lower minimum. */
 static int descend(const tfti_job *j, const tfti_frames *f,
-                   const tfti_lm_problem *lp, int k, tfti_lm_state *a,
-                   tfti_lm_summary *best, int *rc)
+                   const tfti_lm_problem *lp, int k, int limit,
+                   tfti_lm_state *a, tfti_lm_summary *best, int *rc)
 {
     tfti_lm_problem q = *lp;
     tfti_linear_opts o;
@@ -159,13 +182,15 @@ static int descend(const tfti_job *j, const tfti_frames *f,
     if (k == START_CAUTIOUS) {
         *rc = tfti_refine_setup(j, f, &q, a) ? TFT_ERR_DEGENERATE : TFT_OK;
         q.opt.damping *= TFTI_CAUTIOUS; /* after: the setup resets q */
-    } else if (!variant(j, k, &o)) {
+    } else if (!variant(j, k, limit, &o)) {
         return 0;
     } else {
         *rc = linear_start(j, f, &o, k == START_TRANSLATION, a);
     }
     if (q.opt.max_iterations > TFTI_START_ITERATIONS)
         q.opt.max_iterations = TFTI_START_ITERATIONS;
+    q.give_up_after = TFTI_GIVE_UP_AFTER;
+    q.give_up_above = TFTI_GIVE_UP_ABOVE * best->final_cost;
     if (*rc == TFT_OK)
         *rc = tfti_lm_run(&q, a, &sum);
     if (*rc != TFT_ERR_NOMEM && *rc != TFT_OK)
@@ -191,8 +216,9 @@ int tfti_refine_starts(const tfti_job *j, const tfti_frames *f,
 {
     tfti_lm_state a;
     int rc = tfti_lm_state_alloc(j->c, &j->in, &a);
+    int limit = sum->termination == TFT_TERM_NO_CONVERGENCE; /* the first */
     for (int k = 0; k < START_KINDS && rc == TFT_OK; k++)
-        if (descend(j, f, lp, k, &a, sum, &rc))
+        if (descend(j, f, lp, k, limit, &a, sum, &rc))
             tfti_lm_state_copy(&j->in, &a, s);
     tfti_lm_state_free(j->c, &j->in, &a);
     return rc;
