@@ -227,6 +227,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     c.st.solved = c.st.refined = c.st.has_linear = FZ_NO;
+    c.st.alloc = &c.a;
     int trace = getenv("FZ_TRACE") != NULL; /* replaying a finding */
     for (int i = 0; i < FZ_MAX_OPS && !fz_src_done(&c.s); i++) {
         unsigned op = fz_u8(&c.s);

@@ -270,14 +270,18 @@ static void check_refine_info(const tft_problem *p)
     FZ_REQUIRE(!isfinite(c0) || c1 <= c0 * (1.0 + 1e-9)); /* LM descends */
 }
 
-/* Diagnostics, when measured, are >= 0 and never NaN; a robust solve's
- * figures are sane. */
-static void check_diagnostics(const tft_problem *p)
+/* Diagnostics, when measured, are >= 0 and never NaN; those a solve did
+ * not need are measured on the first call, which may meet a refusing
+ * allocator (TFT_ERR_NOMEM, documented) but no other failure; a robust
+ * solve's figures are sane. */
+static void check_diagnostics(const tft_problem *p, const fz_alloc *a)
 {
     double v;
     for (int k = TFT_DIAG_NULL_GAP; k <= TFT_DIAG_IMAGE_COLLINEARITY; k++) {
+        long refused = a ? a->refused : 0;
         int rc = tft_get_diagnostic(p, k, &v);
-        FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_NOT_SOLVED);
+        FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_NOT_SOLVED ||
+                   (rc == TFT_ERR_NOMEM && a && a->refused > refused));
         FZ_REQUIRE(rc != TFT_OK || v >= 0.0);
     }
     FZ_REQUIRE(tft_get_diagnostic(p, 0, &v) == TFT_ERR_INVALID_ARGUMENT ||
@@ -322,6 +326,6 @@ void fz_check_results(const tft_problem *p, fz_state *st)
     else
         FZ_REQUIRE(tft_get_refine_info(p, TFT_INFO_FINAL_COST, &r1) ==
                    TFT_ERR_NOT_SOLVED);
-    check_diagnostics(p);
+    check_diagnostics(p, st->alloc);
     bufs_free(&b);
 }

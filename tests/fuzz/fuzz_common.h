@@ -46,6 +46,7 @@ typedef struct fz_state {
     int solved;      /* FZ_NO / FZ_YES / FZ_UNKNOWN */
     int refined;     /* a refinement report is held */
     int has_linear;  /* the results came from tft_solve (T_lin is set) */
+    const fz_alloc *alloc; /* the handle's allocator, or NULL (malloc) */
 } fz_state;
 
 /* rc is a tft_status value; tft_errmsg(p) is a terminated string. */

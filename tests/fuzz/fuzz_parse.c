@@ -43,7 +43,7 @@ static void check_failed_parse(const tft_problem *p, int rc, size_t err_line,
 
 static void solve_and_refine(tft_problem *p)
 {
-    fz_state st = {FZ_NO, FZ_NO, FZ_NO};
+    fz_state st = {FZ_NO, FZ_NO, FZ_NO, NULL}; /* malloc: never refuses */
     int rc = tft_solve(p);
     fz_check_call(p, rc);
     FZ_REQUIRE(rc == TFT_OK || rc == TFT_ERR_TOO_FEW ||
