@@ -94,10 +94,10 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
     double U[2][3], sv[15], yp[15], y[18], t[27], *B = NULL;
     const double *Wt = svd, *svs = svd ? svd + 15 * 15 : sv;
     int rc = TFT_OK;
+    if (!(tfti_norm(a4, 3) > 0.0))
+        return TFT_ERR_DEGENERATE;
     tfti_perp_basis(a4, U);
     if (!svd) { /* c is used only here */
-        if (!(tfti_norm(a4, 3) > 0.0))
-            return TFT_ERR_DEGENERATE;
         if (!(B = tfti_alloc(c, BLOCK_DOUBLES * sizeof(double))))
             return TFT_ERR_NOMEM;
         times_hv(tfti_sys_matrix(s), 27, a4, b4, U, B);
@@ -112,8 +112,7 @@ int tfti_cameras_recompute(const tfti_ctx *c, const tfti_sys *s,
         expand(a4, b4, U, yp, y, t);
         tfti_cameras_from_y(a4, b4, y, P2, P3);
     }
-    if (B)
-        tfti_free(c, B, BLOCK_DOUBLES * sizeof(double));
+    tfti_free(c, B, BLOCK_DOUBLES * sizeof(double)); /* B NULL: nothing */
     return rc;
 }
 

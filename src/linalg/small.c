@@ -26,12 +26,11 @@ double tfti_dot3(const double a[3], const double b[3])
 double tfti_norm(const double *x, size_t n)
 {
     double plain = 0.0, scale = 0.0, ssq = 1.0;
-    size_t i;
-    for (i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++)
         plain += x[i] * x[i];
     if (plain >= 0x1p-900 && plain <= 0x1p900) /* false for NaN, Inf */
         return sqrt(plain);
-    for (i = 0; i < n; i++) {
+    for (size_t i = 0; i < n; i++) {
         double a = fabs(x[i]);
         if (a == 0.0)
             continue;
